@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.25)
+project(cfq VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CFQ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CFQ_BUILD_TESTS "Build the test suite" ON)
+option(CFQ_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(box2d REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# Settings every cfq target shares, carried by an interface target rather than directory-wide flags.
+add_library(cfq_options INTERFACE)
+target_compile_features(cfq_options INTERFACE cxx_std_20)
+target_compile_options(cfq_options INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:$ENV{CI}>:-Werror>)
+if(CFQ_SANITIZE)
+  target_compile_options(cfq_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                               -fno-sanitize-recover=undefined)
+  target_link_options(cfq_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(tools/cfq)
+
+if(CFQ_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    # tools/bench is added by the performance work
+    # add_subdirectory(tools/bench)
+  endif()
+endif()
+
+if(CFQ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# An exported package so that another project can find_package(cfq) and link cfq::cfq.
+install(TARGETS cfq cfq_options EXPORT cfqTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS cfq_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/cfq DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT cfqTargets NAMESPACE cfq:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfq)
+configure_package_config_file(cmake/cfqConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/cfqConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfq)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cfqConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cfqConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cfqConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfq)

@@ -1,0 +1,43 @@
+// Which S-cells are free, and the moves between free cells. A cell is a wall when its centre is occupied by a wall
+// shape or by an occupied cell of the map (so thin walls must be at least one cell thick to appear on the lattice).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "cfq/discretisation/lattice.hpp"
+#include "cfq/scenario/config.hpp"
+
+namespace cfq::discretisation {
+
+class FreeSpace {
+ public:
+  FreeSpace(const Lattice& lattice, const scenario::WorldConfig& world);
+  // From an explicit mask (1 = free), for tests and generated maps.
+  FreeSpace(const Lattice& lattice, std::vector<std::uint8_t> free);
+
+  [[nodiscard]] bool is_free(int cell) const { return free_[cell] != 0; }
+  [[nodiscard]] int free_count() const { return free_count_; }
+  [[nodiscard]] int num_cells() const { return static_cast<int>(free_.size()); }
+  [[nodiscard]] int num_actions() const { return num_actions_; }
+  [[nodiscard]] const std::vector<std::uint8_t>& mask() const { return free_; }
+
+  // The cell a move in the action's direction reaches, or -1 when it is blocked: by a wall cell, by the border, or,
+  // for a diagonal square8 move, by a wall in either orthogonally adjacent cell (no cutting past a wall corner).
+  // Blocked moves are symmetric: a can reach b exactly when b can reach a.
+  [[nodiscard]] int move_target(int cell, int action) const { return moves_[cell * num_actions_ + action]; }
+  [[nodiscard]] const std::vector<int>& move_table() const { return moves_; }
+
+  // Breadth-first number of moves from every cell to the nearest target cell (-1 when unreachable or a wall).
+  [[nodiscard]] std::vector<int> distances_to(const std::vector<int>& targets) const;
+
+ private:
+  void build_moves(const Lattice& lattice);
+
+  std::vector<std::uint8_t> free_;
+  int free_count_ = 0;
+  int num_actions_ = 0;
+  std::vector<int> moves_;
+};
+
+}  // namespace cfq::discretisation

@@ -1,0 +1,183 @@
+// The validated scenario: plain data with defaults, like Box2D's b2BodyDef. The loader fills it once from a YAML
+// file; the world, the lattice and the learners are built from it. Units: metres, seconds, radians.
+// docs/scenario-format.md documents every field's key, default and meaning.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cfq/scenario/geometry.hpp"
+
+namespace cfq::scenario {
+
+// An occupancy raster in world coordinates: cell (col, row) covers
+// [origin.x + col * resolution, +resolution) x [origin.y + row * resolution, +resolution); row 0 is at the bottom.
+struct Raster {
+  Vec2 origin = Vec2::Zero();
+  double resolution = 0.1;
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> occupied;  // width * height, row-major from the bottom row
+
+  [[nodiscard]] bool occupied_at(const Vec2& p) const;
+  [[nodiscard]] Rect extent() const {
+    return {origin.x(), origin.y(), origin.x() + width * resolution, origin.y() + height * resolution};
+  }
+};
+
+struct Patch {
+  std::string name;
+  Region region;
+  double friction = 0.8;          // mu under the robot on this patch
+  double cost_rate = 0.0;         // extra cost per second spent on the patch
+  std::optional<double> slip;     // grid world: slip probability here (else physics.slip)
+  double entry_cost = 0.0;        // cost when the robot enters the patch
+  bool reset_to_start = false;    // entering puts the robot back at a start pose at rest (a cliff)
+};
+
+struct GroundConfig {
+  double friction = 0.8;  // floor friction coefficient mu outside every patch
+  std::vector<Patch> patches;
+};
+
+struct WorldConfig {
+  Rect bounds;
+  std::optional<Raster> raster;   // occupied cells of a ROS map or an ASCII map
+  std::vector<Polygon> walls;     // extra static walls, each a convex polygon
+  GroundConfig ground;
+
+  // True when p is inside a wall or a raster's occupied cell (not bounds: those are closed walls themselves).
+  [[nodiscard]] bool occupied(const Vec2& p) const;
+};
+
+struct StartConfig {
+  bool random_free = true;        // uniform over free S-cells outside the goal
+  std::vector<Vec2> points;       // else one of these, uniformly
+};
+
+struct RobotConfig {
+  double radius = 0.15;           // m
+  double mass = 5.0;              // kg
+  double speed = 1.0;             // m/s, the commanded speed
+  double direction_noise = 0.0;   // rad, standard deviation of the commanded direction
+};
+
+enum class Backend { box2d, grid };
+
+struct PhysicsConfig {
+  Backend backend = Backend::box2d;
+  double dt = 1.0 / 60.0;         // s, the fixed physics step
+  int velocity_iterations = 8;
+  int position_iterations = 3;
+  double slip = 0.0;              // grid world: default slip probability
+  double gravity = 9.81;          // m/s^2, for the traction limit mu * m * g
+};
+
+enum class LatticeKind { square8, square4, hex6 };
+enum class Hold { until_transition, fixed };
+
+struct DiscretisationConfig {
+  LatticeKind lattice = LatticeKind::square8;
+  int cols = 100;
+  int rows = 100;
+  Hold hold = Hold::until_transition;
+  double interval = 0.1;          // s, fixed mode
+  double max_interval = 1.0;      // s, cap of until_transition
+};
+
+// A grey-level image spread over the world bounds; each distinct level is one macro-state.
+struct LabelImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> levels;  // row-major, row 0 at the TOP as in the image
+};
+
+enum class MacroKind { uniform, rects, labels };
+
+struct MacroStatesConfig {
+  MacroKind kind = MacroKind::uniform;
+  int blocks_x = 4;
+  int blocks_y = 4;
+  std::vector<Rect> rects;
+  LabelImage labels;
+};
+
+struct RewardConfig {
+  double time_cost = 1.0;         // cost per time unit of motion
+  double collision_cost = 0.0;    // per contact that begins
+  double goal_reward = 0.0;       // once, on reaching the goal
+};
+
+// value(k) = initial * decay^k for episode k (0-based).
+struct ScheduleConfig {
+  double initial = 0.3;
+  double decay = 1.0;
+};
+
+enum class Algorithm { q, coarse_q, cfq, cfq_online };
+enum class FlowSource { exact, learn, file };
+
+struct FlowConfig {
+  double n_min = 17.0;                  // N_TF^min of Definition 1
+  FlowSource source = FlowSource::exact;
+  long long learn_steps = 1'000'000;    // random-walk steps of Eq. 5
+  std::string file;                     // flow file, source: file
+  double gamma = 1.0;                   // discount of Eq. 5
+  ScheduleConfig alpha{0.1, 1.0};       // learning rate of Eq. 5 (per walk)
+};
+
+struct LearningConfig {
+  Algorithm algorithm = Algorithm::cfq;
+  double gamma = 0.99;                  // per time unit
+  std::optional<double> time_unit;      // s; empty = auto (cell size / speed; grid world: one step)
+  ScheduleConfig alpha{0.3, 0.9999};
+  ScheduleConfig epsilon{0.2, 0.99975};
+  FlowConfig flow;
+};
+
+struct BestQConfig {
+  long long episodes = 90'000;
+  long long eval_episodes = 10'000;
+};
+
+struct ReferenceConfig {
+  bool optimal = false;
+  std::optional<BestQConfig> best_q;
+};
+
+struct ExperimentConfig {
+  int runs = 200;
+  long long episodes = 10'000;
+  int block = 50;
+  long long max_steps = 20'000;
+  int final_window = 500;
+  int threads = 0;                      // 0 = all cores
+  ReferenceConfig reference;
+};
+
+struct OutputConfig {
+  std::string dir = "results";
+  bool plots = true;
+};
+
+struct Scenario {
+  std::string name;
+  std::string variant;                  // the variant's name; the scenario's name when it has none
+  std::string source_file;              // the file it was loaded from
+  std::uint64_t seed = 1;
+  WorldConfig world;
+  Region goal;
+  StartConfig start;
+  RobotConfig robot;
+  PhysicsConfig physics;
+  DiscretisationConfig discretisation;
+  MacroStatesConfig macro_states;
+  RewardConfig reward;
+  LearningConfig learning;
+  ExperimentConfig experiment;
+  OutputConfig output;
+};
+
+}  // namespace cfq::scenario

@@ -1,0 +1,57 @@
+// A YAML document as a tree whose every node remembers the file, line and column it came from, so that an error
+// found after includes, variants and --set overrides are merged still points at the right place.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "cfq/scenario/error.hpp"
+
+namespace cfq::scenario {
+
+class Node {
+ public:
+  enum class Kind { null, scalar, sequence, map };
+  struct Entry;
+
+  Kind kind = Kind::null;
+  Location where;
+  std::string scalar;          // kind == scalar
+  std::vector<Node> items;     // kind == sequence
+  std::vector<Entry> entries;  // kind == map, in file order
+
+  [[nodiscard]] bool is_map() const { return kind == Kind::map; }
+  [[nodiscard]] bool is_sequence() const { return kind == Kind::sequence; }
+  [[nodiscard]] bool is_scalar() const { return kind == Kind::scalar; }
+  [[nodiscard]] bool is_null() const { return kind == Kind::null; }
+  [[nodiscard]] const Node* find(std::string_view key) const;
+  [[nodiscard]] Node* find(std::string_view key);
+  // Sets key to value, keeping the key's position when it exists.
+  void set(std::string key, Location key_where, Node value);
+  void erase(std::string_view key);
+};
+
+struct Node::Entry {
+  std::string key;
+  Location key_where;
+  Node value;
+};
+
+// Parses YAML text; a syntax error becomes a ScenarioError at the parser's mark. `file` names the source.
+[[nodiscard]] Node parse_yaml(const std::string& text, const std::string& file);
+
+// Reads and parses a file, then resolves its top-level `include:` (relative to the file, recursively, with cycle
+// detection): the file is deep-merged over what it includes.
+[[nodiscard]] Node load_document(const std::filesystem::path& file);
+
+// Deep merge: maps merge key by key, anything else in `over` replaces what is in `base`.
+void merge_into(Node& base, const Node& over);
+
+// Applies `KEY.PATH=VALUE` (VALUE parsed as YAML) to the document, creating maps on the way.
+void apply_override(Node& document, std::string_view assignment);
+
+}  // namespace cfq::scenario

@@ -1,0 +1,80 @@
+// Typed, validated access to a located YAML map. Every lookup records the key as known, so that finish() can reject
+// an unknown key and suggest the nearest known one. Every failure is a ScenarioError at the offending node.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "cfq/scenario/document.hpp"
+#include "cfq/scenario/geometry.hpp"
+
+namespace cfq::scenario {
+
+// The allowed range of a number; open ends are exclusive.
+struct Range {
+  double min = -1e308;
+  double max = 1e308;
+  bool min_open = false;
+  bool max_open = false;
+
+  [[nodiscard]] bool contains(double v) const;
+  [[nodiscard]] std::string describe() const;
+};
+
+inline constexpr Range any_number{};
+inline constexpr Range non_negative{0.0, 1e308, false, false};
+inline constexpr Range positive{0.0, 1e308, true, false};
+inline constexpr Range unit_interval{0.0, 1.0, false, false};     // [0, 1]
+inline constexpr Range half_open_unit{0.0, 1.0, true, false};     // (0, 1]
+
+[[noreturn]] void fail(const Node& node, const std::string& path, const std::string& message);
+
+// Scalar conversions with the node's location in the error.
+[[nodiscard]] double as_number(const Node& node, const std::string& path, Range range = any_number);
+[[nodiscard]] long long as_integer(const Node& node, const std::string& path, Range range = any_number);
+[[nodiscard]] bool as_bool(const Node& node, const std::string& path);
+[[nodiscard]] std::string as_string(const Node& node, const std::string& path);
+[[nodiscard]] Vec2 as_point(const Node& node, const std::string& path);
+[[nodiscard]] Rect as_rect(const Node& node, const std::string& path);  // [xmin, ymin, xmax, ymax]
+[[nodiscard]] std::vector<double> as_numbers(const Node& node, const std::string& path, std::size_t count,
+                                             Range range = any_number);
+// One of `choices`, returned as its index.
+[[nodiscard]] std::size_t as_choice(const Node& node, const std::string& path,
+                                    const std::vector<std::string_view>& choices);
+
+// The closest of `candidates` to `word` by edit distance, or empty when none is near.
+[[nodiscard]] std::string nearest(std::string_view word, const std::vector<std::string>& candidates);
+
+class MapReader {
+ public:
+  // `node` must be a map (or null, read as an empty map); `path` is its dotted key path ("" at the top).
+  MapReader(const Node& node, std::string path);
+
+  [[nodiscard]] const Node* optional(std::string_view key);
+  [[nodiscard]] const Node& required(std::string_view key);
+  [[nodiscard]] std::string child_path(std::string_view key) const;
+  [[nodiscard]] const Node& node() const { return node_; }
+  [[nodiscard]] const std::string& path() const { return path_; }
+
+  [[nodiscard]] double number(std::string_view key, double fallback, Range range = any_number);
+  [[nodiscard]] long long integer(std::string_view key, long long fallback, Range range = any_number);
+  [[nodiscard]] bool boolean(std::string_view key, bool fallback);
+  [[nodiscard]] std::string string(std::string_view key, std::string fallback);
+  [[nodiscard]] std::size_t choice(std::string_view key, std::size_t fallback,
+                                   const std::vector<std::string_view>& choices);
+
+  // Errors on the first key that was never looked up.
+  void finish() const;
+
+ private:
+  const Node& node_;
+  std::string path_;
+  std::vector<std::string> known_;
+};
+
+}  // namespace cfq::scenario

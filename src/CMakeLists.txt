@@ -1,0 +1,20 @@
+add_library(cfq
+  scenario/config.cpp
+  scenario/document.cpp
+  scenario/error.cpp
+  scenario/geometry.cpp
+  scenario/loader.cpp
+  scenario/maps.cpp
+  scenario/pgm.cpp
+  scenario/reader.cpp
+  discretisation/constraints.cpp
+  discretisation/free_space.cpp
+  discretisation/lattice.cpp
+  discretisation/macro_states.cpp
+)
+add_library(cfq::cfq ALIAS cfq)
+target_include_directories(cfq PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(cfq PUBLIC cfq_options Eigen3::Eigen box2d::box2d nlohmann_json::nlohmann_json
+                                 OpenMP::OpenMP_CXX
+                          PRIVATE yaml-cpp)

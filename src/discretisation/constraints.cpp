@@ -1,0 +1,244 @@
+#include "cfq/discretisation/constraints.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+namespace cfq::discretisation {
+
+namespace {
+
+void offend(ConstraintCheck& check, std::string what) {
+  check.holds = false;
+  if (check.offenders.size() < max_offenders_listed) check.offenders.push_back(std::move(what));
+}
+
+std::string cell_name(const Lattice& lattice, int cell) {
+  return "s(" + std::to_string(lattice.col_of(cell)) + "," + std::to_string(lattice.row_of(cell)) + ")";
+}
+
+std::string macro_name(int m) {
+  std::string name(1, 'm');  // built in two steps: GCC 12 warns falsely (-Wrestrict) on "m" + std::to_string(m)
+  name += std::to_string(m);
+  return name;
+}
+
+double angle_between(const Vec2& a, const Vec2& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+}
+
+// Each neighbour needs an action of its own (the paper: for every neighbour s' some action makes s' the most likely
+// successor), so the neighbours and their admissible actions must admit a matching that covers every neighbour.
+bool has_complete_matching(const std::vector<std::vector<int>>& admissible, int num_actions) {
+  std::vector<int> owner(num_actions, -1);
+  const auto augment = [&](auto&& self, int neighbour, std::vector<char>& seen) -> bool {
+    for (const int a : admissible[neighbour]) {
+      if (seen[a]) continue;
+      seen[a] = 1;
+      if (owner[a] < 0 || self(self, owner[a], seen)) {
+        owner[a] = neighbour;
+        return true;
+      }
+    }
+    return false;
+  };
+  for (int n = 0; n < static_cast<int>(admissible.size()); ++n) {
+    std::vector<char> seen(num_actions, 0);
+    if (!augment(augment, n, seen)) return false;
+  }
+  return true;
+}
+
+LevelReport check_cells(const Lattice& lattice, const FreeSpace& free_space) {
+  LevelReport report;
+  report.level = "S";
+  report.states = lattice.num_cells();
+  report.free_states = free_space.free_count();
+  const double tolerance = 1e-9;
+  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
+    const std::vector<int> neighbours = lattice.neighbours(cell);
+    report.max_neighbours = std::max<int>(report.max_neighbours, static_cast<int>(neighbours.size()));
+    for (int a = 0; a < lattice.num_actions(); ++a) {
+      const int n = lattice.neighbour(cell, a);
+      if (n < 0) continue;
+      if (angle_between(lattice.centre(n) - lattice.centre(cell), lattice.action_direction(a)) > tolerance) {
+        offend(report.c3, cell_name(lattice, cell) + " -> " + cell_name(lattice, n) + ": action " +
+                              std::string(lattice.action_name(a)) + " does not point to it");
+      }
+      const int target = free_space.move_target(cell, a);
+      if (target >= 0 && target != n) offend(report.c2, cell_name(lattice, cell) + " moves to a non-neighbour");
+    }
+  }
+  report.c1.summary = std::string("every cell is a convex ") +
+                      (lattice.kind() == LatticeKind::hex6 ? "hexagon" : "rectangle") + " of the lattice";
+  report.c2.summary = "a move reaches one of the " + std::to_string(report.max_neighbours) +
+                      " lattice neighbours (structural; the sampled part is cfq check --sample N)";
+  if (report.max_neighbours > lattice.num_actions()) {
+    offend(report.c3, "a cell has " + std::to_string(report.max_neighbours) + " neighbours for " +
+                          std::to_string(lattice.num_actions()) + " actions");
+  }
+  report.c3.summary = "|A| = " + std::to_string(lattice.num_actions()) + " >= " + std::to_string(report.max_neighbours) +
+                      " neighbours, each neighbour along its own action";
+  return report;
+}
+
+// C1, first half: the macro-state's cells (free and wall) form a convex region of the lattice.
+bool is_compact(const Lattice& lattice, const std::vector<int>& cells, std::string& why) {
+  if (lattice.kind() != LatticeKind::hex6) {
+    int cmin = lattice.cols(), cmax = -1, rmin = lattice.rows(), rmax = -1;
+    for (const int c : cells) {
+      cmin = std::min(cmin, lattice.col_of(c));
+      cmax = std::max(cmax, lattice.col_of(c));
+      rmin = std::min(rmin, lattice.row_of(c));
+      rmax = std::max(rmax, lattice.row_of(c));
+    }
+    const long long box = static_cast<long long>(cmax - cmin + 1) * (rmax - rmin + 1);
+    if (box == static_cast<long long>(cells.size())) return true;
+    why = "its " + std::to_string(cells.size()) + " cells are not a rectangle (bounding box of " + std::to_string(box) +
+          " cells)";
+    return false;
+  }
+  std::vector<Vec2> vertices;
+  for (const int c : cells) {
+    const Polygon p = lattice.polygon(c);
+    vertices.insert(vertices.end(), p.vertices.begin(), p.vertices.end());
+  }
+  const double ratio = static_cast<double>(cells.size()) * lattice.cell_area() / scenario::convex_hull_area(vertices);
+  if (ratio >= hex_compactness_tolerance) return true;
+  std::ostringstream out;
+  out << "convex-hull area ratio " << ratio << " < " << hex_compactness_tolerance;
+  why = out.str();
+  return false;
+}
+
+// C1, second half: the free cells of the macro-state are connected by moves that stay inside it.
+int count_components(const FreeSpace& free_space, const MacroStates& macro, int m, const std::vector<int>& cells) {
+  std::set<int> unvisited;
+  for (const int c : cells) {
+    if (free_space.is_free(c)) unvisited.insert(c);
+  }
+  int components = 0;
+  while (!unvisited.empty()) {
+    ++components;
+    std::vector<int> stack{*unvisited.begin()};
+    unvisited.erase(unvisited.begin());
+    while (!stack.empty()) {
+      const int cell = stack.back();
+      stack.pop_back();
+      for (int a = 0; a < free_space.num_actions(); ++a) {
+        const int next = free_space.move_target(cell, a);
+        if (next < 0 || macro.of(next) != m) continue;
+        if (unvisited.erase(next) > 0) stack.push_back(next);
+      }
+    }
+  }
+  return components;
+}
+
+LevelReport check_macro_states(const Lattice& lattice, const FreeSpace& free_space, const MacroStates& macro) {
+  LevelReport report;
+  report.level = "M";
+  report.states = macro.count();
+  const std::vector<std::vector<int>> cells = macro.cells_of_each();
+
+  // Neighbouring macro-states, and for each pair the cells of the neighbour reached by one move (its border).
+  std::vector<std::map<int, std::vector<int>>> border(macro.count());
+  std::vector<Vec2> centroid(macro.count(), Vec2::Zero());
+  std::vector<int> free_cells(macro.count(), 0);
+  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
+    const int m = macro.of(cell);
+    if (m < 0 || !free_space.is_free(cell)) continue;
+    centroid[m] += lattice.centre(cell);
+    ++free_cells[m];
+    for (int a = 0; a < lattice.num_actions(); ++a) {
+      const int next = free_space.move_target(cell, a);
+      if (next >= 0 && macro.of(next) != m) border[m][macro.of(next)].push_back(next);
+    }
+  }
+
+  int pairs = 0;
+  for (int m = 0; m < macro.count(); ++m) {
+    if (free_cells[m] == 0) continue;
+    ++report.free_states;
+    centroid[m] /= free_cells[m];
+    std::string why;
+    if (!is_compact(lattice, cells[m], why)) offend(report.c1, macro_name(m) + ": " + why);
+    const int components = count_components(free_space, macro, m, cells[m]);
+    if (components > 1) {
+      offend(report.c1, macro_name(m) + ": its free cells are split into " + std::to_string(components) + " parts");
+    }
+
+    const int k = static_cast<int>(border[m].size());
+    pairs += k;
+    report.max_neighbours = std::max(report.max_neighbours, k);
+    if (k > lattice.num_actions()) {
+      offend(report.c3, macro_name(m) + ": " + std::to_string(k) + " neighbours for " +
+                            std::to_string(lattice.num_actions()) + " actions");
+      continue;
+    }
+    // Actions within one action spacing of the direction from m's centroid to the neighbour's border.
+    std::vector<std::vector<int>> admissible;
+    for (const auto& [neighbour, border_cells] : border[m]) {
+      Vec2 target = Vec2::Zero();
+      for (const int c : border_cells) target += lattice.centre(c);
+      target /= static_cast<double>(border_cells.size());
+      std::vector<int> actions;
+      for (int a = 0; a < lattice.num_actions(); ++a) {
+        if (angle_between(target - centroid[m], lattice.action_direction(a)) < 2.0 * lattice.half_action_spacing()) {
+          actions.push_back(a);
+        }
+      }
+      admissible.push_back(std::move(actions));
+    }
+    if (!has_complete_matching(admissible, lattice.num_actions())) {
+      offend(report.c3, macro_name(m) + ": its " + std::to_string(k) + " neighbours cannot each have an action of their own");
+    }
+  }
+  report.c1.summary = lattice.kind() == LatticeKind::hex6
+                          ? "each macro-state has a convex-hull area ratio >= 0.8 and connected free cells"
+                          : "each macro-state is a rectangle of cells with connected free cells";
+  report.c2.summary = std::to_string(pairs / 2) +
+                      " neighbouring pairs; an S move crosses only into a neighbouring macro-state (structural)";
+  report.c3.summary = "|A| = " + std::to_string(lattice.num_actions()) + " >= " + std::to_string(report.max_neighbours) +
+                      " neighbours, each neighbour with its own action within " +
+                      std::to_string(static_cast<int>(std::lround(2.0 * lattice.half_action_spacing() * 180.0 / std::numbers::pi))) +
+                      " degrees";
+  return report;
+}
+
+void print_check(std::ostringstream& out, const char* name, const ConstraintCheck& check) {
+  out << "  " << name << ": " << (check.holds ? "holds" : "violated") << " (" << check.summary << ")\n";
+  for (const std::string& offender : check.offenders) out << "      " << offender << "\n";
+}
+
+void print_level(std::ostringstream& out, const LevelReport& level) {
+  out << level.level << ": " << level.states << " states, " << level.free_states << " with free cells, at most "
+      << level.max_neighbours << " neighbours\n";
+  print_check(out, "C1 compactness", level.c1);
+  print_check(out, "C2 neighbour-only transitions", level.c2);
+  print_check(out, "C3 an action for every neighbour", level.c3);
+}
+
+}  // namespace
+
+ConstraintReport check_constraints(const Lattice& lattice, const FreeSpace& free_space, const MacroStates& macro_states) {
+  ConstraintReport report;
+  report.num_actions = lattice.num_actions();
+  report.s = check_cells(lattice, free_space);
+  report.m = check_macro_states(lattice, free_space, macro_states);
+  return report;
+}
+
+std::string to_text(const ConstraintReport& report) {
+  std::ostringstream out;
+  out << "|A| = " << report.num_actions << "\n";
+  print_level(out, report.s);
+  print_level(out, report.m);
+  out << (report.all_hold() ? "all constraints hold" : "some constraints are violated") << "\n";
+  return out.str();
+}
+
+}  // namespace cfq::discretisation

@@ -1,0 +1,63 @@
+#include "cfq/discretisation/free_space.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace cfq::discretisation {
+
+FreeSpace::FreeSpace(const Lattice& lattice, const scenario::WorldConfig& world) {
+  free_.resize(lattice.num_cells());
+  for (int cell = 0; cell < lattice.num_cells(); ++cell) free_[cell] = world.occupied(lattice.centre(cell)) ? 0 : 1;
+  build_moves(lattice);
+}
+
+FreeSpace::FreeSpace(const Lattice& lattice, std::vector<std::uint8_t> free) : free_(std::move(free)) {
+  if (static_cast<int>(free_.size()) != lattice.num_cells()) throw std::invalid_argument("free mask size mismatch");
+  build_moves(lattice);
+}
+
+void FreeSpace::build_moves(const Lattice& lattice) {
+  free_count_ = static_cast<int>(std::count(free_.begin(), free_.end(), 1));
+  num_actions_ = lattice.num_actions();
+  moves_.assign(free_.size() * num_actions_, -1);
+  const bool diagonal_rule = lattice.kind() == LatticeKind::square8;
+  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
+    if (!is_free(cell)) continue;
+    for (int a = 0; a < num_actions_; ++a) {
+      const int target = lattice.neighbour(cell, a);
+      if (target < 0 || !is_free(target)) continue;
+      if (diagonal_rule && a % 2 == 1) {
+        // Diagonal a lies between the orthogonal actions a-1 and a+1 (square8 order E NE N NW W SW S SE).
+        const int side1 = lattice.neighbour(cell, a - 1);
+        const int side2 = lattice.neighbour(cell, (a + 1) % 8);
+        if (side1 < 0 || side2 < 0 || !is_free(side1) || !is_free(side2)) continue;
+      }
+      moves_[cell * num_actions_ + a] = target;
+    }
+  }
+}
+
+std::vector<int> FreeSpace::distances_to(const std::vector<int>& targets) const {
+  std::vector<int> distance(free_.size(), -1);
+  std::vector<int> frontier;
+  for (const int t : targets) {
+    if (is_free(t) && distance[t] < 0) {
+      distance[t] = 0;
+      frontier.push_back(t);
+    }
+  }
+  // Moves are symmetric, so searching outwards from the targets gives the distance to them.
+  for (std::size_t head = 0; head < frontier.size(); ++head) {
+    const int cell = frontier[head];
+    for (int a = 0; a < num_actions_; ++a) {
+      const int next = move_target(cell, a);
+      if (next >= 0 && distance[next] < 0) {
+        distance[next] = distance[cell] + 1;
+        frontier.push_back(next);
+      }
+    }
+  }
+  return distance;
+}
+
+}  // namespace cfq::discretisation

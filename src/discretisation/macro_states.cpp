@@ -1,0 +1,106 @@
+#include "cfq/discretisation/macro_states.hpp"
+
+#include <algorithm>
+#include <array>
+#include <sstream>
+
+namespace cfq::discretisation {
+
+namespace {
+
+std::string describe_cell(const Lattice& lattice, int cell) {
+  std::ostringstream out;
+  const Vec2 c = lattice.centre(cell);
+  out << "cell (" << lattice.col_of(cell) << ", " << lattice.row_of(cell) << ") at (" << c.x() << ", " << c.y() << ")";
+  return out.str();
+}
+
+std::vector<int> uniform_table(const Lattice& lattice, int blocks_x, int blocks_y) {
+  if (blocks_x <= 0 || blocks_y <= 0) throw PartitionError("uniform blocks must be positive");
+  if (blocks_x > lattice.cols() || blocks_y > lattice.rows()) {
+    throw PartitionError("uniform blocks exceed the lattice's " + std::to_string(lattice.cols()) + " x " +
+                         std::to_string(lattice.rows()) + " cells");
+  }
+  if (lattice.cols() % blocks_x != 0 || lattice.rows() % blocks_y != 0) {
+    throw PartitionError("uniform blocks " + std::to_string(blocks_x) + " x " + std::to_string(blocks_y) +
+                         " do not divide the lattice's " + std::to_string(lattice.cols()) + " x " +
+                         std::to_string(lattice.rows()) + " cells");
+  }
+  const int width = lattice.cols() / blocks_x;
+  const int height = lattice.rows() / blocks_y;
+  std::vector<int> table(lattice.num_cells());
+  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
+    table[cell] = (lattice.row_of(cell) / height) * blocks_x + lattice.col_of(cell) / width;
+  }
+  return table;
+}
+
+std::vector<int> rect_table(const Lattice& lattice, const FreeSpace& free_space, const std::vector<scenario::Rect>& rects) {
+  std::vector<int> table(lattice.num_cells(), -1);
+  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
+    const Vec2 c = lattice.centre(cell);
+    for (int r = 0; r < static_cast<int>(rects.size()); ++r) {
+      if (!rects[r].contains(c)) continue;
+      if (table[cell] >= 0) {
+        throw PartitionError(describe_cell(lattice, cell) + " is covered twice, by rects " + std::to_string(table[cell]) +
+                             " and " + std::to_string(r));
+      }
+      table[cell] = r;
+    }
+    if (table[cell] < 0 && free_space.is_free(cell)) {
+      throw PartitionError("free " + describe_cell(lattice, cell) + " is covered by no rect");
+    }
+  }
+  for (int r = 0; r < static_cast<int>(rects.size()); ++r) {
+    if (std::find(table.begin(), table.end(), r) == table.end()) {
+      throw PartitionError("rect " + std::to_string(r) + " holds no cell centre");
+    }
+  }
+  return table;
+}
+
+std::vector<int> label_table(const Lattice& lattice, const scenario::LabelImage& image) {
+  if (image.width <= 0 || image.height <= 0) throw PartitionError("the label image is empty");
+  const Rect& b = lattice.bounds();
+  std::vector<int> levels(lattice.num_cells());
+  std::array<bool, 256> used{};
+  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
+    const Vec2 c = lattice.centre(cell);
+    const int col = std::clamp(static_cast<int>((c.x() - b.xmin) / b.width() * image.width), 0, image.width - 1);
+    // Image rows run top to bottom while y runs up.
+    const int row = std::clamp(static_cast<int>((b.ymax - c.y()) / b.height() * image.height), 0, image.height - 1);
+    levels[cell] = image.levels[static_cast<std::size_t>(row) * image.width + col];
+    used[levels[cell]] = true;
+  }
+  std::array<int, 256> number{};
+  int next = 0;
+  for (int level = 0; level < 256; ++level) number[level] = used[level] ? next++ : -1;
+  for (int& level : levels) level = number[level];
+  return levels;
+}
+
+}  // namespace
+
+MacroStates::MacroStates(std::vector<int> table) : table_(std::move(table)) {
+  count_ = table_.empty() ? 0 : *std::max_element(table_.begin(), table_.end()) + 1;
+}
+
+MacroStates MacroStates::build(const Lattice& lattice, const FreeSpace& free_space,
+                               const scenario::MacroStatesConfig& config) {
+  switch (config.kind) {
+    case scenario::MacroKind::uniform: return MacroStates(uniform_table(lattice, config.blocks_x, config.blocks_y));
+    case scenario::MacroKind::rects: return MacroStates(rect_table(lattice, free_space, config.rects));
+    case scenario::MacroKind::labels: return MacroStates(label_table(lattice, config.labels));
+  }
+  throw PartitionError("unknown macro-state kind");
+}
+
+std::vector<std::vector<int>> MacroStates::cells_of_each() const {
+  std::vector<std::vector<int>> cells(count_);
+  for (int cell = 0; cell < static_cast<int>(table_.size()); ++cell) {
+    if (table_[cell] >= 0) cells[table_[cell]].push_back(cell);
+  }
+  return cells;
+}
+
+}  // namespace cfq::discretisation

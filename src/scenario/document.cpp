@@ -1,0 +1,168 @@
+#include "cfq/scenario/document.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace cfq::scenario {
+
+namespace {
+
+Location location_of(const YAML::Mark& mark, const std::string& file) {
+  // yaml-cpp marks are 0-based; a mark of -1 means "unknown" (for example an empty document).
+  return {file, std::max(mark.line, 0) + 1, std::max(mark.column, 0) + 1};
+}
+
+Node convert(const YAML::Node& yaml, const std::string& file) {
+  Node node;
+  node.where = location_of(yaml.Mark(), file);
+  switch (yaml.Type()) {
+    case YAML::NodeType::Scalar:
+      node.kind = Node::Kind::scalar;
+      node.scalar = yaml.Scalar();
+      break;
+    case YAML::NodeType::Sequence:
+      node.kind = Node::Kind::sequence;
+      for (const YAML::Node& item : yaml) node.items.push_back(convert(item, file));
+      break;
+    case YAML::NodeType::Map:
+      node.kind = Node::Kind::map;
+      for (const auto& pair : yaml) {
+        const Location key_where = location_of(pair.first.Mark(), file);
+        if (!pair.first.IsScalar()) throw ScenarioError(key_where, "", "a map key must be a plain scalar");
+        const std::string key = pair.first.Scalar();
+        if (node.find(key) != nullptr) throw ScenarioError(key_where, key, "duplicate key");
+        node.entries.push_back({key, key_where, convert(pair.second, file)});
+      }
+      break;
+    default:
+      node.kind = Node::Kind::null;
+      break;
+  }
+  return node;
+}
+
+std::string read_text(const std::filesystem::path& file, const Location& referenced_from, const std::string& key) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ScenarioError(referenced_from, key, "cannot read file '" + file.string() + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Node load_recursive(const std::filesystem::path& file, const Location& referenced_from, const std::string& key,
+                    std::vector<std::filesystem::path>& chain) {
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+  const std::filesystem::path identity = ec ? file : canonical;
+  if (std::find(chain.begin(), chain.end(), identity) != chain.end()) {
+    throw ScenarioError(referenced_from, key, "include cycle: '" + file.string() + "' includes itself");
+  }
+  Node document = parse_yaml(read_text(file, referenced_from, key), file.string());
+  if (document.is_null()) {
+    document.kind = Node::Kind::map;
+  }
+  if (!document.is_map()) throw ScenarioError(document.where, "", "a scenario must be a YAML map");
+  const Node* include = document.find("include");
+  if (include == nullptr) return document;
+  if (!include->is_scalar()) throw ScenarioError(include->where, "include", "expected a file name");
+  chain.push_back(identity);
+  const std::filesystem::path included = file.parent_path() / include->scalar;
+  Node merged = load_recursive(included, include->where, "include", chain);
+  chain.pop_back();
+  document.erase("include");
+  merged.erase("include");
+  merge_into(merged, document);
+  return merged;
+}
+
+}  // namespace
+
+const Node* Node::find(std::string_view key) const {
+  const auto it = std::find_if(entries.begin(), entries.end(), [key](const Entry& e) { return e.key == key; });
+  return it == entries.end() ? nullptr : &it->value;
+}
+
+Node* Node::find(std::string_view key) {
+  return const_cast<Node*>(static_cast<const Node&>(*this).find(key));
+}
+
+void Node::set(std::string key, Location key_where, Node value) {
+  if (Node* existing = find(key)) {
+    *existing = std::move(value);
+    return;
+  }
+  entries.push_back({std::move(key), std::move(key_where), std::move(value)});
+}
+
+void Node::erase(std::string_view key) {
+  std::erase_if(entries, [key](const Entry& e) { return e.key == key; });
+}
+
+Node parse_yaml(const std::string& text, const std::string& file) {
+  try {
+    return convert(YAML::Load(text), file);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(location_of(e.mark, file), "", "malformed YAML: " + e.msg);
+  }
+}
+
+Node load_document(const std::filesystem::path& file) {
+  std::vector<std::filesystem::path> chain;
+  return load_recursive(file, Location{file.string(), 1, 1}, "", chain);
+}
+
+void merge_into(Node& base, const Node& over) {
+  if (!base.is_map() || !over.is_map()) {
+    base = over;
+    return;
+  }
+  for (const Node::Entry& entry : over.entries) {
+    Node* existing = base.find(entry.key);
+    if (existing != nullptr && existing->is_map() && entry.value.is_map()) {
+      merge_into(*existing, entry.value);
+    } else {
+      base.set(entry.key, entry.key_where, entry.value);
+    }
+  }
+}
+
+void apply_override(Node& document, std::string_view assignment) {
+  const Location where{"--set", 1, 1};
+  const std::size_t equals = assignment.find('=');
+  if (equals == std::string_view::npos || equals == 0) {
+    throw ScenarioError(where, std::string(assignment), "expected --set KEY.PATH=VALUE");
+  }
+  const std::string path(assignment.substr(0, equals));
+  Node value = parse_yaml(std::string(assignment.substr(equals + 1)), "--set");
+  Node* node = &document;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (key.empty()) throw ScenarioError(where, path, "empty key in the path");
+    if (!node->is_map()) {
+      if (!node->is_null()) {
+        throw ScenarioError(where, path.substr(0, start == 0 ? 0 : start - 1), "is not a map, cannot set a key in it");
+      }
+      node->kind = Node::Kind::map;
+    }
+    if (dot == std::string::npos) {
+      node->set(key, where, std::move(value));
+      return;
+    }
+    if (node->find(key) == nullptr) {
+      Node empty;
+      empty.kind = Node::Kind::map;
+      empty.where = where;
+      node->set(key, where, std::move(empty));
+    }
+    node = node->find(key);
+    start = dot + 1;
+  }
+}
+
+}  // namespace cfq::scenario

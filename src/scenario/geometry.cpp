@@ -1,0 +1,71 @@
+#include "cfq/scenario/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cfq::scenario {
+
+bool Polygon::contains(const Vec2& p) const {
+  // Crossing-number test, with points on an edge counted as inside.
+  bool inside = false;
+  const std::size_t n = vertices.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec2& a = vertices[i];
+    const Vec2& b = vertices[j];
+    const Vec2 ab = b - a;
+    const Vec2 ap = p - a;
+    const double cross = ab.x() * ap.y() - ab.y() * ap.x();
+    const double dot = ab.dot(ap);
+    if (std::abs(cross) <= 1e-12 && dot >= 0.0 && dot <= ab.squaredNorm()) return true;
+    if ((a.y() > p.y()) != (b.y() > p.y())) {
+      const double x_cross = a.x() + (p.y() - a.y()) * ab.x() / ab.y();
+      if (p.x() < x_cross) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+double Polygon::signed_area() const {
+  double twice = 0.0;
+  const std::size_t n = vertices.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    twice += vertices[j].x() * vertices[i].y() - vertices[i].x() * vertices[j].y();
+  }
+  return 0.5 * twice;
+}
+
+bool Region::contains(const Vec2& p) const {
+  const auto in = [&p](const auto& shape) { return shape.contains(p); };
+  return std::any_of(rects.begin(), rects.end(), in) || std::any_of(polygons.begin(), polygons.end(), in) ||
+         std::any_of(circles.begin(), circles.end(), in);
+}
+
+Polygon thick_segment(const Vec2& a, const Vec2& b, double thickness) {
+  const Vec2 along = (b - a).normalized();
+  const Vec2 normal(-along.y(), along.x());
+  const Vec2 offset = 0.5 * thickness * normal;
+  return Polygon{{a - offset, b - offset, b + offset, a + offset}};
+}
+
+double convex_hull_area(std::vector<Vec2> points) {
+  if (points.size() < 3) return 0.0;
+  std::sort(points.begin(), points.end(),
+            [](const Vec2& p, const Vec2& q) { return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y()); });
+  const auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Vec2> hull(2 * points.size());
+  std::size_t k = 0;
+  for (const Vec2& p : points) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
+    hull[k++] = p;
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k - 1);
+  return std::abs(Polygon{hull}.signed_area());
+}
+
+}  // namespace cfq::scenario

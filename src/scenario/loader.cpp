@@ -1,0 +1,485 @@
+#include "cfq/scenario/loader.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <optional>
+#include <set>
+
+#include "cfq/discretisation/free_space.hpp"
+#include "cfq/discretisation/lattice.hpp"
+#include "cfq/discretisation/macro_states.hpp"
+#include "cfq/scenario/maps.hpp"
+#include "cfq/scenario/pgm.hpp"
+#include "cfq/scenario/reader.hpp"
+
+namespace cfq::scenario {
+
+namespace {
+
+Polygon as_polygon(const Node& node, const std::string& path) {
+  if (!node.is_sequence() || node.items.size() < 3) fail(node, path, "expected a list of at least 3 [x, y] points");
+  Polygon polygon;
+  for (std::size_t i = 0; i < node.items.size(); ++i) {
+    polygon.vertices.push_back(as_point(node.items[i], path + "[" + std::to_string(i) + "]"));
+  }
+  if (std::abs(polygon.signed_area()) <= 0.0) fail(node, path, "the polygon has no area");
+  return polygon;
+}
+
+Circle as_circle(const Node& node, const std::string& path) {
+  MapReader reader(node, path);
+  Circle circle;
+  circle.center = as_point(reader.required("center"), reader.child_path("center"));
+  circle.radius = as_number(reader.required("radius"), reader.child_path("radius"), positive);
+  reader.finish();
+  return circle;
+}
+
+// A region given by exactly one of rect, polygon or circle in `reader`'s map.
+std::optional<Region> read_region(MapReader& reader) {
+  const Node* rect = reader.optional("rect");
+  const Node* polygon = reader.optional("polygon");
+  const Node* circle = reader.optional("circle");
+  const int given = (rect != nullptr) + (polygon != nullptr) + (circle != nullptr);
+  if (given == 0) return std::nullopt;
+  if (given > 1) fail(reader.node(), reader.path(), "give only one of rect, polygon and circle");
+  Region region;
+  if (rect != nullptr) region.rects.push_back(as_rect(*rect, reader.child_path("rect")));
+  if (polygon != nullptr) region.polygons.push_back(as_polygon(*polygon, reader.child_path("polygon")));
+  if (circle != nullptr) region.circles.push_back(as_circle(*circle, reader.child_path("circle")));
+  return region;
+}
+
+Polygon read_wall(const Node& node, const std::string& path) {
+  MapReader reader(node, path);
+  const Node* rect = reader.optional("rect");
+  const Node* segment = reader.optional("segment");
+  const Node* polygon = reader.optional("polygon");
+  const Node* thickness_node = reader.optional("thickness");
+  reader.finish();
+  if ((rect != nullptr) + (segment != nullptr) + (polygon != nullptr) != 1) {
+    fail(node, path, "a wall is exactly one of rect, segment or polygon");
+  }
+  if (thickness_node != nullptr && segment == nullptr) {
+    fail(*thickness_node, path + ".thickness", "thickness applies only to a segment");
+  }
+  if (rect != nullptr) {
+    const Rect r = as_rect(*rect, path + ".rect");
+    return Polygon{{{r.xmin, r.ymin}, {r.xmax, r.ymin}, {r.xmax, r.ymax}, {r.xmin, r.ymax}}};
+  }
+  if (polygon != nullptr) return as_polygon(*polygon, path + ".polygon");
+  if (!segment->is_sequence() || segment->items.size() != 2) {
+    fail(*segment, path + ".segment", "expected [[x0, y0], [x1, y1]]");
+  }
+  const Vec2 a = as_point(segment->items[0], path + ".segment[0]");
+  const Vec2 b = as_point(segment->items[1], path + ".segment[1]");
+  if ((b - a).norm() <= 0.0) fail(*segment, path + ".segment", "the segment has zero length");
+  const double thickness = thickness_node == nullptr ? 0.1 : as_number(*thickness_node, path + ".thickness", positive);
+  return thick_segment(a, b, thickness);
+}
+
+std::vector<Patch> read_patches(const Node& node, const std::string& path, double floor_friction) {
+  if (!node.is_sequence()) fail(node, path, "expected a list of patches");
+  std::vector<Patch> patches;
+  for (std::size_t i = 0; i < node.items.size(); ++i) {
+    const std::string item_path = path + "[" + std::to_string(i) + "]";
+    MapReader reader(node.items[i], item_path);
+    Patch patch;
+    const Node& name = reader.required("name");
+    patch.name = as_string(name, reader.child_path("name"));
+    if (patch.name == "wall" || patch.name == "free" || patch.name == "goal" || patch.name == "start") {
+      fail(name, reader.child_path("name"), "'" + patch.name + "' is reserved");
+    }
+    for (const Patch& other : patches) {
+      if (other.name == patch.name) fail(name, reader.child_path("name"), "duplicate patch name '" + patch.name + "'");
+    }
+    if (std::optional<Region> region = read_region(reader)) patch.region = std::move(*region);
+    patch.friction = reader.number("friction", floor_friction, non_negative);
+    patch.cost_rate = reader.number("cost_rate", 0.0, non_negative);
+    if (const Node* slip = reader.optional("slip")) patch.slip = as_number(*slip, reader.child_path("slip"), unit_interval);
+    patch.entry_cost = reader.number("entry_cost", 0.0, non_negative);
+    patch.reset_to_start = reader.boolean("reset_to_start", false);
+    reader.finish();
+    patches.push_back(std::move(patch));
+  }
+  return patches;
+}
+
+struct WorldParse {
+  WorldConfig world;
+  std::optional<AsciiMap> ascii;
+};
+
+WorldParse read_world(const Node& node) {
+  MapReader reader(node, "world");
+  WorldParse parse;
+  WorldConfig& world = parse.world;
+
+  if (const Node* ground = reader.optional("ground")) {
+    MapReader ground_reader(*ground, "world.ground");
+    world.ground.friction = ground_reader.number("friction", 0.8, non_negative);
+    if (const Node* patches = ground_reader.optional("patches")) {
+      world.ground.patches = read_patches(*patches, "world.ground.patches", world.ground.friction);
+    }
+    ground_reader.finish();
+  }
+
+  const Node* map = reader.optional("map");
+  const Node* ascii = reader.optional("ascii");
+  if (map != nullptr && ascii != nullptr) fail(*ascii, "world.ascii", "give either world.map or world.ascii, not both");
+  if (map != nullptr) world.raster = load_ros_map(*map, "world.map");
+  if (ascii != nullptr) {
+    std::vector<std::string> names;
+    for (const Patch& p : world.ground.patches) names.push_back(p.name);
+    parse.ascii = parse_ascii_map(*ascii, "world.ascii", names);
+    world.raster = parse.ascii->raster;
+    for (Patch& patch : world.ground.patches) {
+      const auto cells = parse.ascii->patch_cells.find(patch.name);
+      if (cells != parse.ascii->patch_cells.end()) {
+        patch.region.rects.insert(patch.region.rects.end(), cells->second.begin(), cells->second.end());
+      }
+    }
+  }
+  for (std::size_t i = 0; i < world.ground.patches.size(); ++i) {
+    if (world.ground.patches[i].region.empty()) {
+ fail(node.find("ground")->find("patches")->items[i], "world.ground.patches[" + std::to_string(i) + "]",
+           "the patch has no rect, polygon or circle, and no ascii map cell names it");
+    }
+  }
+
+  if (const Node* bounds = reader.optional("bounds")) {
+    world.bounds = as_rect(*bounds, "world.bounds");
+  } else if (world.raster) {
+    world.bounds = world.raster->extent();
+  } else {
+    fail(node, "world.bounds", "required key is missing (no map or ascii map gives the bounds)");
+  }
+
+  if (const Node* walls = reader.optional("walls")) {
+    if (!walls->is_sequence()) fail(*walls, "world.walls", "expected a list of walls");
+    for (std::size_t i = 0; i < walls->items.size(); ++i) {
+      world.walls.push_back(read_wall(walls->items[i], "world.walls[" + std::to_string(i) + "]"));
+    }
+  }
+  reader.finish();
+  return parse;
+}
+
+DiscretisationConfig read_discretisation(const Node* node, const PhysicsConfig& physics) {
+  DiscretisationConfig d;
+  if (node == nullptr) return d;
+  MapReader reader(*node, "discretisation");
+  d.lattice = static_cast<LatticeKind>(reader.choice("lattice", 0, {"square8", "square4", "hex6"}));
+  if (const Node* cells = reader.optional("cells")) {
+    if (!cells->is_sequence() || cells->items.size() != 2) {
+      fail(*cells, "discretisation.cells", "expected [columns, rows]");
+    }
+    const Range count{1, 10000};
+    d.cols = static_cast<int>(as_integer(cells->items[0], "discretisation.cells[0]", count));
+    d.rows = static_cast<int>(as_integer(cells->items[1], "discretisation.cells[1]", count));
+  }
+  d.hold = static_cast<Hold>(reader.choice("hold", 0, {"until_transition", "fixed"}));
+  const Range at_least_dt{physics.dt, 1e308};
+  d.interval = reader.number("interval", 0.1, at_least_dt);
+  d.max_interval = reader.number("max_interval", 1.0, at_least_dt);
+  reader.finish();
+  return d;
+}
+
+ScheduleConfig read_schedule(const Node* node, const std::string& path, ScheduleConfig fallback, Range initial_range) {
+  if (node == nullptr) return fallback;
+  MapReader reader(*node, path);
+  ScheduleConfig s;
+  s.initial = reader.number("initial", fallback.initial, initial_range);
+  s.decay = reader.number("decay", fallback.decay, half_open_unit);
+  reader.finish();
+  return s;
+}
+
+LearningConfig read_learning(const Node* node) {
+  LearningConfig l;
+  if (node == nullptr) return l;
+  MapReader reader(*node, "learning");
+  l.algorithm = static_cast<Algorithm>(reader.choice("algorithm", 2, {"q", "coarse-q", "cfq", "cfq-online"}));
+  l.gamma = reader.number("gamma", 0.99, half_open_unit);
+  if (const Node* unit = reader.optional("time_unit"); unit != nullptr && !(unit->is_scalar() && unit->scalar == "auto")) {
+    l.time_unit = as_number(*unit, "learning.time_unit", positive);
+  }
+  l.alpha = read_schedule(reader.optional("alpha"), "learning.alpha", l.alpha, half_open_unit);
+  l.epsilon = read_schedule(reader.optional("epsilon"), "learning.epsilon", l.epsilon, unit_interval);
+  if (const Node* flow = reader.optional("flow")) {
+    MapReader f(*flow, "learning.flow");
+    l.flow.n_min = f.number("n_min", 17.0, positive);
+    l.flow.source = static_cast<FlowSource>(f.choice("source", 0, {"exact", "learn", "file"}));
+    l.flow.learn_steps = f.integer("learn_steps", 1'000'000, Range{1, 1e12});
+    l.flow.file = f.string("file", "");
+    if (const Node* file = flow->find("file"); file != nullptr && file->is_scalar() && !l.flow.file.empty()) {
+      const std::filesystem::path path(l.flow.file);
+      if (path.is_relative()) l.flow.file = (std::filesystem::path(file->where.file).parent_path() / path).string();
+    }
+    l.flow.gamma = f.number("gamma", 1.0, half_open_unit);
+    l.flow.alpha = read_schedule(f.optional("alpha"), "learning.flow.alpha", l.flow.alpha, half_open_unit);
+    f.finish();
+    if (l.flow.source == FlowSource::file && l.flow.file.empty()) {
+      fail(*flow, "learning.flow.file", "required when learning.flow.source is file");
+    }
+  }
+  reader.finish();
+  return l;
+}
+
+ExperimentConfig read_experiment(const Node* node) {
+  ExperimentConfig e;
+  if (node == nullptr) return e;
+  MapReader reader(*node, "experiment");
+  const Range count{1, 1e12};
+  e.runs = static_cast<int>(reader.integer("runs", 200, Range{1, 1e6}));
+  e.episodes = reader.integer("episodes", 10'000, count);
+  e.block = static_cast<int>(reader.integer("block", 50, Range{1, 1e6}));
+  e.max_steps = reader.integer("max_steps", 20'000, count);
+  e.final_window = static_cast<int>(reader.integer("final_window", 500, Range{1, 1e9}));
+  e.threads = static_cast<int>(reader.integer("threads", 0, Range{0, 1024}));
+  if (const Node* reference = reader.optional("reference")) {
+    MapReader r(*reference, "experiment.reference");
+    e.reference.optimal = r.boolean("optimal", false);
+    if (const Node* best_q = r.optional("best_q"); best_q != nullptr && !(best_q->is_scalar() && best_q->scalar == "false")) {
+      MapReader b(*best_q, "experiment.reference.best_q");
+      BestQConfig config;
+      config.episodes = b.integer("episodes", config.episodes, count);
+      config.eval_episodes = b.integer("eval_episodes", config.eval_episodes, count);
+      b.finish();
+      e.reference.best_q = config;
+    }
+    r.finish();
+  }
+  reader.finish();
+  return e;
+}
+
+// Checks that need the lattice: the goal, the starts and the macro-states.
+void check_against_lattice(Scenario& s, const Node& document, const std::optional<AsciiMap>& ascii) {
+  const discretisation::Lattice lattice = discretisation::Lattice::from(s);
+  const discretisation::FreeSpace free_space(lattice, s.world);
+  const Node* goal_node = document.find("goal");
+  const Node& goal_where = goal_node != nullptr ? *goal_node : document;
+
+  std::vector<int> goal_cells;
+  std::vector<char> in_goal(lattice.num_cells(), 0);
+  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
+    if (free_space.is_free(cell) && s.goal.contains(lattice.centre(cell))) {
+      goal_cells.push_back(cell);
+      in_goal[cell] = 1;
+    }
+  }
+  if (goal_cells.empty()) fail(goal_where, "goal", "the goal holds no free cell centre (outside the bounds or inside a wall)");
+  const std::vector<int> distance = free_space.distances_to(goal_cells);
+
+  if (s.start.random_free) {
+    bool any = false;
+    for (int cell = 0; cell < lattice.num_cells() && !any; ++cell) any = distance[cell] > 0 && !in_goal[cell];
+    const Node* start = document.find("start");
+    if (!any) fail(start != nullptr ? *start : document, "start", "no free cell outside the goal reaches the goal");
+  } else {
+    const Node* points = document.find("start") ? document.find("start")->find("points") : nullptr;
+    for (std::size_t i = 0; i < s.start.points.size(); ++i) {
+      // Points from an ascii map's S cells are reported at the map.
+      const Node* ascii_node = ascii ? document.find("world")->find("ascii") : nullptr;
+      const Node& where = points != nullptr && i < points->items.size() ? points->items[i]
+                          : ascii_node != nullptr                        ? *ascii_node
+                                                                         : document;
+      const std::string path = "start.points[" + std::to_string(i) + "]";
+      const int cell = lattice.cell_of(s.start.points[i]);
+      if (cell < 0) fail(where, path, "the start point is outside the world bounds");
+      if (!free_space.is_free(cell)) fail(where, path, "the start point is inside a wall");
+      if (in_goal[cell]) fail(where, path, "the start point is inside the goal");
+      if (distance[cell] < 0) fail(where, path, "the goal cannot be reached from this start point");
+    }
+  }
+
+  const Node* macro_node = document.find("macro_states");
+  try {
+    (void)discretisation::MacroStates::build(lattice, free_space, s.macro_states);
+  } catch (const discretisation::PartitionError& e) {
+    const Node& where = macro_node != nullptr && !macro_node->entries.empty() ? macro_node->entries.front().value
+                                                                               : document;
+    const std::string key = macro_node != nullptr && !macro_node->entries.empty()
+                                ? "macro_states." + macro_node->entries.front().key
+                                : "macro_states";
+    fail(where, key, e.what());
+  }
+}
+
+MacroStatesConfig read_macro_states(const Node* node, const std::string& base_file) {
+  MacroStatesConfig m;
+  if (node == nullptr) return m;
+  MapReader reader(*node, "macro_states");
+  const Node* uniform = reader.optional("uniform");
+  const Node* rects = reader.optional("rects");
+  const Node* labels = reader.optional("labels");
+  reader.finish();
+  if ((uniform != nullptr) + (rects != nullptr) + (labels != nullptr) != 1) {
+    fail(*node, "macro_states", "give exactly one of uniform, rects and labels");
+  }
+  if (uniform != nullptr) {
+    if (!uniform->is_sequence() || uniform->items.size() != 2) fail(*uniform, "macro_states.uniform", "expected [columns, rows]");
+    m.blocks_x = static_cast<int>(as_integer(uniform->items[0], "macro_states.uniform[0]", Range{1, 1e6}));
+    m.blocks_y = static_cast<int>(as_integer(uniform->items[1], "macro_states.uniform[1]", Range{1, 1e6}));
+    return m;
+  }
+  if (rects != nullptr) {
+    m.kind = MacroKind::rects;
+    if (!rects->is_sequence() || rects->items.empty()) fail(*rects, "macro_states.rects", "expected a list of rects");
+    for (std::size_t i = 0; i < rects->items.size(); ++i) {
+      m.rects.push_back(as_rect(rects->items[i], "macro_states.rects[" + std::to_string(i) + "]"));
+    }
+    return m;
+  }
+  m.kind = MacroKind::labels;
+  const std::string name = as_string(*labels, "macro_states.labels");
+  std::filesystem::path path(name);
+  if (path.is_relative()) path = std::filesystem::path(labels->where.file.empty() ? base_file : labels->where.file).parent_path() / path;
+  GreyImage image;
+  try {
+    image = read_pgm(path);
+  } catch (const std::runtime_error& e) {
+    fail(*labels, "macro_states.labels", e.what());
+  }
+  if (image.max_value > 255) fail(*labels, "macro_states.labels", "label images must be 8-bit");
+  m.labels.width = image.width;
+  m.labels.height = image.height;
+  m.labels.levels.assign(image.pixels.begin(), image.pixels.end());
+  return m;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const Node& document) {
+  MapReader top(document, "");
+  Scenario s;
+  s.source_file = document.where.file;
+  s.name = as_string(top.required("name"), "name");
+  s.variant = top.string("variant", s.name);
+  s.seed = static_cast<std::uint64_t>(top.integer("seed", 1, Range{0, 9.2e18}));
+
+  WorldParse world = read_world(top.required("world"));
+  s.world = std::move(world.world);
+
+  if (const Node* robot = top.optional("robot")) {
+    MapReader r(*robot, "robot");
+    s.robot.radius = r.number("radius", 0.15, positive);
+    s.robot.mass = r.number("mass", 5.0, positive);
+    s.robot.speed = r.number("speed", 1.0, positive);
+    s.robot.direction_noise = r.number("direction_noise", 0.0, non_negative);
+    r.finish();
+  }
+  if (const Node* physics = top.optional("physics")) {
+    MapReader p(*physics, "physics");
+    s.physics.backend = static_cast<Backend>(p.choice("backend", 0, {"box2d", "grid"}));
+    s.physics.dt = p.number("dt", 1.0 / 60.0, Range{0.0, 0.1, true, false});
+    s.physics.velocity_iterations = static_cast<int>(p.integer("velocity_iterations", 8, Range{1, 100}));
+    s.physics.position_iterations = static_cast<int>(p.integer("position_iterations", 3, Range{1, 100}));
+    s.physics.slip = p.number("slip", 0.0, unit_interval);
+    s.physics.gravity = p.number("gravity", 9.81, positive);
+    p.finish();
+  }
+  s.discretisation = read_discretisation(top.optional("discretisation"), s.physics);
+  s.macro_states = read_macro_states(top.optional("macro_states"), s.source_file);
+
+  if (const Node* goal = top.optional("goal")) {
+    MapReader g(*goal, "goal");
+    std::optional<Region> region = read_region(g);
+    g.finish();
+    if (!region) fail(*goal, "goal", "give one of rect, polygon and circle");
+    s.goal = std::move(*region);
+  } else if (world.ascii && !world.ascii->goal_cells.empty()) {
+    s.goal.rects = world.ascii->goal_cells;
+  } else {
+    fail(document, "goal", "required key is missing (and no ascii map cell is a goal)");
+  }
+
+  if (const Node* start = top.optional("start")) {
+    MapReader st(*start, "start");
+    const Node* random = st.optional("random");
+    const Node* points = st.optional("points");
+    st.finish();
+    if (random != nullptr && points != nullptr) fail(*start, "start", "give either random or points, not both");
+    if (random != nullptr) (void)as_choice(*random, "start.random", {"free"});
+    if (points != nullptr) {
+      if (!points->is_sequence() || points->items.empty()) fail(*points, "start.points", "expected a list of [x, y] points");
+      s.start.random_free = false;
+      for (std::size_t i = 0; i < points->items.size(); ++i) {
+        s.start.points.push_back(as_point(points->items[i], "start.points[" + std::to_string(i) + "]"));
+      }
+    }
+  } else if (world.ascii && !world.ascii->start_points.empty()) {
+    s.start.random_free = false;
+    s.start.points = world.ascii->start_points;
+  }
+
+  if (const Node* reward = top.optional("reward")) {
+    MapReader r(*reward, "reward");
+    s.reward.time_cost = r.number("time_cost", 1.0, non_negative);
+    s.reward.collision_cost = r.number("collision_cost", 0.0, non_negative);
+    s.reward.goal_reward = r.number("goal_reward", 0.0, any_number);
+    r.finish();
+  }
+  s.learning = read_learning(top.optional("learning"));
+  s.experiment = read_experiment(top.optional("experiment"));
+  if (const Node* output = top.optional("output")) {
+    MapReader o(*output, "output");
+    s.output.dir = o.string("dir", "results/" + s.name);
+    s.output.plots = o.boolean("plots", true);
+    o.finish();
+  } else {
+    s.output.dir = "results/" + s.name;
+  }
+  (void)top.optional("variants");  // expanded before parsing
+  top.finish();
+
+  check_against_lattice(s, document, world.ascii);
+  return s;
+}
+
+std::vector<Node> variant_documents(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  Node base = load_document(file);
+  const Node* variants_node = base.find("variants");
+  std::vector<Node> documents;
+  if (variants_node == nullptr || variants_node->is_null()) {
+    documents.push_back(base);
+  } else {
+    if (!variants_node->is_sequence() || variants_node->items.empty()) {
+      fail(*variants_node, "variants", "expected a non-empty list of variants");
+    }
+    const Node variants = *variants_node;
+    base.erase("variants");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < variants.items.size(); ++i) {
+      const Node& variant = variants.items[i];
+      const std::string path = "variants[" + std::to_string(i) + "]";
+      if (!variant.is_map()) fail(variant, path, "expected a map with a name");
+      const Node* name = variant.find("name");
+      if (name == nullptr) fail(variant, path + ".name", "required key is missing");
+      const std::string variant_name = as_string(*name, path + ".name");
+      if (!names.insert(variant_name).second) fail(*name, path + ".name", "duplicate variant name '" + variant_name + "'");
+      Node document = base;
+      Node over = variant;
+      over.erase("name");
+      merge_into(document, over);
+      Node name_node = *name;
+      document.set("variant", name->where, name_node);
+      documents.push_back(std::move(document));
+    }
+  }
+  for (Node& document : documents) {
+    for (const std::string& assignment : overrides) apply_override(document, assignment);
+  }
+  return documents;
+}
+
+std::vector<Scenario> load_scenarios(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  std::vector<Scenario> scenarios;
+  for (const Node& document : variant_documents(file, overrides)) scenarios.push_back(parse_scenario(document));
+  return scenarios;
+}
+
+}  // namespace cfq::scenario

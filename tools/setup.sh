@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs what cfq needs from Debian's packages, when it is missing. Idempotent and quick when all is in place.
+set -euo pipefail
+
+packages=(build-essential cmake pkg-config libbox2d-dev libeigen3-dev libyaml-cpp-dev catch2 libcli11-dev
+          nlohmann-json3-dev libbenchmark-dev python3 python3-matplotlib)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
+echo "cfq setup: installing ${missing[*]}" >&2
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
