@@ -179,7 +179,9 @@ LevelReport check_macro_states(const Lattice& lattice, const FreeSpace& free_spa
                             std::to_string(lattice.num_actions()) + " actions");
       continue;
     }
-    // Actions within one action spacing of the direction from m's centroid to the neighbour's border.
+    // The actions that can lead into the neighbour: those less than one action spacing from the direction from m's
+    // centroid to the neighbour's border, i.e. the two actions that bracket that direction. (The nearest action
+    // alone is too strict for macro-states: a doorway near a corner of m is reached by a diagonal as well.)
     std::vector<std::vector<int>> admissible;
     for (const auto& [neighbour, border_cells] : border[m]) {
       Vec2 target = Vec2::Zero();
@@ -203,7 +205,7 @@ LevelReport check_macro_states(const Lattice& lattice, const FreeSpace& free_spa
   report.c2.summary = std::to_string(pairs / 2) +
                       " neighbouring pairs; an S move crosses only into a neighbouring macro-state (structural)";
   report.c3.summary = "|A| = " + std::to_string(lattice.num_actions()) + " >= " + std::to_string(report.max_neighbours) +
-                      " neighbours, each neighbour with its own action within " +
+                      " neighbours, each neighbour with its own action less than " +
                       std::to_string(static_cast<int>(std::lround(2.0 * lattice.half_action_spacing() * 180.0 / std::numbers::pi))) +
                       " degrees";
   return report;

@@ -16,7 +16,7 @@ Location location_of(const YAML::Mark& mark, const std::string& file) {
   return {file, std::max(mark.line, 0) + 1, std::max(mark.column, 0) + 1};
 }
 
-Node convert(const YAML::Node& yaml, const std::string& file) {
+Node convert(const YAML::Node& yaml, const std::string& file, const std::string& path) {
   Node node;
   node.where = location_of(yaml.Mark(), file);
   switch (yaml.Type()) {
@@ -26,7 +26,9 @@ Node convert(const YAML::Node& yaml, const std::string& file) {
       break;
     case YAML::NodeType::Sequence:
       node.kind = Node::Kind::sequence;
-      for (const YAML::Node& item : yaml) node.items.push_back(convert(item, file));
+      for (const YAML::Node& item : yaml) {
+        node.items.push_back(convert(item, file, path + "[" + std::to_string(node.items.size()) + "]"));
+      }
       break;
     case YAML::NodeType::Map:
       node.kind = Node::Kind::map;
@@ -34,8 +36,9 @@ Node convert(const YAML::Node& yaml, const std::string& file) {
         const Location key_where = location_of(pair.first.Mark(), file);
         if (!pair.first.IsScalar()) throw ScenarioError(key_where, "", "a map key must be a plain scalar");
         const std::string key = pair.first.Scalar();
-        if (node.find(key) != nullptr) throw ScenarioError(key_where, key, "duplicate key");
-        node.entries.push_back({key, key_where, convert(pair.second, file)});
+        const std::string key_path = path.empty() ? key : path + "." + key;
+        if (node.find(key) != nullptr) throw ScenarioError(key_where, key_path, "duplicate key");
+        node.entries.push_back({key, key_where, convert(pair.second, file, key_path)});
       }
       break;
     default:
@@ -104,7 +107,7 @@ void Node::erase(std::string_view key) {
 
 Node parse_yaml(const std::string& text, const std::string& file) {
   try {
-    return convert(YAML::Load(text), file);
+    return convert(YAML::Load(text), file, "");
   } catch (const YAML::Exception& e) {
     throw ScenarioError(location_of(e.mark, file), "", "malformed YAML: " + e.msg);
   }

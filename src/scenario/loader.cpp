@@ -271,7 +271,12 @@ void check_against_lattice(Scenario& s, const Node& document, const std::optiona
       in_goal[cell] = 1;
     }
   }
-  if (goal_cells.empty()) fail(goal_where, "goal", "the goal holds no free cell centre (outside the bounds or inside a wall)");
+  if (goal_cells.empty()) {
+    bool any_cell = false;
+    for (int cell = 0; cell < lattice.num_cells() && !any_cell; ++cell) any_cell = s.goal.contains(lattice.centre(cell));
+    fail(goal_where, "goal", any_cell ? "the goal lies inside walls: it holds no free cell centre"
+                                      : "the goal holds no cell centre: it lies outside the world bounds or between centres");
+  }
   const std::vector<int> distance = free_space.distances_to(goal_cells);
 
   if (s.start.random_free) {

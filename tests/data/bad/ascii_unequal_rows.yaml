@@ -1,0 +1,9 @@
+name: bad
+world:
+  ascii:
+    cell: 1.0
+    rows: |
+      #####
+      #G..#
+      #..#
+      #####

@@ -1,0 +1,2 @@
+include: support/cycle_b.yaml
+name: bad

@@ -1,0 +1,6 @@
+name: bad
+world: {bounds: [0, 0, 10, 10]}
+goal: {rect: [0, 9, 1, 10]}
+discretisation: {cells: [10, 10]}
+macro_states:
+  uniform: [20, 2]

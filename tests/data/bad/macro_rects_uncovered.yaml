@@ -1,0 +1,8 @@
+name: bad
+world: {bounds: [0, 0, 10, 10]}
+goal: {rect: [0, 9, 1, 10]}
+discretisation: {cells: [10, 10]}
+macro_states:
+  rects:
+    - [0, 0, 5, 10]
+    - [5, 0, 9, 10]

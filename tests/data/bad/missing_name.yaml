@@ -1,0 +1,2 @@
+world: {bounds: [0, 0, 10, 10]}
+goal: {rect: [0, 9, 1, 10]}

@@ -1,0 +1,2 @@
+name: bad
+goal: {rect: [0, 9, 1, 10]}

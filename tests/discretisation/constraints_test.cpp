@@ -1,0 +1,131 @@
+#include <catch2/catch.hpp>
+
+#include "cfq/discretisation/constraints.hpp"
+#include "cfq/discretisation/free_space.hpp"
+#include "cfq/discretisation/lattice.hpp"
+#include "cfq/discretisation/macro_states.hpp"
+#include "cfq/scenario/loader.hpp"
+#include "support/temp_dir.hpp"
+
+using namespace cfq::discretisation;
+using cfq::scenario::LatticeKind;
+using cfq::scenario::Rect;
+
+namespace {
+
+const Rect bounds{0.0, 0.0, 6.0, 6.0};
+
+std::vector<int> blocks(const Lattice& lattice, int width, int height) {
+  std::vector<int> table(lattice.num_cells());
+  const int per_row = lattice.cols() / width;
+  for (int c = 0; c < lattice.num_cells(); ++c) {
+    table[c] = (lattice.row_of(c) / height) * per_row + lattice.col_of(c) / width;
+  }
+  return table;
+}
+
+}  // namespace
+
+TEST_CASE("an open uniform partition satisfies all three constraints", "[constraints]") {
+  const Lattice lattice(LatticeKind::square8, bounds, 6, 6);
+  const FreeSpace free_space(lattice, std::vector<std::uint8_t>(36, 1));
+  const ConstraintReport report = check_constraints(lattice, free_space, MacroStates(blocks(lattice, 2, 2)));
+  CHECK(report.all_hold());
+  CHECK(report.s.max_neighbours == 8);
+  CHECK(report.m.max_neighbours == 8);  // the centre block touches all eight others
+  CHECK(report.m.states == 9);
+}
+
+TEST_CASE("an L-shaped macro-state violates C1", "[constraints]") {
+  const Lattice lattice(LatticeKind::square8, bounds, 6, 6);
+  const FreeSpace free_space(lattice, std::vector<std::uint8_t>(36, 1));
+  std::vector<int> table(36, 1);
+  // m0: the bottom row plus the left column: an L.
+  for (int c = 0; c < 36; ++c) {
+    if (lattice.row_of(c) == 0 || lattice.col_of(c) == 0) table[c] = 0;
+  }
+  const ConstraintReport report = check_constraints(lattice, free_space, MacroStates(table));
+  CHECK_FALSE(report.m.c1.holds);
+  REQUIRE_FALSE(report.m.c1.offenders.empty());
+  CHECK_THAT(report.m.c1.offenders.front(), Catch::StartsWith("m0: ") && Catch::Contains("not a rectangle"));
+  CHECK(report.s.all_hold());
+}
+
+TEST_CASE("a macro-state split by a wall violates C1", "[constraints]") {
+  const Lattice lattice(LatticeKind::square8, bounds, 6, 6);
+  std::vector<std::uint8_t> free(36, 1);
+  for (int row = 0; row < 6; ++row) free[lattice.index(1, row)] = 0;  // a wall along column 1
+  const FreeSpace free_space(lattice, free);
+  std::vector<int> table(36, 0);
+  for (int c = 0; c < 36; ++c) table[c] = lattice.col_of(c) < 3 ? 0 : 1;
+  const ConstraintReport report = check_constraints(lattice, free_space, MacroStates(table));
+  CHECK_FALSE(report.m.c1.holds);
+  CHECK_THAT(report.m.c1.offenders.front(), Catch::Contains("split into 2 parts"));
+}
+
+TEST_CASE("a diagonal past a wall corner does not connect a macro-state", "[constraints]") {
+  const Lattice lattice(LatticeKind::square8, Rect{0, 0, 2, 2}, 2, 2);
+  // Free cells (0,0) and (1,1) touch only at a corner between two wall cells.
+  const FreeSpace free_space(lattice, std::vector<std::uint8_t>{1, 0, 0, 1});
+  CHECK(free_space.move_target(0, 1) == -1);
+  const ConstraintReport report = check_constraints(lattice, free_space, MacroStates(std::vector<int>(4, 0)));
+  CHECK_FALSE(report.m.c1.holds);
+}
+
+TEST_CASE("a macro-state with more neighbours than actions violates C3", "[constraints]") {
+  // A 3 x 3 block in the middle of a 9 x 9 lattice surrounded by 1 x 1 macro-states: 16 neighbours for 8 actions.
+  const Lattice lattice(LatticeKind::square8, Rect{0, 0, 9, 9}, 9, 9);
+  const FreeSpace free_space(lattice, std::vector<std::uint8_t>(81, 1));
+  std::vector<int> table(81);
+  int next = 1;
+  for (int c = 0; c < 81; ++c) {
+    const int col = lattice.col_of(c);
+    const int row = lattice.row_of(c);
+    table[c] = (col >= 3 && col < 6 && row >= 3 && row < 6) ? 0 : next++;
+  }
+  const ConstraintReport report = check_constraints(lattice, free_space, MacroStates(table));
+  CHECK_FALSE(report.m.c3.holds);
+  CHECK_THAT(report.m.c3.offenders.front(), Catch::StartsWith("m0: 16 neighbours for 8 actions"));
+}
+
+TEST_CASE("six neighbours all to the east cannot each have an action of their own", "[constraints]") {
+  // m0 is the left half of a 6 x 6 lattice; the right half is six one-row macro-states. Seen from m0's centroid
+  // they lie between -51 and +51 degrees, where only S, SE, E, NE and N are less than 45 degrees away: five
+  // actions for six neighbours, though 6 <= |A| = 8.
+  const Lattice lattice(LatticeKind::square8, bounds, 6, 6);
+  const FreeSpace free_space(lattice, std::vector<std::uint8_t>(36, 1));
+  std::vector<int> table(36);
+  for (int c = 0; c < 36; ++c) table[c] = lattice.col_of(c) < 3 ? 0 : 1 + lattice.row_of(c);
+  const ConstraintReport report = check_constraints(lattice, free_space, MacroStates(table));
+  CHECK_FALSE(report.m.c3.holds);
+  REQUIRE_FALSE(report.m.c3.offenders.empty());
+  CHECK_THAT(report.m.c3.offenders.front(), Catch::StartsWith("m0: its 6 neighbours cannot each have an action"));
+  // Three rows of two instead of six rows: three neighbours, enough actions.
+  for (int c = 0; c < 36; ++c) table[c] = lattice.col_of(c) < 3 ? 0 : 1 + lattice.row_of(c) / 2;
+  CHECK(check_constraints(lattice, free_space, MacroStates(table)).m.c3.holds);
+}
+
+TEST_CASE("hex macro-states: straight blocks are compact, an L is not", "[constraints][hex]") {
+  const Lattice lattice(LatticeKind::hex6, Rect{0, 0, 10, 10}, 12, 12);
+  const FreeSpace free_space(lattice, std::vector<std::uint8_t>(144, 1));
+  CHECK(check_constraints(lattice, free_space, MacroStates(blocks(lattice, 4, 4))).m.c1.holds);
+  std::vector<int> table(144, 1);
+  for (int c = 0; c < 144; ++c) {
+    if (lattice.row_of(c) < 2 || lattice.col_of(c) < 2) table[c] = 0;
+  }
+  CHECK_FALSE(check_constraints(lattice, free_space, MacroStates(table)).m.c1.holds);
+}
+
+TEST_CASE("the shipped house satisfies all constraints on S and M", "[constraints]") {
+  const auto scenarios = cfq::scenario::load_scenarios(cfq::test::source_dir() / "scenarios/house.yaml");
+  for (const auto& s : scenarios) {
+    const Lattice lattice = Lattice::from(s);
+    const FreeSpace free_space(lattice, s.world);
+    const ConstraintReport report =
+        check_constraints(lattice, free_space, MacroStates::build(lattice, free_space, s.macro_states));
+    INFO(to_text(report));
+    CHECK(report.all_hold());
+    CHECK(report.m.states == 16);
+    CHECK(free_space.free_count() > 8000);
+  }
+}

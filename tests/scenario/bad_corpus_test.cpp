@@ -1,0 +1,118 @@
+// Every malformed scenario under tests/data/bad/ fails with its one-line located error.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <iterator>
+#include <set>
+#include <string>
+
+#include "cfq/scenario/error.hpp"
+#include "cfq/scenario/loader.hpp"
+#include "support/temp_dir.hpp"
+
+namespace {
+
+struct Expected {
+  const char* file;       // below tests/data/bad/
+  const char* error_file; // the file the error points into (below tests/data/bad/), when not `file`
+  int line;
+  int column;
+  const char* key_path;
+  const char* message;    // a part of the message
+};
+
+const Expected corpus[] = {
+    {"malformed_yaml.yaml", nullptr, 4, 5, "", "malformed YAML"},
+    {"unknown_top_key.yaml", nullptr, 4, 1, "discretisaton", "did you mean 'discretisation'?"},
+    {"unknown_nested_key.yaml", nullptr, 6, 3, "robot.mas", "did you mean 'mass'?"},
+    {"missing_name.yaml", nullptr, 1, 1, "name", "required key is missing"},
+    {"missing_world.yaml", nullptr, 1, 1, "world", "required key is missing"},
+    {"radius_not_number.yaml", nullptr, 4, 17, "robot.radius", "expected a number, got 'big'"},
+    {"radius_negative.yaml", nullptr, 5, 11, "robot.radius", "must be > 0"},
+    {"mass_negative.yaml", nullptr, 5, 9, "robot.mass", "must be > 0"},
+    {"friction_negative.yaml", nullptr, 5, 15, "world.ground.friction", "must be >= 0"},
+    {"gamma_zero.yaml", nullptr, 5, 10, "learning.gamma", "must be in (0, 1]"},
+    {"gamma_above_one.yaml", nullptr, 4, 19, "learning.gamma", "must be in (0, 1]"},
+    {"decay_zero.yaml", nullptr, 5, 32, "learning.alpha.decay", "must be in (0, 1]"},
+    {"slip_above_one.yaml", nullptr, 6, 9, "physics.slip", "must be in [0, 1]"},
+    {"zero_cells.yaml", nullptr, 5, 11, "discretisation.cells[0]", "must be in [1, 10000]"},
+    {"cells_not_integer.yaml", nullptr, 4, 26, "discretisation.cells[0]", "expected an integer"},
+    {"macro_not_dividing.yaml", nullptr, 6, 12, "macro_states.uniform", "do not divide"},
+    {"macro_exceeding.yaml", nullptr, 6, 12, "macro_states.uniform", "exceed the lattice"},
+    {"macro_rects_overlap.yaml", nullptr, 7, 5, "macro_states.rects", "covered twice"},
+    {"macro_rects_uncovered.yaml", nullptr, 7, 5, "macro_states.rects", "covered by no rect"},
+    {"goal_outside_bounds.yaml", nullptr, 4, 3, "goal", "outside the world bounds"},
+    {"goal_in_wall.yaml", nullptr, 7, 3, "goal", "inside walls"},
+    {"start_in_wall.yaml", nullptr, 10, 7, "start.points[1]", "inside a wall"},
+    {"start_outside_bounds.yaml", nullptr, 5, 12, "start.points[0]", "outside the world bounds"},
+    {"goal_unreachable.yaml", nullptr, 11, 12, "start.points[0]", "cannot be reached"},
+    {"ascii_unequal_rows.yaml", nullptr, 8, 11, "world.ascii.rows[2]", "row has 4 characters"},
+    {"ascii_unknown_char.yaml", nullptr, 8, 11, "world.ascii.rows[2]", "'x' is not in the legend"},
+    {"map_missing.yaml", nullptr, 3, 8, "world.map", "cannot read map file"},
+    {"map_image_missing.yaml", "support/map_without_image.yaml", 1, 8, "image", "cannot open"},
+    {"map_bad_threshold.yaml", "support/map_bad_threshold.yaml", 4, 18, "occupied_thresh", "must be in [0, 1]"},
+    {"include_cycle.yaml", "support/cycle_b.yaml", 1, 10, "include", "include cycle"},
+    {"backend_unknown.yaml", nullptr, 4, 20, "physics.backend", "expected one of box2d | grid"},
+    {"bounds_inverted.yaml", nullptr, 3, 11, "world.bounds", "xmax > xmin"},
+    {"variant_duplicate.yaml", nullptr, 6, 12, "variants[1].name", "duplicate variant name 'a'"},
+    {"variant_bad_value.yaml", nullptr, 7, 27, "learning.algorithm", "got 'sarsa'"},
+    {"patch_slip_range.yaml", nullptr, 8, 15, "world.ground.patches[0].slip", "must be in [0, 1]"},
+    {"patch_without_region.yaml", nullptr, 6, 9, "world.ground.patches[0]", "has no rect"},
+    {"epsilon_above_one.yaml", nullptr, 5, 22, "learning.epsilon.initial", "must be in [0, 1]"},
+    {"duplicate_key.yaml", nullptr, 4, 22, "robot.radius", "duplicate key"},
+    {"not_a_map.yaml", nullptr, 1, 1, "", "must be a YAML map"},
+};
+
+}  // namespace
+
+TEST_CASE("every malformed scenario reports its file, line, column and key path", "[scenario][bad]") {
+  const std::filesystem::path dir = cfq::test::source_dir() / "tests/data/bad";
+  for (const Expected& e : corpus) {
+    INFO(e.file);
+    const std::filesystem::path file = dir / e.file;
+    REQUIRE(std::filesystem::exists(file));
+    try {
+      (void)cfq::scenario::load_scenarios(file);
+      FAIL("no error for " << e.file);
+    } catch (const cfq::scenario::ScenarioError& error) {
+      INFO(error.what());
+      const std::filesystem::path where = dir / (e.error_file != nullptr ? e.error_file : e.file);
+      CHECK(std::filesystem::weakly_canonical(error.where().file) == std::filesystem::weakly_canonical(where));
+      CHECK(error.where().line == e.line);
+      CHECK(error.where().column == e.column);
+      CHECK(error.key_path() == e.key_path);
+      CHECK_THAT(error.message(), Catch::Contains(e.message));
+      // One line: the tool prints what() as it is.
+      CHECK(std::string(error.what()).find('\n') == std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("the corpus lists every file under tests/data/bad", "[scenario][bad]") {
+  std::set<std::string> listed;
+  for (const Expected& e : corpus) listed.insert(e.file);
+  std::set<std::string> present;
+  for (const auto& entry : std::filesystem::directory_iterator(cfq::test::source_dir() / "tests/data/bad")) {
+    if (entry.path().extension() == ".yaml") present.insert(entry.path().filename().string());
+  }
+  CHECK(listed == present);
+  CHECK(listed.size() >= 25);
+}
+
+TEST_CASE("no input crashes the loader: truncations of a valid scenario fail cleanly or load", "[scenario][bad]") {
+  // Every prefix of the shipped house file is either a valid scenario or a ScenarioError; nothing else escapes.
+  cfq::test::TempDir dir;
+  const std::filesystem::path base = cfq::test::source_dir() / "scenarios/house/base.yaml";
+  std::ifstream in(base);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  int errors = 0;
+  for (std::size_t cut = 0; cut < text.size(); cut += 37) {
+    const auto file = dir.write("prefix.yaml", text.substr(0, cut));
+    try {
+      (void)cfq::scenario::load_scenarios(file);
+    } catch (const cfq::scenario::ScenarioError&) {
+      ++errors;
+    }
+  }
+  CHECK(errors > 0);
+}

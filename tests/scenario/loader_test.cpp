@@ -1,0 +1,392 @@
+#include <catch2/catch.hpp>
+
+#include "cfq/scenario/error.hpp"
+#include "cfq/scenario/loader.hpp"
+#include "support/temp_dir.hpp"
+
+using cfq::scenario::Algorithm;
+using cfq::scenario::Backend;
+using cfq::scenario::FlowSource;
+using cfq::scenario::Hold;
+using cfq::scenario::LatticeKind;
+using cfq::scenario::load_scenarios;
+using cfq::scenario::MacroKind;
+using cfq::scenario::Scenario;
+using cfq::scenario::ScenarioError;
+using cfq::scenario::Vec2;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+const char* const minimal = R"(name: tiny
+world: {bounds: [0, 0, 10, 10]}
+goal: {rect: [0, 9, 1, 10]}
+)";
+
+Scenario load_one(const std::filesystem::path& file, const std::vector<std::string>& overrides = {}) {
+  const std::vector<Scenario> all = load_scenarios(file, overrides);
+  REQUIRE(all.size() == 1);
+  return all.front();
+}
+
+}  // namespace
+
+TEST_CASE("defaults are filled when only the required keys are given", "[scenario][loader]") {
+  cfq::test::TempDir dir;
+  const Scenario s = load_one(dir.write("tiny.yaml", minimal));
+  CHECK(s.name == "tiny");
+  CHECK(s.variant == "tiny");
+  CHECK(s.seed == 1);
+  CHECK(s.world.ground.friction == 0.8);
+  CHECK(s.world.walls.empty());
+  CHECK_FALSE(s.world.raster.has_value());
+  CHECK(s.start.random_free);
+  CHECK(s.robot.radius == 0.15);
+  CHECK(s.robot.mass == 5.0);
+  CHECK(s.robot.speed == 1.0);
+  CHECK(s.robot.direction_noise == 0.0);
+  CHECK(s.physics.backend == Backend::box2d);
+  CHECK_THAT(s.physics.dt, WithinAbs(1.0 / 60.0, 1e-15));
+  CHECK(s.physics.velocity_iterations == 8);
+  CHECK(s.physics.position_iterations == 3);
+  CHECK(s.physics.slip == 0.0);
+  CHECK(s.discretisation.lattice == LatticeKind::square8);
+  CHECK(s.discretisation.cols == 100);
+  CHECK(s.discretisation.rows == 100);
+  CHECK(s.discretisation.hold == Hold::until_transition);
+  CHECK(s.discretisation.interval == 0.1);
+  CHECK(s.discretisation.max_interval == 1.0);
+  CHECK(s.macro_states.kind == MacroKind::uniform);
+  CHECK(s.macro_states.blocks_x == 4);
+  CHECK(s.macro_states.blocks_y == 4);
+  CHECK(s.reward.time_cost == 1.0);
+  CHECK(s.reward.collision_cost == 0.0);
+  CHECK(s.reward.goal_reward == 0.0);
+  CHECK(s.learning.algorithm == Algorithm::cfq);
+  CHECK(s.learning.gamma == 0.99);
+  CHECK_FALSE(s.learning.time_unit.has_value());
+  CHECK(s.learning.alpha.initial == 0.3);
+  CHECK(s.learning.alpha.decay == 0.9999);
+  CHECK(s.learning.epsilon.initial == 0.2);
+  CHECK(s.learning.epsilon.decay == 0.99975);
+  CHECK(s.learning.flow.n_min == 17.0);
+  CHECK(s.learning.flow.source == FlowSource::exact);
+  CHECK(s.learning.flow.learn_steps == 1'000'000);
+  CHECK(s.learning.flow.gamma == 1.0);
+  CHECK(s.experiment.runs == 200);
+  CHECK(s.experiment.episodes == 10'000);
+  CHECK(s.experiment.block == 50);
+  CHECK(s.experiment.max_steps == 20'000);
+  CHECK(s.experiment.final_window == 500);
+  CHECK(s.experiment.threads == 0);
+  CHECK_FALSE(s.experiment.reference.optimal);
+  CHECK_FALSE(s.experiment.reference.best_q.has_value());
+  CHECK(s.output.dir == "results/tiny");
+  CHECK(s.output.plots);
+}
+
+TEST_CASE("every key of the format is read", "[scenario][loader]") {
+  cfq::test::TempDir dir;
+  const auto file = dir.write("full.yaml", R"(name: full
+seed: 42
+world:
+  bounds: [-1.0, -2.0, 9.0, 8.0]
+  walls:
+    - rect: [4.0, -2.0, 4.5, 3.0]
+    - segment: [[-1.0, 5.0], [2.0, 5.0]]
+      thickness: 0.2
+    - polygon: [[6, 6], [7, 6], [7, 7]]
+  ground:
+    friction: 0.7
+    patches:
+      - name: oil
+        rect: [0.0, 0.0, 2.0, 1.0]
+        friction: 0.05
+        cost_rate: 0.5
+        slip: 0.3
+      - name: cliff
+        polygon: [[5, -2], [9, -2], [9, -1], [5, -1]]
+        entry_cost: 100.0
+        reset_to_start: true
+      - name: puddle
+        circle: {center: [1.0, 3.0], radius: 0.5}
+goal:
+  circle: {center: [-0.5, 7.5], radius: 0.4}
+start:
+  points: [[8.0, 7.0], [1.0, -1.0]]
+robot: {radius: 0.2, mass: 3.0, speed: 0.5, direction_noise: 0.1}
+physics:
+  backend: grid
+  dt: 0.01
+  velocity_iterations: 6
+  position_iterations: 2
+  slip: 0.1
+  gravity: 9.8
+discretisation:
+  lattice: square4
+  cells: [50, 40]
+  hold: fixed
+  interval: 0.2
+  max_interval: 2.0
+macro_states:
+  uniform: [5, 4]
+reward: {time_cost: 2.0, collision_cost: 3.0, goal_reward: 10.0}
+learning:
+  algorithm: cfq-online
+  gamma: 0.95
+  time_unit: 0.25
+  alpha: {initial: 0.5, decay: 0.999}
+  epsilon: {initial: 0.1, decay: 0.9}
+  flow: {n_min: 12, source: learn, learn_steps: 5000, gamma: 0.9, alpha: {initial: 0.2, decay: 0.99}}
+experiment:
+  runs: 3
+  episodes: 100
+  block: 10
+  max_steps: 500
+  final_window: 20
+  threads: 2
+  reference: {optimal: true, best_q: {episodes: 900, eval_episodes: 100}}
+output: {dir: out/full, plots: false}
+)");
+  const Scenario s = load_one(file);
+  CHECK(s.seed == 42);
+  CHECK(s.world.bounds.xmin == -1.0);
+  CHECK(s.world.bounds.ymax == 8.0);
+  REQUIRE(s.world.walls.size() == 3);
+  CHECK(s.world.occupied(Vec2(4.25, 0.0)));
+  CHECK(s.world.occupied(Vec2(0.5, 5.09)));
+  CHECK_FALSE(s.world.occupied(Vec2(0.5, 5.11)));
+  CHECK(s.world.occupied(Vec2(6.9, 6.5)));
+  CHECK_FALSE(s.world.occupied(Vec2(6.1, 6.5)));
+  CHECK(s.world.ground.friction == 0.7);
+  REQUIRE(s.world.ground.patches.size() == 3);
+  const auto& oil = s.world.ground.patches[0];
+  CHECK(oil.name == "oil");
+  CHECK(oil.friction == 0.05);
+  CHECK(oil.cost_rate == 0.5);
+  CHECK(oil.slip == 0.3);
+  CHECK(oil.region.contains(Vec2(1.0, 0.5)));
+  const auto& cliff = s.world.ground.patches[1];
+  CHECK(cliff.entry_cost == 100.0);
+  CHECK(cliff.reset_to_start);
+  CHECK(cliff.friction == 0.7);  // the floor's friction when the patch gives none
+  CHECK_FALSE(cliff.slip.has_value());
+  CHECK(s.world.ground.patches[2].region.contains(Vec2(1.0, 3.4)));
+  CHECK(s.goal.contains(Vec2(-0.5, 7.8)));
+  CHECK_FALSE(s.goal.contains(Vec2(-0.5, 7.95)));
+  CHECK_FALSE(s.start.random_free);
+  REQUIRE(s.start.points.size() == 2);
+  CHECK(s.start.points[1] == Vec2(1.0, -1.0));
+  CHECK(s.robot.radius == 0.2);
+  CHECK(s.robot.mass == 3.0);
+  CHECK(s.robot.speed == 0.5);
+  CHECK(s.robot.direction_noise == 0.1);
+  CHECK(s.physics.backend == Backend::grid);
+  CHECK(s.physics.dt == 0.01);
+  CHECK(s.physics.velocity_iterations == 6);
+  CHECK(s.physics.position_iterations == 2);
+  CHECK(s.physics.slip == 0.1);
+  CHECK(s.physics.gravity == 9.8);
+  CHECK(s.discretisation.lattice == LatticeKind::square4);
+  CHECK(s.discretisation.cols == 50);
+  CHECK(s.discretisation.rows == 40);
+  CHECK(s.discretisation.hold == Hold::fixed);
+  CHECK(s.discretisation.interval == 0.2);
+  CHECK(s.discretisation.max_interval == 2.0);
+  CHECK(s.macro_states.blocks_x == 5);
+  CHECK(s.macro_states.blocks_y == 4);
+  CHECK(s.reward.time_cost == 2.0);
+  CHECK(s.reward.collision_cost == 3.0);
+  CHECK(s.reward.goal_reward == 10.0);
+  CHECK(s.learning.algorithm == Algorithm::cfq_online);
+  CHECK(s.learning.gamma == 0.95);
+  CHECK(s.learning.time_unit == 0.25);
+  CHECK(s.learning.alpha.initial == 0.5);
+  CHECK(s.learning.alpha.decay == 0.999);
+  CHECK(s.learning.epsilon.initial == 0.1);
+  CHECK(s.learning.epsilon.decay == 0.9);
+  CHECK(s.learning.flow.n_min == 12.0);
+  CHECK(s.learning.flow.source == FlowSource::learn);
+  CHECK(s.learning.flow.learn_steps == 5000);
+  CHECK(s.learning.flow.gamma == 0.9);
+  CHECK(s.learning.flow.alpha.initial == 0.2);
+  CHECK(s.learning.flow.alpha.decay == 0.99);
+  CHECK(s.experiment.runs == 3);
+  CHECK(s.experiment.episodes == 100);
+  CHECK(s.experiment.block == 10);
+  CHECK(s.experiment.max_steps == 500);
+  CHECK(s.experiment.final_window == 20);
+  CHECK(s.experiment.threads == 2);
+  CHECK(s.experiment.reference.optimal);
+  REQUIRE(s.experiment.reference.best_q.has_value());
+  CHECK(s.experiment.reference.best_q->episodes == 900);
+  CHECK(s.experiment.reference.best_q->eval_episodes == 100);
+  CHECK(s.output.dir == "out/full");
+  CHECK_FALSE(s.output.plots);
+}
+
+TEST_CASE("include deep-merges the file over its base, relative to the including file", "[scenario][loader]") {
+  cfq::test::TempDir dir;
+  dir.write("shared/base.yaml", R"(name: base
+world: {bounds: [0, 0, 10, 10], ground: {friction: 0.5}}
+goal: {rect: [0, 9, 1, 10]}
+robot: {radius: 0.1, mass: 2.0}
+)");
+  const auto file = dir.write("task.yaml", R"(name: task
+include: shared/base.yaml
+robot: {mass: 7.0}
+)");
+  const Scenario s = load_one(file);
+  CHECK(s.name == "task");
+  CHECK(s.robot.radius == 0.1);  // from the base
+  CHECK(s.robot.mass == 7.0);    // the including file wins
+  CHECK(s.world.ground.friction == 0.5);
+}
+
+TEST_CASE("variants are merged over the rest of the file, and set overrides win over both", "[scenario][loader]") {
+  cfq::test::TempDir dir;
+  const auto file = dir.write("v.yaml", std::string(minimal) + R"(learning: {algorithm: cfq, gamma: 0.9}
+variants:
+  - {name: q-100, learning: {algorithm: q}}
+  - {name: cfq-36, macro_states: {uniform: [5, 5]}}
+)");
+  const std::vector<Scenario> all = load_scenarios(file);
+  REQUIRE(all.size() == 2);
+  CHECK(all[0].variant == "q-100");
+  CHECK(all[0].name == "tiny");
+  CHECK(all[0].learning.algorithm == Algorithm::q);
+  CHECK(all[0].learning.gamma == 0.9);  // deep merge keeps the sibling key
+  CHECK(all[1].variant == "cfq-36");
+  CHECK(all[1].learning.algorithm == Algorithm::cfq);
+  CHECK(all[1].macro_states.blocks_x == 5);
+
+  const std::vector<Scenario> set = load_scenarios(file, {"learning.algorithm=coarse-q", "seed=9",
+                                                          "macro_states.uniform=[2, 2]"});
+  for (const Scenario& s : set) {
+    CHECK(s.learning.algorithm == Algorithm::coarse_q);
+    CHECK(s.seed == 9);
+    CHECK(s.macro_states.blocks_x == 2);
+  }
+}
+
+TEST_CASE("set overrides are validated like the file's, with a located error", "[scenario][loader]") {
+  cfq::test::TempDir dir;
+  const auto file = dir.write("tiny.yaml", minimal);
+  try {
+    (void)load_scenarios(file, {"learning.gamma=2"});
+    FAIL("no error");
+  } catch (const ScenarioError& e) {
+    CHECK(e.where().file == "--set");
+    CHECK(e.key_path() == "learning.gamma");
+    CHECK_THAT(e.message(), Catch::Contains("(0, 1]"));
+  }
+  try {
+    (void)load_scenarios(file, {"robot.radiuss=2"});
+    FAIL("no error");
+  } catch (const ScenarioError& e) {
+    CHECK(e.key_path() == "robot.radiuss");
+    CHECK_THAT(e.message(), Catch::Contains("did you mean 'radius'"));
+  }
+  CHECK_THROWS_AS(load_scenarios(file, {"novalue"}), ScenarioError);
+  CHECK_THROWS_AS(load_scenarios(file, {"name.sub=3"}), ScenarioError);
+}
+
+TEST_CASE("an ascii map's first row is the top of the world", "[scenario][loader][ascii]") {
+  cfq::test::TempDir dir;
+  const auto file = dir.write("a.yaml", R"(name: ascii
+world:
+  ascii:
+    cell: 1.0
+    rows: |
+      #####
+      #G.o#
+      #..S#
+      #####
+    legend: {'o': oil}
+  ground:
+    patches:
+      - {name: oil, friction: 0.05}
+discretisation: {cells: [5, 4]}
+macro_states: {uniform: [1, 1]}
+)");
+  const Scenario s = load_one(file);
+  CHECK(s.world.bounds.xmax == 5.0);
+  CHECK(s.world.bounds.ymax == 4.0);
+  // G is in the second text row from the top: y in [2, 3], x in [1, 2].
+  CHECK(s.goal.contains(Vec2(1.5, 2.5)));
+  CHECK_FALSE(s.goal.contains(Vec2(1.5, 1.5)));
+  REQUIRE(s.start.points.size() == 1);
+  CHECK(s.start.points[0] == Vec2(3.5, 1.5));
+  CHECK(s.world.ground.patches[0].region.contains(Vec2(3.5, 2.5)));
+  CHECK(s.world.occupied(Vec2(0.5, 0.5)));
+  CHECK(s.world.occupied(Vec2(2.5, 3.5)));
+  CHECK_FALSE(s.world.occupied(Vec2(2.5, 2.5)));
+}
+
+TEST_CASE("a ROS map: relative image, origin, row flip, negate and thresholds", "[scenario][loader][ros]") {
+  cfq::test::TempDir dir;
+  // 4 x 3 pixels. Top row: black, grey 100, grey 200, white. Rows below are white but for one black pixel at the
+  // bottom right.
+  dir.write("maps/img/room.pgm", "P2\n4 3\n255\n0 100 200 255\n255 255 255 255\n255 255 255 0\n");
+  const std::string map_yaml = "image: img/room.pgm\nresolution: 0.5\norigin: [1.0, 2.0, 0.0]\n";
+  dir.write("maps/room.yaml", map_yaml + "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  dir.write("maps/room_negated.yaml", map_yaml + "negate: 1\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  dir.write("maps/room_low.yaml", map_yaml + "negate: 0\noccupied_thresh: 0.2\nfree_thresh: 0.1\n");
+  // The goal must hold a free cell of each map, so it moves with the free space.
+  const auto scenario_for = [&](const std::string& map, const std::string& goal = "[2.0, 2.0, 3.0, 3.0]") {
+    return dir.write("s.yaml", "name: ros\nworld: {map: maps/" + map + "}\ngoal: {rect: " + goal +
+                                   "}\ndiscretisation: {cells: [4, 3]}\nmacro_states: {uniform: [1, 1]}\n");
+  };
+  {
+    const Scenario s = load_one(scenario_for("room.yaml"));
+    const auto& r = *s.world.raster;
+    CHECK(r.width == 4);
+    CHECK(r.height == 3);
+    CHECK(s.world.bounds.xmin == 1.0);
+    CHECK(s.world.bounds.ymin == 2.0);
+    CHECK(s.world.bounds.xmax == 3.0);
+    CHECK(s.world.bounds.ymax == 3.5);
+    // The image's top-left pixel is the world's top-left cell.
+    CHECK(s.world.occupied(Vec2(1.25, 3.25)));
+    // Grey 100: p = 1 - 100/255 = 0.61 <= 0.65, not occupied.
+    CHECK_FALSE(s.world.occupied(Vec2(1.75, 3.25)));
+    // The image's bottom-right pixel is the world's bottom-right cell.
+    CHECK(s.world.occupied(Vec2(2.75, 2.25)));
+    CHECK_FALSE(s.world.occupied(Vec2(1.25, 2.25)));
+  }
+  {
+    const Scenario s = load_one(scenario_for("room_negated.yaml", "[1.5, 3.0, 2.0, 3.5]"));
+    // With negate, white is occupied and black is free: p = shade.
+    CHECK_FALSE(s.world.occupied(Vec2(1.25, 3.25)));
+    CHECK(s.world.occupied(Vec2(2.75, 3.25)));
+    CHECK(s.world.occupied(Vec2(1.25, 2.25)));
+    // Grey 200: p = 0.78 > 0.65.
+    CHECK(s.world.occupied(Vec2(2.25, 3.25)));
+  }
+  {
+    const Scenario s = load_one(scenario_for("room_low.yaml"));
+    // Grey 200: p = 1 - 200/255 = 0.216 > 0.2, occupied at the lower threshold.
+    CHECK(s.world.occupied(Vec2(2.25, 3.25)));
+  }
+}
+
+TEST_CASE("P5 maps read like P2 maps", "[scenario][loader][ros]") {
+  cfq::test::TempDir dir;
+  std::string p5 = "P5\n# a comment\n2 2\n255\n";
+  p5 += std::string{'\x00', '\xff', '\xff', '\xff'};
+  dir.write("m.pgm", p5);
+  dir.write("m.yaml", "image: m.pgm\nresolution: 1.0\norigin: [0.0, 0.0, 0.0]\n");
+  const auto file = dir.write("s.yaml", "name: p5\nworld: {map: m.yaml}\ngoal: {rect: [1, 0, 2, 1]}\n"
+                                        "discretisation: {cells: [2, 2]}\nmacro_states: {uniform: [1, 1]}\n");
+  const Scenario s = load_one(file);
+  CHECK(s.world.occupied(Vec2(0.5, 1.5)));
+  CHECK_FALSE(s.world.occupied(Vec2(0.5, 0.5)));
+}
+
+TEST_CASE("the shipped scenarios load", "[scenario][loader]") {
+  const Scenario s = load_one(cfq::test::source_dir() / "scenarios/house.yaml");
+  CHECK(s.name == "house");
+  CHECK(s.seed == 7);
+  CHECK(s.world.walls.size() > 10);
+  CHECK(s.goal.contains(Vec2(0.5, 9.5)));
+}
