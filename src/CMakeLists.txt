@@ -11,6 +11,13 @@ add_library(cfq
   discretisation/free_space.cpp
   discretisation/lattice.cpp
   discretisation/macro_states.cpp
+  world/box2d_world.cpp
+  world/environment.cpp
+  world/grid_world.cpp
+  world/layout.cpp
+  world/sampling.cpp
+  experiment/atomic_file.cpp
+  experiment/trace.cpp
 )
 add_library(cfq::cfq ALIAS cfq)
 target_include_directories(cfq PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cfq::scenario {
 
@@ -23,6 +24,39 @@ bool Polygon::contains(const Vec2& p) const {
     }
   }
   return inside;
+}
+
+double Rect::distance(const Vec2& p) const {
+  const double dx = std::max({xmin - p.x(), 0.0, p.x() - xmax});
+  const double dy = std::max({ymin - p.y(), 0.0, p.y() - ymax});
+  return std::hypot(dx, dy);
+}
+
+double Polygon::distance(const Vec2& p) const {
+  if (contains(p)) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  const std::size_t n = vertices.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec2 ab = vertices[i] - vertices[j];
+    const double t = std::clamp((p - vertices[j]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (vertices[j] + t * ab - p).norm());
+  }
+  return best;
+}
+
+bool Polygon::is_convex() const {
+  const std::size_t n = vertices.size();
+  int sign = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = vertices[(i + 1) % n] - vertices[i];
+    const Vec2 b = vertices[(i + 2) % n] - vertices[(i + 1) % n];
+    const double cross = a.x() * b.y() - a.y() * b.x();
+    if (std::abs(cross) < 1e-12) continue;
+    const int s = cross > 0 ? 1 : -1;
+    if (sign != 0 && s != sign) return false;
+    sign = s;
+  }
+  return sign != 0;
 }
 
 double Polygon::signed_area() const {

@@ -67,7 +67,13 @@ Polygon read_wall(const Node& node, const std::string& path) {
     const Rect r = as_rect(*rect, path + ".rect");
     return Polygon{{{r.xmin, r.ymin}, {r.xmax, r.ymin}, {r.xmax, r.ymax}, {r.xmin, r.ymax}}};
   }
-  if (polygon != nullptr) return as_polygon(*polygon, path + ".polygon");
+  if (polygon != nullptr) {
+    Polygon shape = as_polygon(*polygon, path + ".polygon");
+    if (!shape.is_convex() || shape.vertices.size() > 8) {
+      fail(*polygon, path + ".polygon", "a wall polygon must be convex with at most 8 vertices (split it into several)");
+    }
+    return shape;
+  }
   if (!segment->is_sequence() || segment->items.size() != 2) {
     fail(*segment, path + ".segment", "expected [[x0, y0], [x1, y1]]");
   }

@@ -1,54 +1,23 @@
 // The cfq command line: a thin layer over the library. Exit codes: 0 success, 1 a check failed, 2 invalid input.
-#include <CLI/CLI.hpp>
-
 #include <exception>
 #include <iostream>
-#include <string>
-#include <vector>
 
-#include "cfq/discretisation/constraints.hpp"
-#include "cfq/discretisation/free_space.hpp"
-#include "cfq/discretisation/lattice.hpp"
-#include "cfq/discretisation/macro_states.hpp"
 #include "cfq/scenario/error.hpp"
-#include "cfq/scenario/loader.hpp"
+#include "commands.hpp"
 
-namespace {
+namespace cfq::cli {
 
-struct CheckOptions {
-  std::string file;
-  std::vector<std::string> overrides;
-};
-
-int run_check(const CheckOptions& options) {
-  using namespace cfq;
-  const std::vector<scenario::Scenario> scenarios = scenario::load_scenarios(options.file, options.overrides);
-  bool all_hold = true;
-  for (const scenario::Scenario& s : scenarios) {
-    const discretisation::Lattice lattice = discretisation::Lattice::from(s);
-    const discretisation::FreeSpace free_space(lattice, s.world);
-    const auto macro = discretisation::MacroStates::build(lattice, free_space, s.macro_states);
-    const discretisation::ConstraintReport report = discretisation::check_constraints(lattice, free_space, macro);
-    std::cout << "scenario " << s.name << (s.variant != s.name ? ", variant " + s.variant : std::string()) << ": "
-              << discretisation::lattice_name(lattice.kind()) << " " << lattice.cols() << " x " << lattice.rows()
-              << "\n|S| = " << lattice.num_cells() << " (" << free_space.free_count() << " free), |M| = "
-              << macro.count() << ", ";
-    std::cout << discretisation::to_text(report) << "\n";
-    all_hold = all_hold && report.all_hold();
-  }
-  return all_hold ? 0 : 1;
+void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
+  command.add_option("file", options.file, "scenario YAML file")->required();
+  command.add_option("--set", options.overrides, "override a scenario key: KEY.PATH=VALUE (repeatable)");
 }
 
-}  // namespace
+}  // namespace cfq::cli
 
 int main(int argc, char** argv) {
   CLI::App app{"cfq: Compulsory Flow Q-Learning for robot navigation"};
   app.require_subcommand(1);
-
-  CheckOptions check;
-  CLI::App* check_command = app.add_subcommand("check", "Validate a scenario and report the discretisation constraints");
-  check_command->add_option("file", check.file, "scenario YAML file")->required();
-  check_command->add_option("--set", check.overrides, "override KEY.PATH=VALUE (repeatable)");
+  const std::vector<cfq::cli::Subcommand> commands{cfq::cli::add_check(app), cfq::cli::add_simulate(app)};
 
   try {
     app.parse(argc, argv);
@@ -60,7 +29,9 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (check_command->parsed()) return run_check(check);
+    for (const cfq::cli::Subcommand& command : commands) {
+      if (command.app->parsed()) return command.run();
+    }
   } catch (const cfq::scenario::ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -50,6 +50,8 @@ struct WorldConfig {
 
   // True when p is inside a wall or a raster's occupied cell (not bounds: those are closed walls themselves).
   [[nodiscard]] bool occupied(const Vec2& p) const;
+  // Distance from p to the nearest wall, occupied raster cell or side of the bounds (0 inside a wall).
+  [[nodiscard]] double clearance(const Vec2& p) const;
 };
 
 struct StartConfig {

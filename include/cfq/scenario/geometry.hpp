@@ -18,6 +18,8 @@ struct Rect {
   [[nodiscard]] bool contains(const Vec2& p) const {
     return p.x() >= xmin && p.x() <= xmax && p.y() >= ymin && p.y() <= ymax;
   }
+  // Distance from p to the rectangle (0 inside).
+  [[nodiscard]] double distance(const Vec2& p) const;
   [[nodiscard]] double width() const { return xmax - xmin; }
   [[nodiscard]] double height() const { return ymax - ymin; }
 };
@@ -34,7 +36,10 @@ struct Polygon {
   std::vector<Vec2> vertices;
 
   [[nodiscard]] bool contains(const Vec2& p) const;
+  // Distance from p to the polygon (0 inside).
+  [[nodiscard]] double distance(const Vec2& p) const;
   [[nodiscard]] double signed_area() const;
+  [[nodiscard]] bool is_convex() const;
 };
 
 // A union of shapes: the goal, a ground patch.

@@ -1,0 +1,83 @@
+// The one environment interface of both backends (Gymnasium's reset/step, OpenSpiel's ApplyAction/DoApplyAction):
+// the public step() is non-virtual, counts steps and applies the cap in one place, then calls the backend's
+// do_step(). One call of step() is one S-level decision of the paper: a velocity command held over an interval.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "cfq/core/random.hpp"
+#include "cfq/world/layout.hpp"
+
+namespace cfq::world {
+
+struct Observation {
+  Vec2 position = Vec2::Zero();  // m
+  Vec2 velocity = Vec2::Zero();  // m/s (grid world: zero)
+  int cell = -1;                 // s(x)
+  int patch = -1;                // the ground patch under the robot's centre, or -1
+  double time = 0.0;             // since reset, in seconds (grid world: steps)
+};
+
+struct StepResult {
+  Observation observation;
+  // Eq. 4: the reward integrated over the interval and discounted from the start of the step, the sum over physics
+  // substeps of gamma^((t_k - t_n) / time_unit) * r(x(t_k)) * dt, plus the discounted event costs.
+  double reward = 0.0;
+  double discount = 1.0;  // gamma^(tau / time_unit), for bootstrapping
+  double tau = 0.0;       // the interval, in seconds (grid world: 1 step)
+  bool collided = false;
+  int contacts = 0;       // contacts that began during the step
+  bool restarted = false; // a reset_to_start patch (a cliff) put the robot back at a start pose
+  bool terminated = false;  // the goal was reached: the task ended
+  bool truncated = false;   // the step cap was reached: cut off, never reported as terminated
+};
+
+class Environment {
+ public:
+  Environment(std::shared_ptr<const Layout> layout, long long max_steps);
+  virtual ~Environment() = default;
+  Environment(const Environment&) = delete;
+  Environment& operator=(const Environment&) = delete;
+
+  // Starts an episode. With a seed, the environment's engine is reseeded first (as Gymnasium's reset(seed)); without,
+  // it continues its stream.
+  Observation reset(std::optional<std::uint64_t> seed = std::nullopt);
+  // Defined here so that a call through a final backend's type inlines and devirtualises do_step (the hot loop).
+  StepResult step(int action) {
+    check_action(action);
+    StepResult result = do_step(action, random_);
+    ++steps_;
+    // Truncation only where the task did not end: a goal reached on the last allowed step is a termination.
+    result.truncated = !result.terminated && steps_ >= max_steps_;
+    observation_ = result.observation;
+    return result;
+  }
+
+  [[nodiscard]] const Layout& layout() const { return *layout_; }
+  [[nodiscard]] std::shared_ptr<const Layout> shared_layout() const { return layout_; }
+  [[nodiscard]] long long steps() const { return steps_; }
+  [[nodiscard]] long long max_steps() const { return max_steps_; }
+  [[nodiscard]] int num_actions() const { return layout_->lattice().num_actions(); }
+  [[nodiscard]] const Observation& observation() const { return observation_; }
+
+ protected:
+  virtual Observation do_reset(core::Random& random) = 0;
+  virtual StepResult do_step(int action, core::Random& random) = 0;
+
+ private:
+  void check_action(int action) const;
+
+  std::shared_ptr<const Layout> layout_;
+  long long max_steps_;
+  long long steps_ = 0;
+  core::Random random_;
+  Observation observation_;
+};
+
+// The backend the scenario names, capped at experiment.max_steps. Its engine starts from the scenario's seed until a
+// reset gives another.
+[[nodiscard]] std::unique_ptr<Environment> make_environment(std::shared_ptr<const Layout> layout);
+
+}  // namespace cfq::world

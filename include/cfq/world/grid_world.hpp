@@ -1,0 +1,36 @@
+// The paper's discrete simulation (Section 5) on the S lattice: a move goes to the neighbour in the action's
+// direction; a move into a wall cell, past the border, or diagonally past a wall corner leaves the agent where it was
+// and counts as a collision. With probability `slip` (the patch's, else physics.slip) the executed direction is one of
+// the other |A| - 1, uniformly. One step is one time unit.
+#pragma once
+
+#include <vector>
+
+#include "cfq/world/environment.hpp"
+
+namespace cfq::world {
+
+class GridWorld final : public Environment {
+ public:
+  GridWorld(std::shared_ptr<const Layout> layout, long long max_steps);
+
+  [[nodiscard]] int cell() const { return cell_; }
+
+ protected:
+  Observation do_reset(core::Random& random) override;
+  StepResult do_step(int action, core::Random& random) override;
+
+ private:
+  [[nodiscard]] Observation observe() const;
+  void place(const Vec2& position);
+
+  const discretisation::Lattice& lattice_;
+  const discretisation::FreeSpace& free_space_;
+  std::vector<double> slip_;         // per cell
+  std::vector<double> step_reward_;  // per cell: -(time_cost + cost_rate of its patch) for one step
+  double gamma_;
+  int cell_ = -1;
+  double time_ = 0.0;
+};
+
+}  // namespace cfq::world

@@ -1,0 +1,55 @@
+// What every backend and learner of one scenario shares, computed once: the lattice, its free cells, the goal and
+// patch of each cell, the cells an episode may start from, and the time unit of discounting.
+#pragma once
+
+#include <vector>
+
+#include "cfq/core/random.hpp"
+#include "cfq/discretisation/free_space.hpp"
+#include "cfq/discretisation/lattice.hpp"
+#include "cfq/scenario/config.hpp"
+
+namespace cfq::world {
+
+using scenario::Vec2;
+
+class Layout {
+ public:
+  // Throws std::invalid_argument when no cell can start an episode (for Box2D: none with room for the robot).
+  explicit Layout(scenario::Scenario scenario);
+
+  [[nodiscard]] const scenario::Scenario& scenario() const { return scenario_; }
+  [[nodiscard]] const discretisation::Lattice& lattice() const { return lattice_; }
+  [[nodiscard]] const discretisation::FreeSpace& free_space() const { return free_space_; }
+
+  [[nodiscard]] bool is_goal_cell(int cell) const { return goal_cell_[cell] != 0; }
+  [[nodiscard]] const std::vector<int>& goal_cells() const { return goal_cells_; }
+  // The patch (index into world.ground.patches) holding the cell's centre, or -1 for the floor. The first listed wins.
+  [[nodiscard]] int patch_of_cell(int cell) const { return patch_of_cell_[cell]; }
+  // The patch holding the point, or -1; the first listed wins.
+  [[nodiscard]] int patch_at(const Vec2& p) const;
+  [[nodiscard]] double friction_at_patch(int patch) const;
+
+  // Cells an episode may start from (start.random: free): free, outside the goal, from which the goal is reachable,
+  // and on the Box2D backend with room for the robot's disc.
+  [[nodiscard]] const std::vector<int>& start_cells() const { return start_cells_; }
+  [[nodiscard]] Vec2 sample_start(core::Random& random) const;
+
+  // Seconds per time unit on Box2D (auto: lattice step / speed); 1 (one step) on the grid world.
+  [[nodiscard]] double time_unit() const { return time_unit_; }
+  [[nodiscard]] double gamma() const { return scenario_.learning.gamma; }
+
+ private:
+  [[nodiscard]] bool has_room_for_robot(int cell) const;
+
+  scenario::Scenario scenario_;
+  discretisation::Lattice lattice_;
+  discretisation::FreeSpace free_space_;
+  std::vector<std::uint8_t> goal_cell_;
+  std::vector<int> goal_cells_;
+  std::vector<int> patch_of_cell_;
+  std::vector<int> start_cells_;
+  double time_unit_ = 1.0;
+};
+
+}  // namespace cfq::world

@@ -1,0 +1,240 @@
+#include "cfq/world/box2d_world.hpp"
+
+#include <cmath>
+#include <mutex>
+#include <numbers>
+
+namespace cfq::world {
+
+namespace {
+
+b2Vec2 to_b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
+Vec2 from_b2(const b2Vec2& v) { return {v.x, v.y}; }
+
+// Occupied raster cells merged into rectangles: runs along each row, then runs of equal rows stacked.
+std::vector<scenario::Rect> merge_raster(const scenario::Raster& raster) {
+  struct Run {
+    int col0, col1, row0, row1;
+  };
+  std::vector<Run> open;
+  std::vector<Run> done;
+  for (int row = 0; row < raster.height; ++row) {
+    std::vector<Run> runs;
+    for (int col = 0; col < raster.width;) {
+      if (raster.occupied[static_cast<std::size_t>(row) * raster.width + col] == 0) {
+        ++col;
+        continue;
+      }
+      const int start = col;
+      while (col < raster.width && raster.occupied[static_cast<std::size_t>(row) * raster.width + col] != 0) ++col;
+      runs.push_back({start, col, row, row + 1});
+    }
+    std::vector<Run> next;
+    for (Run run : runs) {
+      for (auto it = open.begin(); it != open.end(); ++it) {
+        if (it->col0 == run.col0 && it->col1 == run.col1) {
+          run.row0 = it->row0;
+          open.erase(it);
+          break;
+        }
+      }
+      next.push_back(run);
+    }
+    done.insert(done.end(), open.begin(), open.end());
+    open = std::move(next);
+  }
+  done.insert(done.end(), open.begin(), open.end());
+  std::vector<scenario::Rect> rects;
+  const double res = raster.resolution;
+  for (const Run& r : done) {
+    rects.push_back({raster.origin.x() + r.col0 * res, raster.origin.y() + r.row0 * res,
+                     raster.origin.x() + r.col1 * res, raster.origin.y() + r.row1 * res});
+  }
+  return rects;
+}
+
+void add_box(b2Body* body, const scenario::Rect& r) {
+  b2PolygonShape shape;
+  shape.SetAsBox(static_cast<float>(0.5 * r.width()), static_cast<float>(0.5 * r.height()),
+                 b2Vec2(static_cast<float>(0.5 * (r.xmin + r.xmax)), static_cast<float>(0.5 * (r.ymin + r.ymax))), 0.0F);
+  body->CreateFixture(&shape, 0.0F);
+}
+
+}  // namespace
+
+void Box2DWorld::prepare_for_threads() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    b2World world(b2Vec2(0.0F, 0.0F));
+    b2CircleShape circle;
+    circle.m_radius = 0.5F;
+    for (int i = 0; i < 2; ++i) {
+      b2BodyDef def;
+      def.type = b2_dynamicBody;
+      def.position.Set(0.25F * static_cast<float>(i), 0.0F);
+      world.CreateBody(&def)->CreateFixture(&circle, 1.0F);
+    }
+    world.Step(1.0F / 60.0F, 1, 1);  // the first contact builds the table
+  });
+}
+
+void Box2DWorld::ContactCounter::BeginContact(b2Contact* contact) {
+  if (contact->GetFixtureA()->GetBody() == robot_ || contact->GetFixtureB()->GetBody() == robot_) ++began;
+}
+
+Box2DWorld::Box2DWorld(std::shared_ptr<const Layout> layout, long long max_steps)
+    : Environment(std::move(layout), max_steps) {
+  prepare_for_threads();
+  const scenario::Scenario& s = this->layout().scenario();
+  world_ = std::make_unique<b2World>(b2Vec2(0.0F, 0.0F));
+  world_->SetAllowSleeping(false);
+  build_walls();
+
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.fixedRotation = true;
+  def.allowSleep = false;
+  robot_ = world_->CreateBody(&def);
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(s.robot.radius);
+  b2FixtureDef fixture;
+  fixture.shape = &disc;
+  fixture.density = static_cast<float>(s.robot.mass / (std::numbers::pi * s.robot.radius * s.robot.radius));
+  fixture.friction = 0.0F;     // walls do not grip: the robot slides along them
+  fixture.restitution = 0.0F;  // nor bounce it back
+  robot_->CreateFixture(&fixture);
+  contacts_ = std::make_unique<ContactCounter>(robot_);
+  world_->SetContactListener(contacts_.get());
+
+  const double dt = s.physics.dt;
+  const auto& d = s.discretisation;
+  const double longest = d.hold == scenario::Hold::fixed ? d.interval : d.max_interval;
+  const int max_substeps = std::max(1, static_cast<int>(std::lround(longest / dt)));
+  discount_table_.resize(max_substeps + 1);
+  for (int k = 0; k <= max_substeps; ++k) {
+    discount_table_[k] = std::pow(this->layout().gamma(), k * dt / this->layout().time_unit());
+  }
+}
+
+Box2DWorld::~Box2DWorld() {
+  if (world_) world_->SetContactListener(nullptr);
+}
+
+void Box2DWorld::build_walls() {
+  const scenario::WorldConfig& w = layout().scenario().world;
+  b2BodyDef def;
+  b2Body* walls = world_->CreateBody(&def);
+  for (const scenario::Polygon& polygon : w.walls) {
+    std::vector<b2Vec2> vertices;
+    for (const Vec2& v : polygon.vertices) vertices.push_back(to_b2(v));
+    b2PolygonShape shape;
+    shape.Set(vertices.data(), static_cast<int32>(vertices.size()));
+    walls->CreateFixture(&shape, 0.0F);
+  }
+  if (w.raster) {
+    for (const scenario::Rect& r : merge_raster(*w.raster)) add_box(walls, r);
+  }
+  // The bounds are closed by four boxes 1 m thick just outside them.
+  const scenario::Rect& b = w.bounds;
+  add_box(walls, {b.xmin - 1.0, b.ymin - 1.0, b.xmax + 1.0, b.ymin});
+  add_box(walls, {b.xmin - 1.0, b.ymax, b.xmax + 1.0, b.ymax + 1.0});
+  add_box(walls, {b.xmin - 1.0, b.ymin, b.xmin, b.ymax});
+  add_box(walls, {b.xmax, b.ymin, b.xmax + 1.0, b.ymax});
+}
+
+Vec2 Box2DWorld::position() const { return from_b2(robot_->GetPosition()); }
+
+void Box2DWorld::place(const Vec2& position) {
+  robot_->SetTransform(to_b2(position), 0.0F);
+  robot_->SetLinearVelocity(b2Vec2(0.0F, 0.0F));
+  robot_->SetAwake(true);
+  patch_ = layout().patch_at(position);
+}
+
+Observation Box2DWorld::observe() const {
+  Observation o;
+  o.position = position();
+  o.velocity = from_b2(robot_->GetLinearVelocity());
+  o.cell = layout().lattice().cell_of(o.position);
+  o.patch = patch_;
+  o.time = time_;
+  return o;
+}
+
+Observation Box2DWorld::do_reset(core::Random& random) {
+  time_ = 0.0;
+  place(layout().sample_start(random));
+  return observe();
+}
+
+StepResult Box2DWorld::do_step(int action, core::Random& random) {
+  const scenario::Scenario& s = layout().scenario();
+  const auto& lattice = layout().lattice();
+  const double dt = s.physics.dt;
+  const auto fdt = static_cast<float>(dt);
+  const double mass = robot_->GetMass();
+  const bool fixed = s.discretisation.hold == scenario::Hold::fixed;
+  const int limit = static_cast<int>(discount_table_.size()) - 1;
+
+  Vec2 direction = lattice.action_direction(action);
+  if (s.robot.direction_noise > 0.0) {
+    const double angle = std::atan2(direction.y(), direction.x()) + s.robot.direction_noise * random.normal();
+    direction = Vec2(std::cos(angle), std::sin(angle));
+  }
+  const b2Vec2 command = to_b2(direction * s.robot.speed);
+  const int start_cell = lattice.cell_of(position());
+
+  StepResult result;
+  int k = 0;
+  while (k < limit) {
+    // r(x(t_k)) over [t_k, t_k + dt): the left Riemann sum of Eq. 4, discounted from the start of the step.
+    const double cost_rate = patch_ < 0 ? 0.0 : s.world.ground.patches[patch_].cost_rate;
+    result.reward -= discount_table_[k] * (s.reward.time_cost + cost_rate) * dt;
+
+    // Traction: the impulse that would match the command, limited by mu m g dt.
+    const double max_impulse = layout().friction_at_patch(patch_) * mass * s.physics.gravity * dt;
+    b2Vec2 impulse = static_cast<float>(mass) * (command - robot_->GetLinearVelocity());
+    const double length = impulse.Length();
+    if (length > max_impulse) impulse *= static_cast<float>(max_impulse / length);
+    robot_->ApplyLinearImpulseToCenter(impulse, true);
+
+    contacts_->began = 0;
+    world_->Step(fdt, s.physics.velocity_iterations, s.physics.position_iterations);
+    ++substeps_;
+    ++k;
+    time_ += dt;
+    const double discount = discount_table_[k];
+    if (contacts_->began > 0) {
+      result.collided = true;
+      result.contacts += contacts_->began;
+      result.reward -= discount * s.reward.collision_cost * contacts_->began;
+    }
+
+    const Vec2 p = position();
+    const int patch = layout().patch_at(p);
+    if (patch != patch_) {
+      patch_ = patch;
+      if (patch >= 0) {
+        const scenario::Patch& entered = s.world.ground.patches[patch];
+        result.reward -= discount * entered.entry_cost;
+        if (entered.reset_to_start) {
+          place(layout().sample_start(random));
+          result.restarted = true;
+          break;
+        }
+      }
+    }
+    if (s.goal.contains(p)) {
+      result.terminated = true;
+      result.reward += discount * s.reward.goal_reward;
+      break;
+    }
+    if (!fixed && lattice.cell_of(p) != start_cell) break;
+  }
+  result.tau = k * dt;
+  result.discount = discount_table_[k];
+  result.observation = observe();
+  return result;
+}
+
+}  // namespace cfq::world

@@ -1,0 +1,37 @@
+#include "cfq/world/environment.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "cfq/world/box2d_world.hpp"
+#include "cfq/world/grid_world.hpp"
+
+namespace cfq::world {
+
+Environment::Environment(std::shared_ptr<const Layout> layout, long long max_steps)
+    : layout_(std::move(layout)), max_steps_(max_steps), random_(layout_->scenario().seed) {
+  if (max_steps_ < 1) throw std::invalid_argument("max_steps must be >= 1");
+}
+
+Observation Environment::reset(std::optional<std::uint64_t> seed) {
+  if (seed) random_.reseed(*seed);
+  steps_ = 0;
+  observation_ = do_reset(random_);
+  return observation_;
+}
+
+void Environment::check_action(int action) const {
+  if (action < 0 || action >= num_actions()) {
+    throw std::out_of_range("action " + std::to_string(action) + " is not in [0, " + std::to_string(num_actions()) + ")");
+  }
+}
+
+std::unique_ptr<Environment> make_environment(std::shared_ptr<const Layout> layout) {
+  const long long max_steps = layout->scenario().experiment.max_steps;
+  if (layout->scenario().physics.backend == scenario::Backend::grid) {
+    return std::make_unique<GridWorld>(std::move(layout), max_steps);
+  }
+  return std::make_unique<Box2DWorld>(std::move(layout), max_steps);
+}
+
+}  // namespace cfq::world

@@ -1,0 +1,84 @@
+#include "cfq/world/grid_world.hpp"
+
+#include <stdexcept>
+
+namespace cfq::world {
+
+GridWorld::GridWorld(std::shared_ptr<const Layout> layout, long long max_steps)
+    : Environment(std::move(layout), max_steps),
+      lattice_(this->layout().lattice()),
+      free_space_(this->layout().free_space()),
+      gamma_(this->layout().gamma()) {
+  const scenario::Scenario& s = this->layout().scenario();
+  const int n = lattice_.num_cells();
+  slip_.resize(n);
+  step_reward_.resize(n);
+  for (int cell = 0; cell < n; ++cell) {
+    const int patch = this->layout().patch_of_cell(cell);
+    const scenario::Patch* p = patch < 0 ? nullptr : &s.world.ground.patches[patch];
+    slip_[cell] = p != nullptr && p->slip ? *p->slip : s.physics.slip;
+    step_reward_[cell] = -(s.reward.time_cost + (p != nullptr ? p->cost_rate : 0.0));
+  }
+}
+
+void GridWorld::place(const Vec2& position) {
+  cell_ = lattice_.cell_of(position);
+  if (cell_ < 0 || !free_space_.is_free(cell_)) throw std::logic_error("grid world: start outside the free space");
+}
+
+Observation GridWorld::observe() const {
+  Observation o;
+  o.position = lattice_.centre(cell_);
+  o.cell = cell_;
+  o.patch = layout().patch_of_cell(cell_);
+  o.time = time_;
+  return o;
+}
+
+Observation GridWorld::do_reset(core::Random& random) {
+  time_ = 0.0;
+  place(layout().sample_start(random));
+  return observe();
+}
+
+StepResult GridWorld::do_step(int action, core::Random& random) {
+  const auto& reward = layout().scenario().reward;
+  const int num_actions = lattice_.num_actions();
+  int executed = action;
+  if (const double slip = slip_[cell_]; slip > 0.0 && random.bernoulli(slip)) {
+    const int other = static_cast<int>(random.below(static_cast<std::uint32_t>(num_actions - 1)));
+    executed = other >= action ? other + 1 : other;
+  }
+  StepResult result;
+  // The time cost of the cell where the step starts, over one time unit (Eq. 4 with one substep).
+  result.reward = step_reward_[cell_];
+  result.tau = 1.0;
+  result.discount = gamma_;
+  time_ += 1.0;
+  const int target = free_space_.move_target(cell_, executed);
+  if (target < 0) {
+    result.collided = true;
+    result.contacts = 1;
+    result.reward -= reward.collision_cost * gamma_;
+  } else {
+    const int before = layout().patch_of_cell(cell_);
+    cell_ = target;
+    const int after = layout().patch_of_cell(cell_);
+    if (after >= 0 && after != before) {
+      const scenario::Patch& patch = layout().scenario().world.ground.patches[after];
+      result.reward -= patch.entry_cost * gamma_;
+      if (patch.reset_to_start) {
+        place(layout().sample_start(random));
+        result.restarted = true;
+      }
+    }
+  }
+  if (layout().is_goal_cell(cell_)) {
+    result.terminated = true;
+    result.reward += reward.goal_reward * gamma_;
+  }
+  result.observation = observe();
+  return result;
+}
+
+}  // namespace cfq::world

@@ -1,0 +1,64 @@
+#include "cfq/world/layout.hpp"
+
+#include <stdexcept>
+
+namespace cfq::world {
+
+Layout::Layout(scenario::Scenario scenario)
+    : scenario_(std::move(scenario)),
+      lattice_(discretisation::Lattice::from(scenario_)),
+      free_space_(lattice_, scenario_.world) {
+  const int n = lattice_.num_cells();
+  goal_cell_.assign(n, 0);
+  patch_of_cell_.assign(n, -1);
+  for (int cell = 0; cell < n; ++cell) {
+    const Vec2 centre = lattice_.centre(cell);
+    if (free_space_.is_free(cell) && scenario_.goal.contains(centre)) {
+      goal_cell_[cell] = 1;
+      goal_cells_.push_back(cell);
+    }
+    patch_of_cell_[cell] = patch_at(centre);
+  }
+  const bool grid = scenario_.physics.backend == scenario::Backend::grid;
+  if (grid) {
+    time_unit_ = 1.0;
+  } else {
+    time_unit_ = scenario_.learning.time_unit.value_or(lattice_.step_length() / scenario_.robot.speed);
+  }
+  const std::vector<int> distance = free_space_.distances_to(goal_cells_);
+  for (int cell = 0; cell < n; ++cell) {
+    if (distance[cell] <= 0 || goal_cell_[cell]) continue;
+    if (!grid && !has_room_for_robot(cell)) continue;
+    start_cells_.push_back(cell);
+  }
+  if (scenario_.start.random_free && start_cells_.empty()) {
+    throw std::invalid_argument("no cell can start an episode: none is free, outside the goal, reaches the goal" +
+                                std::string(grid ? "" : " and has room for the robot"));
+  }
+}
+
+int Layout::patch_at(const Vec2& p) const {
+  const auto& patches = scenario_.world.ground.patches;
+  for (int i = 0; i < static_cast<int>(patches.size()); ++i) {
+    if (patches[i].region.contains(p)) return i;
+  }
+  return -1;
+}
+
+double Layout::friction_at_patch(int patch) const {
+  return patch < 0 ? scenario_.world.ground.friction : scenario_.world.ground.patches[patch].friction;
+}
+
+bool Layout::has_room_for_robot(int cell) const {
+  return scenario_.world.clearance(lattice_.centre(cell)) >= scenario_.robot.radius;
+}
+
+Vec2 Layout::sample_start(core::Random& random) const {
+  if (!scenario_.start.random_free) {
+    const auto& points = scenario_.start.points;
+    return points[random.below(static_cast<std::uint32_t>(points.size()))];
+  }
+  return lattice_.centre(start_cells_[random.below(static_cast<std::uint32_t>(start_cells_.size()))]);
+}
+
+}  // namespace cfq::world

@@ -1,0 +1,28 @@
+// The subcommands of the cfq program. Each registers itself on the app; main runs the one that was parsed.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace cfq::cli {
+
+struct Subcommand {
+  CLI::App* app;
+  // Returns the process exit code. Throws ScenarioError on invalid input (exit code 2).
+  std::function<int()> run;
+};
+
+Subcommand add_check(CLI::App& app);
+Subcommand add_simulate(CLI::App& app);
+
+// The scenario options every command takes: FILE and --set KEY.PATH=VALUE.
+struct ScenarioOptions {
+  std::string file;
+  std::vector<std::string> overrides;
+};
+void add_scenario_options(CLI::App& command, ScenarioOptions& options);
+
+}  // namespace cfq::cli

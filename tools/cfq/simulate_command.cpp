@@ -1,0 +1,54 @@
+// cfq simulate FILE --policy random --episodes N --trace trace.csv: run a policy and write its trajectory.
+#include <iostream>
+#include <memory>
+
+#include "cfq/discretisation/macro_states.hpp"
+#include "cfq/experiment/trace.hpp"
+#include "cfq/scenario/loader.hpp"
+#include "cfq/world/environment.hpp"
+#include "commands.hpp"
+
+namespace cfq::cli {
+
+namespace {
+
+struct SimulateOptions {
+  ScenarioOptions scenario;
+  std::string policy = "random";
+  long long episodes = 1;
+  std::string trace = "trace.csv";
+};
+
+int run(const SimulateOptions& options) {
+  std::vector<scenario::Scenario> scenarios = scenario::load_scenarios(options.scenario.file, options.scenario.overrides);
+  if (scenarios.size() > 1) {
+    std::cerr << "cfq simulate: the scenario has " << scenarios.size() << " variants; simulating the first, '"
+              << scenarios.front().variant << "'\n";
+  }
+  const auto layout = std::make_shared<const world::Layout>(std::move(scenarios.front()));
+  const auto macro = discretisation::MacroStates::build(layout->lattice(), layout->free_space(),
+                                                        layout->scenario().macro_states);
+  const auto environment = world::make_environment(layout);
+  if (options.policy != "random") throw std::invalid_argument("unknown policy '" + options.policy + "'");
+  const experiment::Policy policy = experiment::random_policy(environment->num_actions());
+  const std::uint64_t seed = core::derive_seed(layout->scenario().seed, "simulate", 0);
+  const auto summary = experiment::write_trace(*environment, macro, policy, options.episodes, seed, options.trace);
+  std::cout << "wrote " << options.trace << ": " << summary.episodes << " episodes, " << summary.decisions
+            << " decisions, " << summary.reached_goal << " reached the goal, " << summary.collisions
+            << " decisions with a collision\n";
+  return 0;
+}
+
+}  // namespace
+
+Subcommand add_simulate(CLI::App& app) {
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* command = app.add_subcommand("simulate", "Run a policy on a scenario and write a trajectory trace");
+  add_scenario_options(*command, options->scenario);
+  command->add_option("--policy", options->policy, "random (learned policies: an output directory's variant)");
+  command->add_option("--episodes", options->episodes, "number of episodes")->check(CLI::PositiveNumber);
+  command->add_option("--trace", options->trace, "CSV file to write");
+  return {command, [options] { return run(*options); }};
+}
+
+}  // namespace cfq::cli
