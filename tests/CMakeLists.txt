@@ -8,6 +8,9 @@ add_executable(cfq_tests
   discretisation/free_space_test.cpp
   discretisation/lattice_test.cpp
   discretisation/macro_states_test.cpp
+  world/box2d_world_test.cpp
+  world/conformance_test.cpp
+  world/grid_world_test.cpp
 )
 target_include_directories(cfq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cfq_tests PRIVATE cfq::cfq Catch2::Catch2)

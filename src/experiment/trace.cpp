@@ -12,6 +12,10 @@ Policy random_policy(int num_actions) {
   };
 }
 
+Policy constant_policy(int action) {
+  return [action](const world::Observation&, core::Random&) { return action; };
+}
+
 TraceSummary write_trace(world::Environment& environment, const discretisation::MacroStates& macro_states,
                          const Policy& policy, long long episodes, std::uint64_t seed,
                          const std::filesystem::path& file) {

@@ -19,6 +19,19 @@ struct SimulateOptions {
   std::string trace = "trace.csv";
 };
 
+// random | constant:A (always action A, 0-based in the lattice's action order).
+experiment::Policy make_policy(const std::string& name, int num_actions) {
+  if (name == "random") return experiment::random_policy(num_actions);
+  if (name.rfind("constant:", 0) == 0) {
+    const int action = std::stoi(name.substr(9));
+    if (action < 0 || action >= num_actions) {
+      throw std::invalid_argument("--policy " + name + ": the action must be in [0, " + std::to_string(num_actions) + ")");
+    }
+    return experiment::constant_policy(action);
+  }
+  throw std::invalid_argument("--policy " + name + ": expected random or constant:A");
+}
+
 int run(const SimulateOptions& options) {
   std::vector<scenario::Scenario> scenarios = scenario::load_scenarios(options.scenario.file, options.scenario.overrides);
   if (scenarios.size() > 1) {
@@ -29,8 +42,7 @@ int run(const SimulateOptions& options) {
   const auto macro = discretisation::MacroStates::build(layout->lattice(), layout->free_space(),
                                                         layout->scenario().macro_states);
   const auto environment = world::make_environment(layout);
-  if (options.policy != "random") throw std::invalid_argument("unknown policy '" + options.policy + "'");
-  const experiment::Policy policy = experiment::random_policy(environment->num_actions());
+  const experiment::Policy policy = make_policy(options.policy, environment->num_actions());
   const std::uint64_t seed = core::derive_seed(layout->scenario().seed, "simulate", 0);
   const auto summary = experiment::write_trace(*environment, macro, policy, options.episodes, seed, options.trace);
   std::cout << "wrote " << options.trace << ": " << summary.episodes << " episodes, " << summary.decisions
@@ -45,7 +57,7 @@ Subcommand add_simulate(CLI::App& app) {
   auto options = std::make_shared<SimulateOptions>();
   CLI::App* command = app.add_subcommand("simulate", "Run a policy on a scenario and write a trajectory trace");
   add_scenario_options(*command, options->scenario);
-  command->add_option("--policy", options->policy, "random (learned policies: an output directory's variant)");
+  command->add_option("--policy", options->policy, "random, or constant:A (always action A)");
   command->add_option("--episodes", options->episodes, "number of episodes")->check(CLI::PositiveNumber);
   command->add_option("--trace", options->trace, "CSV file to write");
   return {command, [options] { return run(*options); }};

@@ -13,6 +13,7 @@ namespace cfq::experiment {
 using Policy = std::function<int(const world::Observation&, core::Random&)>;
 
 [[nodiscard]] Policy random_policy(int num_actions);
+[[nodiscard]] Policy constant_policy(int action);
 
 struct TraceSummary {
   long long episodes = 0;

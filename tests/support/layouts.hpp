@@ -1,0 +1,37 @@
+// Builds a world Layout from scenario YAML text, for tests.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cfq/scenario/loader.hpp"
+#include "cfq/world/layout.hpp"
+#include "support/temp_dir.hpp"
+
+namespace cfq::test {
+
+inline scenario::Scenario scenario_from(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  TempDir dir;
+  return scenario::load_scenarios(dir.write("scenario.yaml", yaml), overrides).front();
+}
+
+inline std::shared_ptr<const world::Layout> layout_from(const std::string& yaml,
+                                                        const std::vector<std::string>& overrides = {}) {
+  return std::make_shared<const world::Layout>(scenario_from(yaml, overrides));
+}
+
+inline std::shared_ptr<const world::Layout> house_layout(const std::vector<std::string>& overrides = {}) {
+  return std::make_shared<const world::Layout>(
+      scenario::load_scenarios(source_dir() / "scenarios/house.yaml", overrides).front());
+}
+
+// An open 4 m x 4 m room with 40 x 40 cells and the goal in its top-left corner.
+inline const char* const open_room = R"(name: room
+world: {bounds: [0, 0, 4, 4]}
+goal: {rect: [0, 3.5, 0.5, 4]}
+discretisation: {cells: [40, 40]}
+macro_states: {uniform: [2, 2]}
+)";
+
+}  // namespace cfq::test

@@ -1,0 +1,194 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "cfq/world/box2d_world.hpp"
+#include "support/layouts.hpp"
+
+using namespace cfq;
+using cfq::scenario::Vec2;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+// A 20 m x 4 m hall, no walls inside, one substep per decision (hold: fixed, interval = dt) so that each step()
+// shows one physics step.
+std::string hall(double friction, double dt) {
+  return "name: hall\nworld: {bounds: [0, 0, 20, 4], ground: {friction: " + std::to_string(friction) +
+         "}}\ngoal: {rect: [19.5, 3.5, 20, 4]}\nstart: {points: [[1.0, 2.0]]}\nphysics: {dt: " + std::to_string(dt) +
+         "}\ndiscretisation: {cells: [200, 40], hold: fixed, interval: " + std::to_string(dt) +
+         "}\nmacro_states: {uniform: [1, 1]}\n";
+}
+
+// Seconds from rest until the speed reaches `fraction` of the 1 m/s command east.
+double time_to_speed(double friction, double fraction) {
+  const double dt = 0.001;
+  world::Box2DWorld env(test::layout_from(hall(friction, dt)), 1'000'000);
+  env.reset(1);
+  for (int k = 1; k < 100'000; ++k) {
+    const world::StepResult r = env.step(0);
+    if (r.observation.velocity.norm() >= fraction) return k * dt;
+  }
+  return 1e9;
+}
+
+}  // namespace
+
+TEST_CASE("traction: on mu 0.8 the robot reaches 95% of its command when mu g predicts", "[world][box2d][physics]") {
+  // Constant acceleration mu g until the command is matched: t = 0.95 v / (mu g).
+  const double predicted = 0.95 * 1.0 / (0.8 * 9.81);
+  const double measured = time_to_speed(0.8, 0.95);
+  CHECK_THAT(measured, WithinRel(predicted, 0.10));
+}
+
+TEST_CASE("traction: on mu 0.05 the robot takes at least ten times longer", "[world][box2d][physics]") {
+  const double floor = time_to_speed(0.8, 0.95);
+  const double oil = time_to_speed(0.05, 0.95);
+  CHECK(oil >= 10.0 * floor);
+  CHECK_THAT(oil, WithinRel(0.95 / (0.05 * 9.81), 0.10));
+}
+
+TEST_CASE("traction: a 90-degree turn overshoots on oil", "[world][box2d][physics]") {
+  // Cruise east at full speed, then command north: how far does the robot still drift east?
+  const auto overshoot = [](double friction) {
+    const double dt = 0.002;
+    world::Box2DWorld env(test::layout_from(hall(friction, dt)), 1'000'000);
+    env.reset(1);
+    for (int k = 0; k < 2500; ++k) (void)env.step(0);  // 5 s east: at speed on every surface
+    const double x_turn = env.observation().position.x();
+    double x_max = x_turn;
+    for (int k = 0; k < 2000; ++k) x_max = std::max(x_max, env.step(2).observation.position.x());  // 4 s north
+    return x_max - x_turn;
+  };
+  const double floor = overshoot(0.8);
+  const double oil = overshoot(0.05);
+  // Closing the velocity error (-1, 1) at mu g along it: the east speed decays linearly to 0 in
+  // t = 1 / (mu g / sqrt 2), so the drift is t / 2 = 0.09 m on mu 0.8 and 1.44 m on mu 0.05.
+  CHECK_THAT(floor, WithinRel(1.0 / (2.0 * 0.8 * 9.81 / std::sqrt(2.0)), 0.10));
+  CHECK_THAT(oil, WithinRel(1.0 / (2.0 * 0.05 * 9.81 / std::sqrt(2.0)), 0.10));
+  CHECK(oil > 10.0 * floor);
+}
+
+TEST_CASE("an oil patch across a straight run changes the trajectory", "[world][box2d][physics]") {
+  // At constant speed traction is not needed, so oil shows where the robot turns: the run turns north-east
+  // at x = 4.5, inside the patch.
+  const std::string base = "name: run\nworld:\n  bounds: [0, 0, 10, 4]\n";
+  const std::string rest = "goal: {rect: [9.5, 3.5, 10, 4]}\nstart: {points: [[0.5, 0.5]]}\n"
+                           "discretisation: {cells: [100, 40]}\nmacro_states: {uniform: [1, 1]}\n";
+  const auto run = [](const std::string& yaml) {
+    world::Box2DWorld env(test::layout_from(yaml), 1'000'000);
+    env.reset(1);
+    // East for 40 decisions, then north-east for 25.
+    for (int k = 0; k < 40; ++k) (void)env.step(0);
+    for (int k = 0; k < 25; ++k) (void)env.step(1);
+    return env.observation().position;
+  };
+  const Vec2 dry = run(base + rest);
+  const Vec2 oily = run(base + "  ground:\n    patches:\n      - {name: oil, rect: [3.5, 0, 6, 4], friction: 0.05}\n" + rest);
+  CHECK((dry - oily).norm() > 0.3);
+}
+
+TEST_CASE("a million random decisions at full speed never end inside a wall or outside the bounds",
+          "[world][box2d][physics][slow]") {
+  const auto layout = test::house_layout({"experiment.max_steps=5000"});
+  world::Box2DWorld env(layout, 5000);
+  const auto& world_config = layout->scenario().world;
+  const double radius = layout->scenario().robot.radius;
+  core::Random policy(99);
+  env.reset(99);
+  long long worst_decision = -1;
+  double worst_clearance = 1e9;
+  for (long long i = 0; i < 1'000'000; ++i) {
+    const auto r = env.step(static_cast<int>(policy.below(8)));
+    const double clearance = world_config.clearance(r.observation.position);
+    if (clearance < worst_clearance) {
+      worst_clearance = clearance;
+      worst_decision = i;
+    }
+    if (r.terminated || r.truncated) env.reset();
+  }
+  INFO("worst decision " << worst_decision);
+  // Box2D lets shapes overlap by up to its linear slop (0.005 m) plus the polygon skin (0.01 m).
+  CHECK(worst_clearance > radius - 0.02);
+}
+
+TEST_CASE("the reward integral equals its closed form for a constant cost and a known tau", "[world][box2d]") {
+  // hold fixed 0.5 s at dt 0.01: K = 50 substeps; gamma 0.9 per time unit of 0.1 s.
+  const auto layout = test::layout_from(R"(name: integral
+world: {bounds: [0, 0, 10, 10]}
+goal: {rect: [9, 9, 10, 10]}
+start: {points: [[2.0, 2.0]]}
+physics: {dt: 0.01}
+discretisation: {cells: [100, 100], hold: fixed, interval: 0.5}
+macro_states: {uniform: [1, 1]}
+reward: {time_cost: 2.0}
+learning: {gamma: 0.9, time_unit: 0.1}
+)");
+  world::Box2DWorld env(layout, 100);
+  env.reset(1);
+  const world::StepResult r = env.step(2);
+  const double g = std::pow(0.9, 0.01 / 0.1);  // discount per substep
+  const double closed = -2.0 * 0.01 * (1.0 - std::pow(g, 50)) / (1.0 - g);
+  CHECK_THAT(r.reward, WithinRel(closed, 1e-9));
+  CHECK_THAT(r.tau, WithinRel(0.5, 1e-12));
+  CHECK_THAT(r.discount, WithinRel(std::pow(0.9, 5.0), 1e-12));
+}
+
+TEST_CASE("until_transition holds a command until the cell changes or max_interval passes", "[world][box2d]") {
+  const auto layout = test::layout_from(R"(name: hold
+world: {bounds: [0, 0, 10, 10]}
+goal: {rect: [9, 9, 10, 10]}
+start: {points: [[5.05, 5.05]]}
+physics: {dt: 0.01}
+discretisation: {cells: [100, 100], hold: until_transition, max_interval: 0.3}
+macro_states: {uniform: [1, 1]}
+)");
+  world::Box2DWorld env(layout, 100);
+  const auto o = env.reset(1);
+  const auto r = env.step(0);
+  CHECK(r.observation.cell == layout->lattice().neighbour(o.cell, 0));
+  CHECK(r.tau < 0.3);
+  // Against the bounds' wall the cell cannot change: the command is held for max_interval.
+  world::Box2DWorld stuck(test::layout_from(R"(name: hold
+world: {bounds: [0, 0, 10, 10]}
+goal: {rect: [9, 9, 10, 10]}
+start: {points: [[0.16, 5.05]]}
+physics: {dt: 0.01}
+discretisation: {cells: [100, 100], hold: until_transition, max_interval: 0.3}
+macro_states: {uniform: [1, 1]}
+reward: {collision_cost: 5.0}
+)"), 100);
+  stuck.reset(1);
+  const auto w = stuck.step(4);  // west, into the wall
+  CHECK_THAT(w.tau, WithinRel(0.3, 1e-9));
+  CHECK(w.collided);
+  CHECK(w.contacts >= 1);
+  CHECK(w.reward < -5.0 * 0.9);  // the collision cost, discounted a little, on top of the time cost
+}
+
+TEST_CASE("a cliff patch resets the robot to its start, at rest", "[world][box2d]") {
+  const auto layout = test::layout_from(R"(name: cliff
+world:
+  bounds: [0, 0, 10, 4]
+  ground:
+    patches:
+      - {name: cliff, rect: [3, 0, 4, 4], entry_cost: 100, reset_to_start: true}
+goal: {rect: [9, 3, 10, 4]}
+start: {points: [[1.05, 2.05]]}
+discretisation: {cells: [100, 40]}
+macro_states: {uniform: [1, 1]}
+)");
+  world::Box2DWorld env(layout, 1000);
+  env.reset(1);
+  world::StepResult r;
+  int steps = 0;
+  do {
+    r = env.step(0);
+    ++steps;
+  } while (!r.restarted && steps < 200);
+  REQUIRE(r.restarted);
+  CHECK(r.observation.position.isApprox(Vec2(1.05, 2.05), 1e-6));
+  CHECK(r.observation.velocity.norm() == 0.0);
+  CHECK(r.reward < -99.0);
+  CHECK(steps >= 19);  // about 2 m at 1 m/s, in 0.1 m cells
+}

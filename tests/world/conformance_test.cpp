@@ -1,0 +1,102 @@
+// The conformance suite every world backend passes (OpenSpiel's RandomSimTest in spirit).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "cfq/world/environment.hpp"
+#include "support/layouts.hpp"
+
+using namespace cfq;
+
+namespace {
+
+struct Trajectory {
+  std::vector<double> values;
+  long long terminations = 0;
+  long long truncations = 0;
+};
+
+Trajectory random_walk(world::Environment& env, std::uint64_t seed, int episodes) {
+  core::Random policy(seed);
+  Trajectory t;
+  for (int e = 0; e < episodes; ++e) {
+    world::Observation o = env.reset(seed + static_cast<std::uint64_t>(e));
+    while (true) {
+      const world::StepResult r = env.step(static_cast<int>(policy.below(static_cast<std::uint32_t>(env.num_actions()))));
+      for (const double v : {r.observation.position.x(), r.observation.position.y(), r.observation.velocity.x(),
+                             r.observation.velocity.y(), r.reward, r.discount, r.tau, r.observation.time}) {
+        t.values.push_back(v);
+      }
+      o = r.observation;
+      t.terminations += r.terminated;
+      t.truncations += r.truncated;
+      if (r.terminated || r.truncated) break;
+    }
+  }
+  return t;
+}
+
+std::string backend_name(int i) { return i == 0 ? "grid" : "box2d"; }
+
+}  // namespace
+
+TEST_CASE("conformance: the same seed gives the identical trajectory", "[world][conformance]") {
+  for (int b = 0; b < 2; ++b) {
+    INFO(backend_name(b));
+    const auto layout = test::house_layout({"physics.backend=" + backend_name(b), "experiment.max_steps=300"});
+    const auto first = world::make_environment(layout);
+    const auto second = world::make_environment(layout);
+    const Trajectory a = random_walk(*first, 17, 3);
+    const Trajectory c = random_walk(*second, 17, 3);
+    REQUIRE(a.values.size() == c.values.size());
+    CHECK(a.values == c.values);  // bit for bit
+    // The same environment reset with the same seed repeats itself too, whatever ran before.
+    CHECK(random_walk(*first, 17, 3).values == a.values);
+    CHECK(random_walk(*first, 18, 3).values != a.values);
+  }
+}
+
+TEST_CASE("conformance: truncation exactly at the cap, never reported as termination", "[world][conformance]") {
+  for (int b = 0; b < 2; ++b) {
+    INFO(backend_name(b));
+    const auto layout = test::house_layout({"physics.backend=" + backend_name(b), "experiment.max_steps=37"});
+    const auto env = world::make_environment(layout);
+    env->reset(5);
+    // Always east from a start far from the goal (top-left): the goal cannot be reached in 37 steps.
+    for (int step = 1; step <= 37; ++step) {
+      const world::StepResult r = env->step(0);
+      CHECK_FALSE(r.terminated);
+      CHECK(r.truncated == (step == 37));
+      CHECK(env->steps() == step);
+    }
+  }
+}
+
+TEST_CASE("conformance: terminated only in the goal, and no NaN or infinite value", "[world][conformance]") {
+  for (int b = 0; b < 2; ++b) {
+    INFO(backend_name(b));
+    // A small room so that random walks reach the goal often.
+    const auto layout = test::layout_from(test::open_room, {"physics.backend=" + backend_name(b),
+                                                            "experiment.max_steps=6000"});
+    const auto env = world::make_environment(layout);
+    core::Random policy(3);
+    long long terminations = 0;
+    for (int e = 0; e < 20; ++e) {
+      env->reset(100 + static_cast<std::uint64_t>(e));
+      while (true) {
+        const auto r = env->step(static_cast<int>(policy.below(8)));
+        for (const double v : {r.observation.position.x(), r.observation.position.y(), r.observation.velocity.x(),
+                               r.observation.velocity.y(), r.reward, r.discount, r.tau}) {
+          REQUIRE(std::isfinite(v));
+        }
+        const bool in_goal = layout->scenario().goal.contains(r.observation.position);
+        REQUIRE(r.terminated == in_goal);
+        REQUIRE(r.discount > 0.0);
+        REQUIRE(r.discount <= 1.0);
+        if (r.terminated) ++terminations;
+        if (r.terminated || r.truncated) break;
+      }
+    }
+    CHECK(terminations >= 10);  // the suite saw real terminations
+  }
+}
