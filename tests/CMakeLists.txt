@@ -16,3 +16,28 @@ target_include_directories(cfq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cfq_tests PRIVATE cfq::cfq Catch2::Catch2)
 target_compile_definitions(cfq_tests PRIVATE CFQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CFQ_BINARY_DIR="${PROJECT_BINARY_DIR}")
 catch_discover_tests(cfq_tests)
+
+# The command line, as a user runs it: exit codes and the lines it prints.
+set(CFQ ${PROJECT_BINARY_DIR}/cfq)
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+set(SCENARIOS ${PROJECT_SOURCE_DIR}/scenarios)
+function(cfq_cli_test name code pattern)
+  add_test(NAME cli.${name} COMMAND bash ${EXPECT} ${code} ${pattern} ${CFQ} ${ARGN})
+endfunction()
+cfq_cli_test(check.house 0 "all constraints hold" check ${SCENARIOS}/house.yaml)
+cfq_cli_test(check.sample.box2d 0 "C2 sampled \\(box2d, 5000 random decisions.*holds \\(0 transitions"
+             check ${SCENARIOS}/house.yaml --sample 5000)
+cfq_cli_test(check.sample.grid 0 "C2 sampled \\(grid, 50000 random decisions.*holds \\(0 transitions"
+             check ${SCENARIOS}/house.yaml --sample 50000 --set physics.backend=grid)
+cfq_cli_test(check.sample.square4 1 "C2 sampled \\(box2d.*violated"
+             check ${SCENARIOS}/house.yaml --sample 20000 --set discretisation.lattice=square4)
+cfq_cli_test(check.violated 1 "split into 2 parts" check ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]")
+cfq_cli_test(check.bad 2 "^.*tests/data/bad/radius_negative.yaml:5:11: robot.radius: must be > 0, got -0.15$"
+             check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/radius_negative.yaml)
+cfq_cli_test(check.bad_set 2 "^--set:1:1: learning.gamma: must be in \\(0, 1\\], got 7$"
+             check ${SCENARIOS}/house.yaml --set learning.gamma=7)
+cfq_cli_test(check.missing_file 2 "cannot read file" check ${SCENARIOS}/no-such-file.yaml)
+cfq_cli_test(usage 2 "subcommand is required" frobnicate)
+cfq_cli_test(simulate.trace 0 "wrote .*trace.csv: 2 episodes"
+             simulate ${SCENARIOS}/house.yaml --episodes 2 --trace ${CMAKE_CURRENT_BINARY_DIR}/trace.csv
+             --set experiment.max_steps=200)

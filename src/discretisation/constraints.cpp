@@ -26,8 +26,9 @@ std::string macro_name(int m) {
   return name;
 }
 
+// atan2 of cross and dot: accurate near 0, where acos of the dot product loses half the digits.
 double angle_between(const Vec2& a, const Vec2& b) {
-  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+  return std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
 }
 
 // Each neighbour needs an action of its own (the paper: for every neighbour s' some action makes s' the most likely
