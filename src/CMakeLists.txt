@@ -16,8 +16,17 @@ add_library(cfq
   world/grid_world.cpp
   world/layout.cpp
   world/sampling.cpp
-  experiment/atomic_file.cpp
+  core/atomic_file.cpp
   experiment/trace.cpp
+  learning/cfq_learning.cpp
+  learning/coarse_q_learning.cpp
+  learning/compulsory_flow.cpp
+  learning/flow_learning.cpp
+  learning/make_agent.cpp
+  learning/q_learning.cpp
+  learning/q_table.cpp
+  learning/schedule.cpp
+  learning/value_iteration.cpp
 )
 add_library(cfq::cfq ALIAS cfq)
 target_include_directories(cfq PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

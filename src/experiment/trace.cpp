@@ -2,7 +2,7 @@
 
 #include <iomanip>
 
-#include "cfq/experiment/atomic_file.hpp"
+#include "cfq/core/atomic_file.hpp"
 
 namespace cfq::experiment {
 
@@ -19,7 +19,7 @@ Policy constant_policy(int action) {
 TraceSummary write_trace(world::Environment& environment, const discretisation::MacroStates& macro_states,
                          const Policy& policy, long long episodes, std::uint64_t seed,
                          const std::filesystem::path& file) {
-  AtomicFile out(file);
+  core::AtomicFile out(file);
   std::ofstream& csv = out.stream();
   csv << "episode,t,x,y,vx,vy,cell,macro_state,patch,action,collided,reward\n" << std::setprecision(9);
   core::Random random(seed);

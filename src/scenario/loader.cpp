@@ -217,18 +217,35 @@ LearningConfig read_learning(const Node* node) {
     MapReader f(*flow, "learning.flow");
     l.flow.n_min = f.number("n_min", 17.0, positive);
     l.flow.source = static_cast<FlowSource>(f.choice("source", 0, {"exact", "learn", "file"}));
-    l.flow.learn_steps = f.integer("learn_steps", 1'000'000, Range{1, 1e12});
+    l.flow.learn_steps = f.integer("learn_steps", l.flow.learn_steps, Range{1, 1e12});
     l.flow.file = f.string("file", "");
     if (const Node* file = flow->find("file"); file != nullptr && file->is_scalar() && !l.flow.file.empty()) {
       const std::filesystem::path path(l.flow.file);
       if (path.is_relative()) l.flow.file = (std::filesystem::path(file->where.file).parent_path() / path).string();
     }
-    l.flow.gamma = f.number("gamma", 1.0, half_open_unit);
-    l.flow.alpha = read_schedule(f.optional("alpha"), "learning.flow.alpha", l.flow.alpha, half_open_unit);
+    l.flow.gamma = f.number("gamma", l.flow.gamma, half_open_unit);
+    if (const Node* alpha = f.optional("alpha")) {
+      if (alpha->is_scalar() && alpha->scalar == "visits") {
+        l.flow.alpha.reset();
+      } else {
+        l.flow.alpha = read_schedule(alpha, "learning.flow.alpha", *l.flow.alpha, half_open_unit);
+      }
+    }
+    l.flow.online_epsilon = f.number("online_epsilon", 1e-3, positive);
     f.finish();
     if (l.flow.source == FlowSource::file && l.flow.file.empty()) {
       fail(*flow, "learning.flow.file", "required when learning.flow.source is file");
     }
+  }
+  if (const Node* cfq = reader.optional("cfq")) {
+    MapReader c(*cfq, "learning.cfq");
+    l.cfq.pi_tf = static_cast<PiTfRule>(c.choice("pi_tf", 0, {"safe", "literal"}));
+    l.cfq.check_entry = c.boolean("check_entry", true);
+    l.cfq.flow_only_in_rtf = c.boolean("flow_only_in_rtf", true);
+    if (const Node* timeout = c.optional("macro_timeout"); timeout != nullptr && !(timeout->is_scalar() && timeout->scalar == "auto")) {
+      l.cfq.macro_timeout = as_integer(*timeout, "learning.cfq.macro_timeout", Range{0, 1e12});
+    }
+    c.finish();
   }
   reader.finish();
   return l;

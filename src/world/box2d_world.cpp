@@ -144,6 +144,13 @@ void Box2DWorld::build_walls() {
 
 Vec2 Box2DWorld::position() const { return from_b2(robot_->GetPosition()); }
 
+bool Box2DWorld::touching_wall() const {
+  for (const b2ContactEdge* edge = robot_->GetContactList(); edge != nullptr; edge = edge->next) {
+    if (edge->contact->IsTouching()) return true;
+  }
+  return false;
+}
+
 void Box2DWorld::place(const Vec2& position) {
   robot_->SetTransform(to_b2(position), 0.0F);
   robot_->SetLinearVelocity(b2Vec2(0.0F, 0.0F));
@@ -164,6 +171,12 @@ Observation Box2DWorld::observe() const {
 Observation Box2DWorld::do_reset(core::Random& random) {
   time_ = 0.0;
   place(layout().sample_start(random));
+  return observe();
+}
+
+Observation Box2DWorld::do_reset_at(const Vec2& position) {
+  time_ = 0.0;
+  place(position);
   return observe();
 }
 
@@ -205,10 +218,12 @@ StepResult Box2DWorld::do_step(int action, core::Random& random) {
     time_ += dt;
     const double discount = discount_table_[k];
     if (contacts_->began > 0) {
-      result.collided = true;
       result.contacts += contacts_->began;
       result.reward -= discount * s.reward.collision_cost * contacts_->began;
     }
+    // Collided: touching a wall at any substep. Pushing on along a wall begins no new contact, but it is a collision
+    // for the learners (Coarse Q-learning's random action, the flow's r = 0).
+    result.collided = result.collided || contacts_->began > 0 || touching_wall();
 
     const Vec2 p = position();
     const int patch = layout().patch_at(p);

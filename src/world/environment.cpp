@@ -20,6 +20,12 @@ Observation Environment::reset(std::optional<std::uint64_t> seed) {
   return observation_;
 }
 
+Observation Environment::reset_at(const Vec2& position) {
+  steps_ = 0;
+  observation_ = do_reset_at(position);
+  return observation_;
+}
+
 void Environment::check_action(int action) const {
   if (action < 0 || action >= num_actions()) {
     throw std::out_of_range("action " + std::to_string(action) + " is not in [0, " + std::to_string(num_actions()) + ")");

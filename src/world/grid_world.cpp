@@ -41,6 +41,12 @@ Observation GridWorld::do_reset(core::Random& random) {
   return observe();
 }
 
+Observation GridWorld::do_reset_at(const Vec2& position) {
+  time_ = 0.0;
+  place(position);
+  return observe();
+}
+
 StepResult GridWorld::do_step(int action, core::Random& random) {
   const auto& reward = layout().scenario().reward;
   const int num_actions = lattice_.num_actions();

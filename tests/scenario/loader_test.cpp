@@ -71,8 +71,15 @@ TEST_CASE("defaults are filled when only the required keys are given", "[scenari
   CHECK(s.learning.epsilon.decay == 0.99975);
   CHECK(s.learning.flow.n_min == 17.0);
   CHECK(s.learning.flow.source == FlowSource::exact);
-  CHECK(s.learning.flow.learn_steps == 1'000'000);
-  CHECK(s.learning.flow.gamma == 1.0);
+  CHECK(s.learning.flow.learn_steps == 10'000'000);
+  CHECK(s.learning.flow.gamma == 0.97);
+  REQUIRE(s.learning.flow.alpha.has_value());
+  CHECK(s.learning.flow.alpha->initial == 0.5);
+  CHECK(s.learning.flow.alpha->decay == 1.0);
+  CHECK(s.learning.flow.online_epsilon == 1e-3);
+  CHECK(s.learning.cfq.pi_tf == cfq::scenario::PiTfRule::safe);
+  CHECK(s.learning.cfq.check_entry);
+  CHECK_FALSE(s.learning.cfq.macro_timeout.has_value());  // auto
   CHECK(s.experiment.runs == 200);
   CHECK(s.experiment.episodes == 10'000);
   CHECK(s.experiment.block == 50);
@@ -137,7 +144,9 @@ learning:
   time_unit: 0.25
   alpha: {initial: 0.5, decay: 0.999}
   epsilon: {initial: 0.1, decay: 0.9}
-  flow: {n_min: 12, source: learn, learn_steps: 5000, gamma: 0.9, alpha: {initial: 0.2, decay: 0.99}}
+  flow: {n_min: 12, source: learn, learn_steps: 5000, gamma: 0.9, alpha: {initial: 0.2, decay: 0.99},
+         online_epsilon: 0.01}
+  cfq: {pi_tf: literal, check_entry: false, macro_timeout: 0}
 experiment:
   runs: 3
   episodes: 100
@@ -209,8 +218,13 @@ output: {dir: out/full, plots: false}
   CHECK(s.learning.flow.source == FlowSource::learn);
   CHECK(s.learning.flow.learn_steps == 5000);
   CHECK(s.learning.flow.gamma == 0.9);
-  CHECK(s.learning.flow.alpha.initial == 0.2);
-  CHECK(s.learning.flow.alpha.decay == 0.99);
+  REQUIRE(s.learning.flow.alpha.has_value());
+  CHECK(s.learning.flow.alpha->initial == 0.2);
+  CHECK(s.learning.flow.alpha->decay == 0.99);
+  CHECK(s.learning.flow.online_epsilon == 0.01);
+  CHECK(s.learning.cfq.pi_tf == cfq::scenario::PiTfRule::literal);
+  CHECK_FALSE(s.learning.cfq.check_entry);
+  CHECK(s.learning.cfq.macro_timeout == 0);
   CHECK(s.experiment.runs == 3);
   CHECK(s.experiment.episodes == 100);
   CHECK(s.experiment.block == 10);

@@ -124,10 +124,23 @@ enum class FlowSource { exact, learn, file };
 struct FlowConfig {
   double n_min = 17.0;                  // N_TF^min of Definition 1
   FlowSource source = FlowSource::exact;
-  long long learn_steps = 1'000'000;    // random-walk steps of Eq. 5
+  long long learn_steps = 10'000'000;   // random-walk steps of Eq. 5 (the paper: 10^6; reading F3)
   std::string file;                     // flow file, source: file
-  double gamma = 1.0;                   // discount of Eq. 5
-  ScheduleConfig alpha{0.1, 1.0};       // learning rate of Eq. 5 (per walk)
+  double gamma = 0.97;                  // discount of Eq. 5 (the paper: 1; docs/algorithms.md, reading F1)
+  // Learning rate of Eq. 5: a schedule over walks (source learn) or episodes (cfq-online); empty = 1 / n(s, a),
+  // the sample average over visits.
+  std::optional<ScheduleConfig> alpha = ScheduleConfig{0.5, 1.0};
+  double online_epsilon = 1e-3;         // cfq-online: N_TF starts at n_min + online_epsilon (Section 5)
+};
+
+// Readings of Table 1 where the literal text does not work (docs/algorithms.md, ../NOTES traps 1-3).
+enum class PiTfRule { safe, literal };
+
+struct CfqConfig {
+  PiTfRule pi_tf = PiTfRule::safe;      // safe: pi_TF never picks an action that collides at once (N_TF < 1)
+  bool check_entry = true;              // the action chosen on entering a macro-state passes the flow's test too
+  bool flow_only_in_rtf = true;         // pi_TF takes control only inside R_TF (else Table 1's test everywhere)
+  std::optional<long long> macro_timeout;  // S steps a macro action may last in one macro-state; empty = auto, 0 = off
 };
 
 struct LearningConfig {
@@ -137,6 +150,7 @@ struct LearningConfig {
   ScheduleConfig alpha{0.3, 0.9999};
   ScheduleConfig epsilon{0.2, 0.99975};
   FlowConfig flow;
+  CfqConfig cfq;
 };
 
 struct BestQConfig {

@@ -31,6 +31,7 @@ class Box2DWorld final : public Environment {
 
  protected:
   Observation do_reset(core::Random& random) override;
+  Observation do_reset_at(const Vec2& position) override;
   StepResult do_step(int action, core::Random& random) override;
 
  private:
@@ -48,6 +49,7 @@ class Box2DWorld final : public Environment {
   void place(const Vec2& position);
   [[nodiscard]] Observation observe() const;
   [[nodiscard]] Vec2 position() const;
+  [[nodiscard]] bool touching_wall() const;
 
   std::unique_ptr<b2World> world_;
   b2Body* robot_ = nullptr;  // owned by world_

@@ -27,7 +27,7 @@ struct StepResult {
   double reward = 0.0;
   double discount = 1.0;  // gamma^(tau / time_unit), for bootstrapping
   double tau = 0.0;       // the interval, in seconds (grid world: 1 step)
-  bool collided = false;
+  bool collided = false;  // the move was blocked (grid) or the robot touched a wall (Box2D) during the step
   int contacts = 0;       // contacts that began during the step
   bool restarted = false; // a reset_to_start patch (a cliff) put the robot back at a start pose
   bool terminated = false;  // the goal was reached: the task ended
@@ -44,6 +44,8 @@ class Environment {
   // Starts an episode. With a seed, the environment's engine is reseeded first (as Gymnasium's reset(seed)); without,
   // it continues its stream.
   Observation reset(std::optional<std::uint64_t> seed = std::nullopt);
+  // Starts an episode at a given position, at rest (for the flow's random walks, which start anywhere).
+  Observation reset_at(const Vec2& position);
   // Defined here so that a call through a final backend's type inlines and devirtualises do_step (the hot loop).
   StepResult step(int action) {
     check_action(action);
@@ -64,6 +66,7 @@ class Environment {
 
  protected:
   virtual Observation do_reset(core::Random& random) = 0;
+  virtual Observation do_reset_at(const Vec2& position) = 0;
   virtual StepResult do_step(int action, core::Random& random) = 0;
 
  private:

@@ -18,6 +18,7 @@ class GridWorld final : public Environment {
 
  protected:
   Observation do_reset(core::Random& random) override;
+  Observation do_reset_at(const Vec2& position) override;
   StepResult do_step(int action, core::Random& random) override;
 
  private:

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string_view>
 
-namespace cfq::experiment {
+namespace cfq::core {
 
 class AtomicFile {
  public:
@@ -28,4 +28,4 @@ class AtomicFile {
 
 void write_file_atomically(const std::filesystem::path& target, std::string_view content);
 
-}  // namespace cfq::experiment
+}  // namespace cfq::core

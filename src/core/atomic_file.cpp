@@ -1,10 +1,10 @@
-#include "cfq/experiment/atomic_file.hpp"
+#include "cfq/core/atomic_file.hpp"
 
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
 
-namespace cfq::experiment {
+namespace cfq::core {
 
 AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
   if (target_.has_parent_path()) std::filesystem::create_directories(target_.parent_path());
@@ -37,4 +37,4 @@ void write_file_atomically(const std::filesystem::path& target, std::string_view
   file.commit();
 }
 
-}  // namespace cfq::experiment
+}  // namespace cfq::core

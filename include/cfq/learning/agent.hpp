@@ -1,0 +1,42 @@
+// What every learner offers the experiment runner: learn for one episode, or run one greedy episode without learning.
+// Learners own their tables; the environment and its engine belong to the run.
+#pragma once
+
+#include <string_view>
+
+#include "cfq/core/random.hpp"
+#include "cfq/world/environment.hpp"
+
+namespace cfq::learning {
+
+struct EpisodeStats {
+  long long steps = 0;        // S-level decisions
+  double time = 0.0;          // seconds on Box2D, steps on the grid world
+  double total_reward = 0.0;  // the sum of the steps' rewards (each discounted within its own interval only)
+  long long collisions = 0;   // decisions in which a contact began
+  bool reached_goal = false;
+  bool truncated = false;
+};
+
+class Agent {
+ public:
+  virtual ~Agent() = default;
+
+  // One learning episode; `episode` (0-based) sets the schedules' alpha and epsilon.
+  virtual EpisodeStats learn_episode(world::Environment& environment, core::Random& random, long long episode) = 0;
+  // One episode of the greedy policy, learning nothing (ties broken at random).
+  virtual EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) = 0;
+  [[nodiscard]] virtual std::string_view name() const = 0;
+};
+
+// Adds one step's outcome to the episode's statistics.
+inline void record(EpisodeStats& stats, const world::StepResult& step) {
+  ++stats.steps;
+  stats.total_reward += step.reward;
+  stats.collisions += step.collided ? 1 : 0;
+  stats.time = step.observation.time;
+  stats.reached_goal = step.terminated;
+  stats.truncated = step.truncated;
+}
+
+}  // namespace cfq::learning

@@ -1,0 +1,36 @@
+// The bookkeeping of Table 1 shared by Coarse Q-learning and CFQ-Learning: the macro-state entered (m at t^macro),
+// the action chosen there (a^macro), the reward accumulated since, discounted from entry (R^macro), and the
+// discount gamma^((t - t^macro) / time_unit).
+#pragma once
+
+#include "cfq/learning/q_table.hpp"
+#include "cfq/world/environment.hpp"
+
+namespace cfq::learning {
+
+struct MacroAction {
+  int macro_state = -1;
+  int action = -1;
+  double reward = 0.0;    // R^macro
+  double discount = 1.0;  // gamma^((t - t^macro) / time_unit)
+  long long steps = 0;    // S steps since entry
+
+  void start(int m, int a) { *this = MacroAction{m, a}; }
+
+  // Table 1, steps 1-2: r(s_tn, a_tn) is discounted from t^macro (the step's own reward is discounted from t_n).
+  void add(const world::StepResult& step) {
+    reward += discount * step.reward;
+    discount *= step.discount;
+    ++steps;
+  }
+};
+
+// Table 1, step 5: Q(m, a^macro) += alpha [R^macro + gamma^(t - t^macro) max_a Q(m', a) - Q(m, a^macro)],
+// with no bootstrap when the goal ended the episode (m' < 0).
+inline void update_macro(QTable& q, const MacroAction& macro, int next_macro_state, double alpha) {
+  const double bootstrap = next_macro_state < 0 ? 0.0 : macro.discount * max_value(q, next_macro_state);
+  double& value = q(macro.macro_state, macro.action);
+  value += alpha * (macro.reward + bootstrap - value);
+}
+
+}  // namespace cfq::learning

@@ -1,0 +1,36 @@
+// Q-learning on the S lattice with the continuous-time update of Eq. 4 (Munos and Moore):
+//   Q(s, a) += alpha [R + gamma^(tau / time_unit) max_a' Q(s', a') - Q(s, a)]
+// with R and the discount from the environment's step; no bootstrap after a termination, bootstrap after a
+// truncation (a time limit is not the end of the task).
+#pragma once
+
+#include "cfq/learning/agent.hpp"
+#include "cfq/learning/q_table.hpp"
+#include "cfq/learning/schedule.hpp"
+
+namespace cfq::learning {
+
+class QLearning final : public Agent {
+ public:
+  QLearning(int num_states, int num_actions, Schedule alpha, Schedule epsilon);
+
+  EpisodeStats learn_episode(world::Environment& environment, core::Random& random, long long episode) override;
+  EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) override;
+  [[nodiscard]] std::string_view name() const override { return "q"; }
+
+  // Eq. 4 for one step.
+  void update(int state, int action, const world::StepResult& step, double alpha);
+
+  [[nodiscard]] const QTable& q() const { return q_; }
+  [[nodiscard]] QTable& q() { return q_; }
+
+ private:
+  template <class Env>
+  EpisodeStats run(Env& environment, core::Random& random, double alpha, double epsilon, bool learn);
+
+  QTable q_;
+  Schedule alpha_;
+  Schedule epsilon_;
+};
+
+}  // namespace cfq::learning

@@ -1,0 +1,133 @@
+#include "cfq/learning/cfq_learning.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "dispatch.hpp"
+
+namespace cfq::learning {
+
+std::vector<long long> automatic_macro_timeouts(const discretisation::Lattice& lattice,
+                                                const discretisation::MacroStates& macro_states) {
+  std::vector<long long> timeouts;
+  for (const std::vector<int>& cells : macro_states.cells_of_each()) {
+    int cmin = lattice.cols(), cmax = -1, rmin = lattice.rows(), rmax = -1;
+    for (const int c : cells) {
+      cmin = std::min(cmin, lattice.col_of(c));
+      cmax = std::max(cmax, lattice.col_of(c));
+      rmin = std::min(rmin, lattice.row_of(c));
+      rmax = std::max(rmax, lattice.row_of(c));
+    }
+    timeouts.push_back(cells.empty() ? 0 : 2LL * ((cmax - cmin + 1) + (rmax - rmin + 1)));
+  }
+  return timeouts;
+}
+
+CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states,
+                         std::shared_ptr<const CompulsoryFlow> flow, std::shared_ptr<CompulsoryFlow> own_flow,
+                         CfqParameters parameters, Schedule alpha, Schedule epsilon)
+    : macro_states_(std::move(macro_states)),
+      flow_(std::move(flow)),
+      own_flow_(std::move(own_flow)),
+      parameters_(std::move(parameters)),
+      q_(QTable::Zero(macro_states_->count(), flow_->num_actions())),
+      alpha_(alpha),
+      epsilon_(epsilon) {
+  if (static_cast<int>(macro_states_->table().size()) != flow_->num_states()) {
+    throw std::invalid_argument("the flow and the macro-states are over different lattices");
+  }
+  if (parameters_.macro_timeout.size() != static_cast<std::size_t>(macro_states_->count())) {
+    throw std::invalid_argument("macro_timeout needs one value per macro-state");
+  }
+  parameters_.online = own_flow_ != nullptr;
+  if (own_flow_) flow_visits_.assign(static_cast<std::size_t>(flow_->num_states()) * flow_->num_actions(), 0);
+}
+
+CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states,
+                         std::shared_ptr<const CompulsoryFlow> flow, CfqParameters parameters, Schedule alpha,
+                         Schedule epsilon)
+    : CfqLearning(std::move(macro_states), std::move(flow), nullptr, std::move(parameters), alpha, epsilon) {}
+
+CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states, CompulsoryFlow initial_flow,
+                         CfqParameters parameters, Schedule alpha, Schedule epsilon)
+    : CfqLearning(std::move(macro_states), std::make_shared<CompulsoryFlow>(std::move(initial_flow)),
+                  std::move(parameters), alpha, epsilon, OnlineTag{}) {}
+
+CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states,
+                         std::shared_ptr<CompulsoryFlow> own_flow, CfqParameters parameters, Schedule alpha,
+                         Schedule epsilon, OnlineTag)
+    : CfqLearning(std::move(macro_states), own_flow, own_flow, std::move(parameters), alpha, epsilon) {}
+
+int CfqLearning::control(int s, int a_macro, int a_previous, core::Random& random) {
+  // R5: outside R_TF the agent is in Section 4's mode 1 (obstacle free): the macro action runs.
+  if (parameters_.flow_only_in_rtf && !flow_->in_rtf(s)) return a_macro;
+  if (flow_->keeps(s, a_macro, a_previous)) return a_macro;
+  ++flow_decisions_;
+  flow_outside_rtf_ += flow_->in_rtf(s) ? 0 : 1;
+  return flow_->pi_tf(s, a_previous, random);
+}
+
+template <class Env>
+EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alpha, double epsilon, bool learn,
+                              long long episode) {
+  EpisodeStats stats;
+  int s = environment.reset(random()).cell;
+  int m = macro_states_->of(s);
+  MacroAction macro;
+  // Entering a macro-state: choose a^macro by the current policy; R3 checks it against the flow at once, with
+  // a^macro itself as the direction to keep.
+  const auto enter = [&](int state, int macro_state) {
+    macro.start(macro_state, epsilon_greedy(q_, macro_state, epsilon, random));
+    return parameters_.check_entry ? control(state, macro.action, macro.action, random) : macro.action;
+  };
+  int action = enter(s, m);
+  while (true) {
+    const world::StepResult step = environment.step(action);
+    record(stats, step);
+    macro.add(step);
+    const int s_next = step.observation.cell;
+    if (own_flow_ && learn) {
+      std::uint32_t& n = flow_visits_[static_cast<std::size_t>(s) * flow_->num_actions() + action];
+      ++n;
+      const double flow_alpha = parameters_.flow_alpha
+                                    ? parameters_.flow_alpha->initial *
+                                          std::pow(parameters_.flow_alpha->decay, static_cast<double>(episode))
+                                    : 1.0 / n;
+      own_flow_->update(s, action, step.collided || step.restarted, s_next, flow_alpha, parameters_.flow_gamma);
+    }
+    if (step.terminated) {
+      if (learn) update_macro(q_, macro, -1, alpha);
+      return stats;
+    }
+    const int m_next = macro_states_->of(s_next);
+    const long long timeout = parameters_.macro_timeout[m];
+    if (m_next >= 0 && m_next != m) {
+      // Table 1, step 5: a macro-state transition ends the macro action.
+      if (learn) update_macro(q_, macro, m_next, alpha);
+      m = m_next;
+      action = enter(s_next, m);
+    } else if (timeout > 0 && macro.steps >= timeout) {
+      // R4: a macro action that stays too long in one macro-state ends in place.
+      if (learn) update_macro(q_, macro, m, alpha);
+      action = enter(s_next, m);
+    } else {
+      action = control(s_next, macro.action, action, random);
+    }
+    if (step.truncated) {
+      if (learn && macro.steps > 0) update_macro(q_, macro, m, alpha);
+      return stats;
+    }
+    s = s_next;
+  }
+}
+
+EpisodeStats CfqLearning::learn_episode(world::Environment& environment, core::Random& random, long long episode) {
+  return dispatch(environment,
+                  [&](auto& env) { return run(env, random, alpha_.at(episode), epsilon_.at(episode), true, episode); });
+}
+
+EpisodeStats CfqLearning::greedy_episode(world::Environment& environment, core::Random& random) {
+  return dispatch(environment, [&](auto& env) { return run(env, random, 0.0, 0.0, false, 0); });
+}
+
+}  // namespace cfq::learning

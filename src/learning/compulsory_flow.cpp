@@ -1,0 +1,124 @@
+#include "cfq/learning/compulsory_flow.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "cfq/core/atomic_file.hpp"
+
+namespace cfq::learning {
+
+namespace {
+
+std::string tag_of(const discretisation::Lattice& lattice) {
+  std::ostringstream out;
+  out << discretisation::lattice_name(lattice.kind()) << ' ' << lattice.cols() << ' ' << lattice.rows() << ' '
+      << lattice.num_actions();
+  return out.str();
+}
+
+}  // namespace
+
+CompulsoryFlow::CompulsoryFlow(const discretisation::Lattice& lattice, double n_min, scenario::PiTfRule rule)
+    : n_(QTable::Zero(lattice.num_cells(), lattice.num_actions())),
+      mean_(lattice.num_cells(), 0.0),
+      n_min_(n_min),
+      rule_(rule),
+      lattice_tag_(tag_of(lattice)) {
+  if (!(n_min > 0.0)) throw std::invalid_argument("n_min must be > 0, got " + std::to_string(n_min));
+  const int a_count = lattice.num_actions();
+  compatible_.resize(static_cast<std::size_t>(a_count) * a_count);
+  for (int a = 0; a < a_count; ++a) {
+    for (int b = 0; b < a_count; ++b) {
+      // <a, b> >= 0 with a tolerance for the exact right angles of square8 and square4.
+      compatible_[a * a_count + b] = lattice.action_direction(a).dot(lattice.action_direction(b)) >= -1e-9 ? 1 : 0;
+    }
+  }
+}
+
+void CompulsoryFlow::set(int s, int a, double value) {
+  mean_[s] += (value - n_(s, a)) / num_actions();
+  n_(s, a) = value;
+}
+
+void CompulsoryFlow::fill(double value) {
+  n_.setConstant(value);
+  std::fill(mean_.begin(), mean_.end(), value);
+}
+
+int CompulsoryFlow::pi_tf(int s, int a_previous, core::Random& random) const {
+  const int a_count = num_actions();
+  const auto choose = [&](bool skip_colliding) {
+    int best = -1;
+    double best_distance = std::numeric_limits<double>::infinity();
+    int ties = 0;
+    for (int a = 0; a < a_count; ++a) {
+      if (!compatible(a_previous, a)) continue;
+      if (skip_colliding && n_(s, a) < 1.0) continue;
+      const double distance = std::abs(n_(s, a) - n_min_);
+      if (distance < best_distance) {
+        best_distance = distance;
+        best = a;
+        ties = 1;
+      } else if (distance == best_distance && random.below(static_cast<std::uint32_t>(++ties)) == 0) {
+        best = a;
+      }
+    }
+    return best;
+  };
+  if (rule_ == scenario::PiTfRule::safe) {
+    if (const int a = choose(true); a >= 0) return a;
+  }
+  return choose(false);
+}
+
+void CompulsoryFlow::update(int s, int a, bool collided, int s_next, double alpha, double gamma) {
+  const double target = collided ? 0.0 : 1.0 + gamma * mean_[s_next];
+  set(s, a, n_(s, a) + alpha * (target - n_(s, a)));
+}
+
+void CompulsoryFlow::save(const std::filesystem::path& file) const {
+  core::AtomicFile out(file);
+  std::ofstream& stream = out.stream();
+  stream << "cfq-flow 1 " << lattice_tag_ << ' ' << n_min_ << '\n';
+  stream.precision(17);
+  for (int s = 0; s < num_states(); ++s) {
+    for (int a = 0; a < num_actions(); ++a) stream << (a == 0 ? "" : " ") << n_(s, a);
+    stream << '\n';
+  }
+  out.commit();
+}
+
+CompulsoryFlow CompulsoryFlow::load(const std::filesystem::path& file, const discretisation::Lattice& lattice,
+                                    double n_min, scenario::PiTfRule rule) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read flow file '" + file.string() + "'");
+  std::string magic;
+  int version = 0;
+  std::string kind;
+  int cols = 0, rows = 0, actions = 0;
+  double saved_n_min = 0.0;
+  in >> magic >> version >> kind >> cols >> rows >> actions >> saved_n_min;
+  CompulsoryFlow flow(lattice, n_min, rule);
+  std::ostringstream tag;
+  tag << kind << ' ' << cols << ' ' << rows << ' ' << actions;
+  if (magic != "cfq-flow" || version != 1) throw std::runtime_error("'" + file.string() + "' is not a cfq flow file");
+  if (tag.str() != flow.lattice_tag_) {
+    throw std::runtime_error("flow file '" + file.string() + "' is for a " + tag.str() + " lattice, the scenario has " +
+                             flow.lattice_tag_);
+  }
+  for (int s = 0; s < flow.num_states(); ++s) {
+    for (int a = 0; a < flow.num_actions(); ++a) {
+      double value = 0.0;
+      if (!(in >> value) || !std::isfinite(value)) {
+        throw std::runtime_error("flow file '" + file.string() + "' is truncated or holds a bad value");
+      }
+      flow.set(s, a, value);
+    }
+  }
+  return flow;
+}
+
+}  // namespace cfq::learning

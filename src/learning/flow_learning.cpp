@@ -1,0 +1,137 @@
+#include "cfq/learning/flow_learning.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <stdexcept>
+
+namespace cfq::learning {
+
+std::vector<int> walk_start_cells(const world::Layout& layout) {
+  const auto& s = layout.scenario();
+  const bool grid = s.physics.backend == scenario::Backend::grid;
+  std::vector<int> cells;
+  for (int cell = 0; cell < layout.lattice().num_cells(); ++cell) {
+    if (!layout.free_space().is_free(cell)) continue;
+    if (!grid && s.world.clearance(layout.lattice().centre(cell)) < s.robot.radius) continue;
+    cells.push_back(cell);
+  }
+  return cells;
+}
+
+CompulsoryFlow learn_flow(world::Environment& environment, const scenario::FlowConfig& config,
+                          scenario::PiTfRule rule, long long steps, core::Random& random) {
+  const world::Layout& layout = environment.layout();
+  const auto& lattice = layout.lattice();
+  CompulsoryFlow flow(lattice, config.n_min, rule);
+  const std::vector<int> starts = walk_start_cells(layout);
+  if (starts.empty()) throw std::invalid_argument("no cell can start a random walk");
+  std::vector<std::uint32_t> visits(static_cast<std::size_t>(flow.num_states()) * flow.num_actions(), 0);
+  long long walks = 0;
+  int state = -1;
+  for (long long i = 0; i < steps; ++i) {
+    if (state < 0) {
+      state = environment.reset_at(lattice.centre(starts[random.below(static_cast<std::uint32_t>(starts.size()))])).cell;
+    }
+    const int action = static_cast<int>(random.below(static_cast<std::uint32_t>(flow.num_actions())));
+    const world::StepResult step = environment.step(action);
+    const std::uint32_t n = ++visits[static_cast<std::size_t>(state) * flow.num_actions() + action];
+    const double alpha = config.alpha ? config.alpha->initial * std::pow(config.alpha->decay, static_cast<double>(walks))
+                                      : 1.0 / n;
+    // A cliff (a reset_to_start patch) is an undesirable region like a wall (Section 3): r = 0, the walk ends.
+    const bool obstacle = step.collided || step.restarted;
+    flow.update(state, action, obstacle, step.observation.cell, alpha, config.gamma);
+    if (obstacle) {
+      state = -1;
+      ++walks;
+    } else {
+      state = step.observation.cell;
+    }
+  }
+  return flow;
+}
+
+CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfig& config, scenario::PiTfRule rule) {
+  const auto& s = layout.scenario();
+  const auto& free_space = layout.free_space();
+  const int n = free_space.num_cells();
+  const int a_count = free_space.num_actions();
+  const double gamma = config.gamma;
+
+  // Averaged over the uniformly random action, each executed direction is equally likely whatever the slip, so
+  //   V(s) = (1/|A|) sum_e [free(s, e)] (1 + gamma V(s_e)),  i.e.  (|A| I - gamma M) V = d
+  // with M the (symmetric) matrix of free moves and d(s) the number of free moves from s.
+  // A cliff's cells (a reset_to_start patch) are left out like walls: a move into one ends the walk like a
+  // collision, and the moves between the remaining cells stay symmetric.
+  const auto cliff = [&](int cell) {
+    const int patch = layout.patch_of_cell(cell);
+    return patch >= 0 && s.world.ground.patches[patch].reset_to_start;
+  };
+  const auto target = [&](int cell, int e) {
+    const int next = free_space.move_target(cell, e);
+    return next < 0 || cliff(next) ? -1 : next;
+  };
+  std::vector<int> index(n, -1);
+  int unknowns = 0;
+  for (int cell = 0; cell < n; ++cell) {
+    if (free_space.is_free(cell) && !cliff(cell)) index[cell] = unknowns++;
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
+  for (int cell = 0; cell < n; ++cell) {
+    if (index[cell] < 0) continue;
+    entries.emplace_back(index[cell], index[cell], static_cast<double>(a_count));
+    for (int e = 0; e < a_count; ++e) {
+      const int next = target(cell, e);
+      if (next < 0) continue;
+      rhs[index[cell]] += 1.0;
+      entries.emplace_back(index[cell], index[next], -gamma);
+    }
+  }
+  Eigen::SparseMatrix<double> system(unknowns, unknowns);
+  system.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+  if (solver.info() != Eigen::Success) {
+    throw std::runtime_error("the exact flow's system is singular: some free region has no wall to reach");
+  }
+  const Eigen::VectorXd v = solver.solve(rhs);
+
+  std::vector<double> slip(n, s.physics.slip);
+  for (int cell = 0; cell < n; ++cell) {
+    const int patch = layout.patch_of_cell(cell);
+    if (patch >= 0 && s.world.ground.patches[patch].slip) slip[cell] = *s.world.ground.patches[patch].slip;
+  }
+  CompulsoryFlow flow(layout.lattice(), config.n_min, rule);
+  std::vector<double> outcome(a_count);
+  for (int cell = 0; cell < n; ++cell) {
+    if (index[cell] < 0) continue;
+    for (int e = 0; e < a_count; ++e) {
+      const int next = target(cell, e);
+      outcome[e] = next < 0 ? 0.0 : 1.0 + gamma * v[index[next]];
+    }
+    double total = 0.0;
+    for (const double o : outcome) total += o;
+    for (int a = 0; a < a_count; ++a) {
+      // The intended direction with 1 - slip, each other with slip / (|A| - 1).
+      const double others = total - outcome[a];
+      flow.set(cell, a, (1.0 - slip[cell]) * outcome[a] + slip[cell] * others / (a_count - 1));
+    }
+  }
+  return flow;
+}
+
+CompulsoryFlow make_flow(std::shared_ptr<const world::Layout> layout, core::Random& random) {
+  const auto& learning = layout->scenario().learning;
+  const auto& config = learning.flow;
+  switch (config.source) {
+    case scenario::FlowSource::exact: return exact_flow(*layout, config, learning.cfq.pi_tf);
+    case scenario::FlowSource::file:
+      return CompulsoryFlow::load(config.file, layout->lattice(), config.n_min, learning.cfq.pi_tf);
+    case scenario::FlowSource::learn: {
+      const auto environment = world::make_environment(layout);
+      return learn_flow(*environment, config, learning.cfq.pi_tf, config.learn_steps, random);
+    }
+  }
+  throw std::logic_error("unknown flow source");
+}
+
+}  // namespace cfq::learning

@@ -1,0 +1,43 @@
+#include "cfq/learning/q_learning.hpp"
+
+#include <stdexcept>
+
+#include "cfq/world/box2d_world.hpp"
+#include "cfq/world/grid_world.hpp"
+#include "dispatch.hpp"
+
+namespace cfq::learning {
+
+QLearning::QLearning(int num_states, int num_actions, Schedule alpha, Schedule epsilon)
+    : q_(QTable::Zero(num_states, num_actions)), alpha_(alpha), epsilon_(epsilon) {
+  if (num_states < 1 || num_actions < 1) throw std::invalid_argument("Q-learning needs at least one state and action");
+}
+
+void QLearning::update(int state, int action, const world::StepResult& step, double alpha) {
+  const double bootstrap = step.terminated ? 0.0 : step.discount * max_value(q_, step.observation.cell);
+  q_(state, action) += alpha * (step.reward + bootstrap - q_(state, action));
+}
+
+template <class Env>
+EpisodeStats QLearning::run(Env& environment, core::Random& random, double alpha, double epsilon, bool learn) {
+  EpisodeStats stats;
+  int state = environment.reset(random()).cell;
+  while (true) {
+    const int action = epsilon_greedy(q_, state, epsilon, random);
+    const world::StepResult step = environment.step(action);
+    if (learn) update(state, action, step, alpha);
+    record(stats, step);
+    if (step.terminated || step.truncated) return stats;
+    state = step.observation.cell;
+  }
+}
+
+EpisodeStats QLearning::learn_episode(world::Environment& environment, core::Random& random, long long episode) {
+  return dispatch(environment, [&](auto& env) { return run(env, random, alpha_.at(episode), epsilon_.at(episode), true); });
+}
+
+EpisodeStats QLearning::greedy_episode(world::Environment& environment, core::Random& random) {
+  return dispatch(environment, [&](auto& env) { return run(env, random, 0.0, 0.0, false); });
+}
+
+}  // namespace cfq::learning
