@@ -17,6 +17,7 @@ add_library(cfq
   world/layout.cpp
   world/sampling.cpp
   core/atomic_file.cpp
+  experiment/flow_maps.cpp
   experiment/trace.cpp
   learning/cfq_learning.cpp
   learning/coarse_q_learning.cpp

@@ -8,6 +8,11 @@ add_executable(cfq_tests
   discretisation/free_space_test.cpp
   discretisation/lattice_test.cpp
   discretisation/macro_states_test.cpp
+  learning/compulsory_flow_test.cpp
+  learning/macro_learners_test.cpp
+  learning/q_learning_test.cpp
+  learning/q_table_test.cpp
+  learning/value_iteration_test.cpp
   world/box2d_world_test.cpp
   world/conformance_test.cpp
   world/grid_world_test.cpp
@@ -41,3 +46,5 @@ cfq_cli_test(usage 2 "subcommand is required" frobnicate)
 cfq_cli_test(simulate.trace 0 "wrote .*trace.csv: 2 episodes"
              simulate ${SCENARIOS}/house.yaml --episodes 2 --trace ${CMAKE_CURRENT_BINARY_DIR}/trace.csv
              --set experiment.max_steps=200)
+cfq_cli_test(flow 0 "wrote .*flow/flow.txt, n_tf_mean.csv, r_tf.csv: [0-9]+ of 8876 free cells in R_TF"
+             flow ${SCENARIOS}/house.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/flow)

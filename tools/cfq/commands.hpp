@@ -17,6 +17,7 @@ struct Subcommand {
 
 Subcommand add_check(CLI::App& app);
 Subcommand add_simulate(CLI::App& app);
+Subcommand add_flow(CLI::App& app);
 
 // The scenario options every command takes: FILE and --set KEY.PATH=VALUE.
 struct ScenarioOptions {

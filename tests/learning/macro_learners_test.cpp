@@ -1,0 +1,139 @@
+// Coarse Q-learning and CFQ-Learning: hand-computed updates on a corridor, and behaviour on the house.
+#include <catch2/catch.hpp>
+
+#include "cfq/learning/cfq_learning.hpp"
+#include "cfq/learning/coarse_q_learning.hpp"
+#include "cfq/learning/flow_learning.hpp"
+#include "cfq/learning/make_agent.hpp"
+#include "support/layouts.hpp"
+
+using namespace cfq;
+using namespace cfq::learning;
+
+namespace {
+
+// Four cells in a row, two macro-states of two cells; start in cell 0, goal in cell 3; gamma 0.5.
+const char* const corridor = R"(name: corridor
+world: {bounds: [0, 0, 4, 1]}
+goal: {rect: [3, 0, 4, 1]}
+start: {points: [[0.5, 0.5]]}
+physics: {backend: grid}
+discretisation: {lattice: square4, cells: [4, 1]}
+macro_states: {uniform: [2, 1]}
+learning: {gamma: 0.5}
+)";
+
+// Q(m0, E) = 1, Q(m1, E) = 2, the rest 0: with epsilon 0 the agent goes east. By hand, Table 1's updates:
+//   cells 0 -> 1 -> 2: R_macro = -1 + 0.5 (-1) = -1.5, discount 0.25, bootstrap max Q(m1) = 2:
+//     Q(m0, E) = 1 + 0.5 (-1.5 + 0.25 * 2 - 1) = 0
+//   cell 2 -> 3, the goal: Q(m1, E) = 2 + 0.5 (-1 - 2) = 0.5 (no bootstrap)
+void expect_corridor_updates(Agent& agent, QTable& q, const world::Layout& layout) {
+  q(0, 0) = 1.0;
+  q(1, 0) = 2.0;
+  const auto env = world::make_environment(std::make_shared<const world::Layout>(layout));
+  core::Random random(1);
+  const EpisodeStats stats = agent.learn_episode(*env, random, 0);
+  CHECK(stats.steps == 3);
+  CHECK(stats.reached_goal);
+  CHECK(q(0, 0) == Approx(0.0).margin(1e-15));
+  CHECK(q(1, 0) == Approx(0.5).epsilon(1e-15));
+  CHECK(q.sum() == Approx(0.5));
+}
+
+Schedule alpha_half() { return Schedule("alpha", 0.5, 1.0, false); }
+Schedule no_exploration() { return Schedule("epsilon", 0.0, 1.0, true); }
+
+}  // namespace
+
+TEST_CASE("Coarse Q-learning: exact arithmetic of the macro update", "[learning][coarse_q]") {
+  const auto layout = test::layout_from(corridor);
+  CoarseQLearning agent(make_macro_states(*layout), 4, alpha_half(), no_exploration());
+  expect_corridor_updates(agent, agent.q(), *layout);
+}
+
+TEST_CASE("CFQ-Learning: exact arithmetic of Table 1 where the flow stays out", "[learning][cfq]") {
+  const auto layout = test::layout_from(corridor);
+  const auto macro = make_macro_states(*layout);
+  auto flow = std::make_shared<CompulsoryFlow>(layout->lattice(), 17.0, scenario::PiTfRule::safe);
+  flow->fill(100.0);  // no state in R_TF
+  CfqParameters parameters;
+  parameters.macro_timeout = {0, 0};
+  CfqLearning agent(macro, flow, parameters, alpha_half(), no_exploration());
+  expect_corridor_updates(agent, agent.q(), *layout);
+  CHECK(agent.flow_decisions() == 0);
+}
+
+TEST_CASE("CFQ-Learning: a macro action that outlasts its timeout is updated in place", "[learning][cfq]") {
+  // The agent is pushed west into the border from cell 0 (Q(m0, W) = 1 is greedy): it never leaves m0, so after
+  // two steps the timeout ends the macro action: Q(m0, W) = 1 + 0.5 (R + discount * max Q(m0) - 1) with
+  // R = -1 + 0.5 (-1) = -1.5, discount 0.25 and max Q(m0) = 1.
+  const auto layout = test::layout_from(corridor, {"experiment.max_steps=2"});
+  const auto macro = make_macro_states(*layout);
+  auto flow = std::make_shared<CompulsoryFlow>(layout->lattice(), 17.0, scenario::PiTfRule::safe);
+  flow->fill(100.0);
+  CfqParameters parameters;
+  parameters.macro_timeout = {2, 2};
+  CfqLearning agent(macro, flow, parameters, alpha_half(), no_exploration());
+  agent.q()(0, 2) = 1.0;  // square4: E N W S, so W is 2
+  const auto env = world::make_environment(layout);
+  core::Random random(1);
+  const EpisodeStats stats = agent.learn_episode(*env, random, 0);
+  CHECK(stats.steps == 2);
+  CHECK(stats.collisions == 2);
+  CHECK(stats.truncated);
+  CHECK(agent.q()(0, 2) == Approx(1.0 + 0.5 * (-1.5 + 0.25 * 1.0 - 1.0)));
+}
+
+TEST_CASE("after learning on the house, CFQ collides far less than Coarse Q, and its flow acts only in R_TF",
+          "[learning][cfq][slow]") {
+  const auto layout = test::house_layout({"physics.backend=grid"});
+  const auto macro = make_macro_states(*layout);
+  core::Random flow_random(3);
+  const auto flow = std::make_shared<const CompulsoryFlow>(make_flow(layout, flow_random));
+  const auto collisions_after_learning = [&](Agent& agent) {
+    const auto env = world::make_environment(layout);
+    core::Random random(21);
+    double collisions = 0.0;
+    for (int e = 0; e < 1500; ++e) {
+      const EpisodeStats stats = agent.learn_episode(*env, random, e);
+      if (e >= 1300) collisions += static_cast<double>(stats.collisions) / 200.0;
+    }
+    return collisions;
+  };
+  CoarseQLearning coarse(macro, 8, Schedule("alpha", 0.3, 0.9999, false), Schedule("epsilon", 0.2, 0.99975, true));
+  CfqParameters parameters;
+  parameters.macro_timeout = automatic_macro_timeouts(layout->lattice(), *macro);
+  CfqLearning cfq(macro, flow, parameters, Schedule("alpha", 0.3, 0.9999, false), Schedule("epsilon", 0.2, 0.99975, true));
+  const double coarse_collisions = collisions_after_learning(coarse);
+  const double cfq_collisions = collisions_after_learning(cfq);
+  INFO("coarse " << coarse_collisions << " cfq " << cfq_collisions);
+  CHECK(coarse_collisions > 10.0);  // measured about 60 per episode
+  CHECK(cfq_collisions < 0.1 * coarse_collisions);
+  CHECK(cfq.flow_decisions() > 1000);
+  CHECK(cfq.flow_decisions_outside_rtf() == 0);
+
+  // Table 1 read literally (R5 off) lets pi_TF act one step before R_TF too.
+  parameters.flow_only_in_rtf = false;
+  CfqLearning literal(macro, flow, parameters, Schedule("alpha", 0.3, 0.9999, false),
+                      Schedule("epsilon", 0.2, 0.99975, true));
+  (void)collisions_after_learning(literal);
+  CHECK(literal.flow_decisions_outside_rtf() > 0);
+}
+
+TEST_CASE("on-line CFQ starts with no flow and learns R_TF from its own collisions", "[learning][cfq]") {
+  const auto layout = test::house_layout({"physics.backend=grid", "learning.algorithm=cfq-online"});
+  const auto macro = make_macro_states(*layout);
+  const auto agent = make_agent({layout, macro, nullptr});
+  auto& online = dynamic_cast<CfqLearning&>(*agent);
+  const auto rtf_cells = [&] {
+    int count = 0;
+    for (int s = 0; s < layout->lattice().num_cells(); ++s) count += online.flow().in_rtf(s) ? 1 : 0;
+    return count;
+  };
+  CHECK(rtf_cells() == 0);
+  const auto env = world::make_environment(layout);
+  core::Random random(2);
+  for (int e = 0; e < 200; ++e) (void)agent->learn_episode(*env, random, e);
+  CHECK(rtf_cells() > 100);
+  CHECK(online.flow_decisions() > 0);
+}
