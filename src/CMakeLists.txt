@@ -19,6 +19,7 @@ add_library(cfq
   core/atomic_file.cpp
   experiment/flow_maps.cpp
   experiment/trace.cpp
+  learning/best_q.cpp
   learning/cfq_learning.cpp
   learning/coarse_q_learning.cpp
   learning/compulsory_flow.cpp
