@@ -1,6 +1,7 @@
 add_library(cfq
   scenario/config.cpp
   scenario/document.cpp
+  scenario/emit.cpp
   scenario/error.cpp
   scenario/geometry.cpp
   scenario/loader.cpp

@@ -3,6 +3,7 @@ include(Catch)
 add_executable(cfq_tests
   main.cpp
   scenario/bad_corpus_test.cpp
+  scenario/emit_test.cpp
   scenario/loader_test.cpp
   discretisation/constraints_test.cpp
   discretisation/free_space_test.cpp

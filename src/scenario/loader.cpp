@@ -35,18 +35,27 @@ Circle as_circle(const Node& node, const std::string& path) {
   return circle;
 }
 
-// A region given by exactly one of rect, polygon or circle in `reader`'s map.
+// A region: the union of any of rect, rects, polygon, polygons, circle and circles in `reader`'s map.
 std::optional<Region> read_region(MapReader& reader) {
-  const Node* rect = reader.optional("rect");
-  const Node* polygon = reader.optional("polygon");
-  const Node* circle = reader.optional("circle");
-  const int given = (rect != nullptr) + (polygon != nullptr) + (circle != nullptr);
-  if (given == 0) return std::nullopt;
-  if (given > 1) fail(reader.node(), reader.path(), "give only one of rect, polygon and circle");
   Region region;
-  if (rect != nullptr) region.rects.push_back(as_rect(*rect, reader.child_path("rect")));
-  if (polygon != nullptr) region.polygons.push_back(as_polygon(*polygon, reader.child_path("polygon")));
-  if (circle != nullptr) region.circles.push_back(as_circle(*circle, reader.child_path("circle")));
+  if (const Node* rect = reader.optional("rect")) region.rects.push_back(as_rect(*rect, reader.child_path("rect")));
+  if (const Node* polygon = reader.optional("polygon")) {
+    region.polygons.push_back(as_polygon(*polygon, reader.child_path("polygon")));
+  }
+  if (const Node* circle = reader.optional("circle")) {
+    region.circles.push_back(as_circle(*circle, reader.child_path("circle")));
+  }
+  const auto each = [&](std::string_view key, auto&& read) {
+    const Node* list = reader.optional(key);
+    if (list == nullptr) return;
+    const std::string path = reader.child_path(key);
+    if (!list->is_sequence()) fail(*list, path, "expected a list");
+    for (std::size_t i = 0; i < list->items.size(); ++i) read(list->items[i], path + "[" + std::to_string(i) + "]");
+  };
+  each("rects", [&](const Node& n, const std::string& p) { region.rects.push_back(as_rect(n, p)); });
+  each("polygons", [&](const Node& n, const std::string& p) { region.polygons.push_back(as_polygon(n, p)); });
+  each("circles", [&](const Node& n, const std::string& p) { region.circles.push_back(as_circle(n, p)); });
+  if (region.empty()) return std::nullopt;
   return region;
 }
 
@@ -133,7 +142,10 @@ WorldParse read_world(const Node& node) {
   const Node* map = reader.optional("map");
   const Node* ascii = reader.optional("ascii");
   if (map != nullptr && ascii != nullptr) fail(*ascii, "world.ascii", "give either world.map or world.ascii, not both");
-  if (map != nullptr) world.raster = load_ros_map(*map, "world.map");
+  if (map != nullptr) {
+    world.raster = load_ros_map(*map, "world.map");
+    world.map_file = std::filesystem::absolute(std::filesystem::path(map->where.file).parent_path() / map->scalar).lexically_normal().string();
+  }
   if (ascii != nullptr) {
     std::vector<std::string> names;
     for (const Patch& p : world.ground.patches) names.push_back(p.name);
@@ -366,6 +378,7 @@ MacroStatesConfig read_macro_states(const Node* node, const std::string& base_fi
   const std::string name = as_string(*labels, "macro_states.labels");
   std::filesystem::path path(name);
   if (path.is_relative()) path = std::filesystem::path(labels->where.file.empty() ? base_file : labels->where.file).parent_path() / path;
+  m.labels_file = std::filesystem::absolute(path).lexically_normal().string();
   GreyImage image;
   try {
     image = read_pgm(path);
@@ -417,7 +430,7 @@ Scenario parse_scenario(const Node& document) {
     MapReader g(*goal, "goal");
     std::optional<Region> region = read_region(g);
     g.finish();
-    if (!region) fail(*goal, "goal", "give one of rect, polygon and circle");
+    if (!region) fail(*goal, "goal", "give a rect, rects, polygon, polygons, circle or circles");
     s.goal = std::move(*region);
   } else if (world.ascii && !world.ascii->goal_cells.empty()) {
     s.goal.rects = world.ascii->goal_cells;

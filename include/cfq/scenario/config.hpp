@@ -44,6 +44,7 @@ struct GroundConfig {
 
 struct WorldConfig {
   Rect bounds;
+  std::string map_file;           // the ROS map's YAML (absolute), when the raster came from one
   std::optional<Raster> raster;   // occupied cells of a ROS map or an ASCII map
   std::vector<Polygon> walls;     // extra static walls, each a convex polygon
   GroundConfig ground;
@@ -104,6 +105,7 @@ struct MacroStatesConfig {
   int blocks_y = 4;
   std::vector<Rect> rects;
   LabelImage labels;
+  std::string labels_file;  // the label image (absolute)
 };
 
 struct RewardConfig {
