@@ -19,6 +19,10 @@ add_library(cfq
   world/sampling.cpp
   core/atomic_file.cpp
   experiment/flow_maps.cpp
+  experiment/outputs.cpp
+  experiment/recording_environment.cpp
+  experiment/run_record.cpp
+  experiment/runner.cpp
   experiment/trace.cpp
   learning/best_q.cpp
   learning/cfq_learning.cpp

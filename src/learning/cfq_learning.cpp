@@ -121,6 +121,16 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
   }
 }
 
+void CfqLearning::save_tables(const std::filesystem::path& dir) const {
+  save_table(q_, "q", dir / "q.txt");
+  flow_->save(dir / "flow.txt");
+}
+
+void CfqLearning::load_tables(const std::filesystem::path& dir) {
+  q_ = load_table("q", q_.rows(), q_.cols(), dir / "q.txt");
+  if (own_flow_) own_flow_->load_values(dir / "flow.txt");
+}
+
 EpisodeStats CfqLearning::learn_episode(world::Environment& environment, core::Random& random, long long episode) {
   return dispatch(environment,
                   [&](auto& env) { return run(env, random, alpha_.at(episode), epsilon_.at(episode), true, episode); });

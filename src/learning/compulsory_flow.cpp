@@ -91,8 +91,7 @@ void CompulsoryFlow::save(const std::filesystem::path& file) const {
   out.commit();
 }
 
-CompulsoryFlow CompulsoryFlow::load(const std::filesystem::path& file, const discretisation::Lattice& lattice,
-                                    double n_min, scenario::PiTfRule rule) {
+void CompulsoryFlow::load_values(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read flow file '" + file.string() + "'");
   std::string magic;
@@ -101,7 +100,7 @@ CompulsoryFlow CompulsoryFlow::load(const std::filesystem::path& file, const dis
   int cols = 0, rows = 0, actions = 0;
   double saved_n_min = 0.0;
   in >> magic >> version >> kind >> cols >> rows >> actions >> saved_n_min;
-  CompulsoryFlow flow(lattice, n_min, rule);
+  CompulsoryFlow& flow = *this;
   std::ostringstream tag;
   tag << kind << ' ' << cols << ' ' << rows << ' ' << actions;
   if (magic != "cfq-flow" || version != 1) throw std::runtime_error("'" + file.string() + "' is not a cfq flow file");
@@ -118,6 +117,12 @@ CompulsoryFlow CompulsoryFlow::load(const std::filesystem::path& file, const dis
       flow.set(s, a, value);
     }
   }
+}
+
+CompulsoryFlow CompulsoryFlow::load(const std::filesystem::path& file, const discretisation::Lattice& lattice,
+                                    double n_min, scenario::PiTfRule rule) {
+  CompulsoryFlow flow(lattice, n_min, rule);
+  flow.load_values(file);
   return flow;
 }
 

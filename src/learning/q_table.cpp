@@ -1,5 +1,12 @@
 #include "cfq/learning/q_table.hpp"
 
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "cfq/core/atomic_file.hpp"
+
 namespace cfq::learning {
 
 int greedy_action(const QTable& q, int state, core::Random& random) {
@@ -25,6 +32,46 @@ int greedy_action(const QTable& q, int state, core::Random& random) {
 int epsilon_greedy(const QTable& q, int state, double epsilon, core::Random& random) {
   if (epsilon > 0.0 && random.bernoulli(epsilon)) return static_cast<int>(random.below(static_cast<std::uint32_t>(q.cols())));
   return greedy_action(q, state, random);
+}
+
+void save_table(const QTable& table, std::string_view kind, const std::filesystem::path& file) {
+  core::AtomicFile out(file);
+  std::ofstream& stream = out.stream();
+  stream << "cfq-table 1 " << kind << ' ' << table.rows() << ' ' << table.cols() << '\n';
+  stream.precision(17);
+  for (Eigen::Index r = 0; r < table.rows(); ++r) {
+    for (Eigen::Index c = 0; c < table.cols(); ++c) stream << (c == 0 ? "" : " ") << table(r, c);
+    stream << '\n';
+  }
+  out.commit();
+}
+
+QTable load_table(std::string_view kind, Eigen::Index rows, Eigen::Index cols, const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read table '" + file.string() + "'");
+  std::string magic;
+  int version = 0;
+  std::string saved_kind;
+  Eigen::Index saved_rows = 0;
+  Eigen::Index saved_cols = 0;
+  in >> magic >> version >> saved_kind >> saved_rows >> saved_cols;
+  if (magic != "cfq-table" || version != 1 || saved_kind != kind) {
+    throw std::runtime_error("'" + file.string() + "' is not a cfq " + std::string(kind) + " table");
+  }
+  if (saved_rows != rows || saved_cols != cols) {
+    throw std::runtime_error("table '" + file.string() + "' is " + std::to_string(saved_rows) + " x " +
+                             std::to_string(saved_cols) + ", the scenario needs " + std::to_string(rows) + " x " +
+                             std::to_string(cols));
+  }
+  QTable table(rows, cols);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    for (Eigen::Index c = 0; c < cols; ++c) {
+      if (!(in >> table(r, c)) || !std::isfinite(table(r, c))) {
+        throw std::runtime_error("table '" + file.string() + "' is truncated or holds a bad value");
+      }
+    }
+  }
+  return table;
 }
 
 }  // namespace cfq::learning

@@ -2,6 +2,7 @@
 // Learners own their tables; the environment and its engine belong to the run.
 #pragma once
 
+#include <filesystem>
 #include <string_view>
 
 #include "cfq/core/random.hpp"
@@ -27,6 +28,10 @@ class Agent {
   // One episode of the greedy policy, learning nothing (ties broken at random).
   virtual EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) = 0;
   [[nodiscard]] virtual std::string_view name() const = 0;
+
+  // The learnt tables, as files in `dir` (q.txt; flow.txt for CFQ), and back, for replaying a learnt policy.
+  virtual void save_tables(const std::filesystem::path& dir) const = 0;
+  virtual void load_tables(const std::filesystem::path& dir) = 0;
 };
 
 // Adds one step's outcome to the episode's statistics.

@@ -41,6 +41,9 @@ class CfqLearning final : public Agent {
   EpisodeStats learn_episode(world::Environment& environment, core::Random& random, long long episode) override;
   EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) override;
   [[nodiscard]] std::string_view name() const override { return parameters_.online ? "cfq-online" : "cfq"; }
+  void save_tables(const std::filesystem::path& dir) const override;
+  // Loads q.txt; and flow.txt into the on-line agent's own flow (an off-line agent keeps the flow it was given).
+  void load_tables(const std::filesystem::path& dir) override;
 
   [[nodiscard]] const QTable& q() const { return q_; }
   [[nodiscard]] QTable& q() { return q_; }

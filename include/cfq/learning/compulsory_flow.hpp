@@ -53,6 +53,8 @@ class CompulsoryFlow {
   // A text file: a header line `cfq-flow 1 LATTICE COLS ROWS ACTIONS N_MIN`, then one line of |A| values per state.
   void save(const std::filesystem::path& file) const;
   // Throws std::runtime_error when the file is unreadable or its lattice differs from `lattice`.
+  // Replaces the values by those of a saved flow over the same lattice.
+  void load_values(const std::filesystem::path& file);
   static CompulsoryFlow load(const std::filesystem::path& file, const discretisation::Lattice& lattice,
                              double n_min, scenario::PiTfRule rule);
 

@@ -1,0 +1,30 @@
+// The files of an output directory (docs/reproduction.md lists them): curves.csv, summary.json, config.yaml, the
+// per-variant maps, and the table printed at the end of `cfq run`.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "cfq/discretisation/macro_states.hpp"
+#include "cfq/experiment/runner.hpp"
+#include "cfq/learning/q_table.hpp"
+#include "cfq/world/layout.hpp"
+
+namespace cfq::experiment {
+
+// Greedy episodes of each variant's first run written to traces/VARIANT.csv.
+inline constexpr int sample_trajectories = 5;
+
+// maps/VARIANT.csv: col, row, x, y, free, goal, patch, macro_state, greedy_action (of the learnt table; -1 where
+// all its actions are equal, i.e. never learnt). `on_cells`: the table is over S (Q-learning), else over M.
+void write_cell_map(const world::Layout& layout, const discretisation::MacroStates& macro_states,
+                    const learning::QTable& q, bool on_cells, const std::filesystem::path& file);
+
+// curves.csv (tidy: variant, run, block_end_episode, mean_steps, mean_time_s, mean_return, collisions) and
+// summary.json, atomically; config.yaml, the effective scenario with every default.
+void write_outputs(const ExperimentResult& result, const std::filesystem::path& out);
+
+// The table `cfq run` prints: per variant the final means over the last final_window episodes, with standard errors.
+[[nodiscard]] std::string summary_table(const ExperimentResult& result);
+
+}  // namespace cfq::experiment

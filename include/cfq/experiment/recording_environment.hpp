@@ -1,0 +1,43 @@
+// An environment that forwards to another and records every decision, so that any agent's episodes (a learnt
+// policy replayed greedily, a random walk) can be written as a trace.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "cfq/discretisation/macro_states.hpp"
+#include "cfq/world/environment.hpp"
+
+namespace cfq::experiment {
+
+struct TraceRow {
+  long long episode = 0;
+  world::Observation before;  // the state in which the action was chosen
+  int action = 0;
+  bool collided = false;
+  double reward = 0.0;
+};
+
+class RecordingEnvironment final : public world::Environment {
+ public:
+  explicit RecordingEnvironment(std::unique_ptr<world::Environment> inner);
+
+  [[nodiscard]] const std::vector<TraceRow>& rows() const { return rows_; }
+  [[nodiscard]] long long episodes() const { return episode_ + 1; }
+
+  // Columns episode, t, x, y, vx, vy, cell, macro_state, patch, action, collided, reward; written atomically.
+  void write_csv(const std::filesystem::path& file, const discretisation::MacroStates& macro_states) const;
+
+ protected:
+  world::Observation do_reset(core::Random& random) override;
+  world::Observation do_reset_at(const world::Vec2& position) override;
+  world::StepResult do_step(int action, core::Random& random) override;
+
+ private:
+  std::unique_ptr<world::Environment> inner_;
+  std::vector<TraceRow> rows_;
+  long long episode_ = -1;
+};
+
+}  // namespace cfq::experiment

@@ -1,0 +1,64 @@
+// The experiment runner: every variant x run, spread over threads with OpenMP. Each run's seed is derived from
+// (scenario seed, variant name, run index) and each run writes its own record, so every output is the same bytes
+// whatever the thread count, and an interrupted experiment resumes where it stopped.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "cfq/experiment/run_record.hpp"
+#include "cfq/scenario/config.hpp"
+
+namespace cfq::experiment {
+
+struct Progress {
+  long long episodes_done = 0;
+  long long episodes_total = 0;
+  int runs_done = 0;
+  int runs_total = 0;
+};
+
+struct RunnerOptions {
+  std::filesystem::path out;
+  int threads = 0;     // 0 = experiment.threads of the first variant, and 0 there = all cores
+  bool resume = false; // keep the run records already in `out` (of the same configuration)
+  std::function<void(const Progress&)> on_progress;  // called from one thread at a time, a few times a second
+  const std::atomic<bool>* stop = nullptr;           // set (by a signal handler) to stop after the runs under way
+};
+
+struct VariantResult {
+  scenario::Scenario scenario;
+  int states = 0;
+  int free_states = 0;
+  int macro_states = 0;
+  int actions = 0;
+  std::vector<RunRecord> runs;             // in run order
+  std::optional<double> optimal_mean_steps;
+  std::vector<double> best_q_runs;          // the mean steps of each Best-Q run
+  double seconds = 0.0;                     // thread time spent in this variant's runs (this session)
+  long long decisions = 0;                  // decisions in this session's runs
+};
+
+struct ExperimentResult {
+  std::vector<VariantResult> variants;
+  bool complete = true;   // false when stopped: some runs are missing
+  int threads = 1;
+  double wall_seconds = 0.0;
+  int runs_resumed = 0;
+};
+
+// The seed of run `run` of a variant.
+[[nodiscard]] std::uint64_t run_seed(const scenario::Scenario& variant, int run);
+// A hash of everything in a variant that changes its results (not runs, threads or output): records of another
+// fingerprint are not resumed.
+[[nodiscard]] std::uint64_t fingerprint(const scenario::Scenario& variant);
+// The variant's name as a file name.
+[[nodiscard]] std::string file_name(const std::string& variant);
+
+[[nodiscard]] ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
+                                              const RunnerOptions& options);
+
+}  // namespace cfq::experiment

@@ -1,0 +1,176 @@
+#include "cfq/experiment/outputs.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cfq/core/atomic_file.hpp"
+#include "cfq/scenario/emit.hpp"
+
+namespace cfq::experiment {
+
+namespace {
+
+constexpr const char* algorithm_names[] = {"q", "coarse-q", "cfq", "cfq-online"};
+
+std::string format(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", v);
+  return text;
+}
+
+struct MeanError {
+  double mean = 0.0;
+  double stderr_ = 0.0;
+};
+
+// Mean and standard error of the mean over runs.
+template <class Value>
+MeanError over_runs(const std::vector<RunRecord>& runs, Value value) {
+  MeanError m;
+  if (runs.empty()) return m;
+  for (const RunRecord& r : runs) m.mean += value(r);
+  m.mean /= static_cast<double>(runs.size());
+  if (runs.size() < 2) return m;
+  double squares = 0.0;
+  for (const RunRecord& r : runs) squares += (value(r) - m.mean) * (value(r) - m.mean);
+  m.stderr_ = std::sqrt(squares / static_cast<double>(runs.size() - 1) / static_cast<double>(runs.size()));
+  return m;
+}
+
+nlohmann::json means_json(const std::vector<RunRecord>& runs, const EpisodeMeans RunRecord::*window) {
+  const auto field = [&](double EpisodeMeans::*member) {
+    const MeanError m = over_runs(runs, [&](const RunRecord& r) { return (r.*window).*member; });
+    return std::make_pair(m.mean, m.stderr_);
+  };
+  nlohmann::json j;
+  for (const auto& [key, member] : {std::pair{"mean_steps", &EpisodeMeans::steps}, std::pair{"mean_time_s", &EpisodeMeans::time},
+                                    std::pair{"mean_return", &EpisodeMeans::reward}, std::pair{"collisions", &EpisodeMeans::collisions}}) {
+    const auto [mean, error] = field(member);
+    j[key] = mean;
+    j[std::string(key) + "_stderr"] = error;
+  }
+  return j;
+}
+
+nlohmann::json curve_json(const VariantResult& v) {
+  nlohmann::json curve = nlohmann::json::array();
+  if (v.runs.empty()) return curve;
+  for (std::size_t b = 0; b < v.runs.front().blocks.size(); ++b) {
+    const auto block = [&](double EpisodeMeans::*member) {
+      return over_runs(v.runs, [&](const RunRecord& r) { return r.blocks[b].means.*member; });
+    };
+    const MeanError steps = block(&EpisodeMeans::steps);
+    const MeanError time = block(&EpisodeMeans::time);
+    const MeanError reward = block(&EpisodeMeans::reward);
+    const MeanError collisions = block(&EpisodeMeans::collisions);
+    curve.push_back({{"block_end_episode", v.runs.front().blocks[b].end_episode},
+                     {"mean_steps", steps.mean}, {"mean_steps_stderr", steps.stderr_},
+                     {"mean_time_s", time.mean}, {"mean_time_s_stderr", time.stderr_},
+                     {"mean_return", reward.mean}, {"mean_return_stderr", reward.stderr_},
+                     {"collisions", collisions.mean}, {"collisions_stderr", collisions.stderr_}});
+  }
+  return curve;
+}
+
+std::string algorithm_of(const scenario::Scenario& s) { return algorithm_names[static_cast<int>(s.learning.algorithm)]; }
+
+}  // namespace
+
+void write_cell_map(const world::Layout& layout, const discretisation::MacroStates& macro_states,
+                    const learning::QTable& q, bool on_cells, const std::filesystem::path& file) {
+  const auto& lattice = layout.lattice();
+  std::ostringstream csv;
+  csv.precision(9);
+  csv << "col,row,x,y,free,goal,patch,macro_state,greedy_action\n";
+  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
+    const int m = macro_states.of(cell);
+    const int row_index = on_cells ? cell : m;
+    int greedy = -1;
+    if (row_index >= 0 && q.row(row_index).maxCoeff() > q.row(row_index).minCoeff()) q.row(row_index).maxCoeff(&greedy);
+    const auto centre = lattice.centre(cell);
+    csv << lattice.col_of(cell) << ',' << lattice.row_of(cell) << ',' << centre.x() << ',' << centre.y() << ','
+        << (layout.free_space().is_free(cell) ? 1 : 0) << ',' << (layout.is_goal_cell(cell) ? 1 : 0) << ','
+        << layout.patch_of_cell(cell) << ',' << m << ',' << greedy << '\n';
+  }
+  core::write_file_atomically(file, csv.str());
+}
+
+void write_outputs(const ExperimentResult& result, const std::filesystem::path& out) {
+  std::ostringstream curves;
+  curves << "variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions\n";
+  nlohmann::json summary;
+  summary["variants"] = nlohmann::json::array();
+  std::vector<scenario::Scenario> scenarios;
+  for (const VariantResult& v : result.variants) {
+    scenarios.push_back(v.scenario);
+    for (std::size_t r = 0; r < v.runs.size(); ++r) {
+      for (const BlockMeans& b : v.runs[r].blocks) {
+        curves << v.scenario.variant << ',' << r << ',' << b.end_episode << ',' << format(b.means.steps) << ','
+               << format(b.means.time) << ',' << format(b.means.reward) << ',' << format(b.means.collisions) << '\n';
+      }
+    }
+    const auto& e = v.scenario.experiment;
+    nlohmann::json j{{"name", v.scenario.variant},
+                     {"algorithm", algorithm_of(v.scenario)},
+                     {"backend", v.scenario.physics.backend == scenario::Backend::grid ? "grid" : "box2d"},
+                     {"states", v.states},
+                     {"free_states", v.free_states},
+                     {"macro_states", v.macro_states},
+                     {"actions", v.actions},
+                     {"runs", e.runs},
+                     {"episodes", e.episodes},
+                     {"block", e.block},
+                     {"final_window", e.final_window},
+                     {"curve", curve_json(v)},
+                     {"final", means_json(v.runs, &RunRecord::final_window)}};
+    nlohmann::json reference = nlohmann::json::object();
+    if (v.optimal_mean_steps) reference["optimal_mean_steps"] = *v.optimal_mean_steps;
+    if (!v.best_q_runs.empty()) {
+      std::vector<RunRecord> as_runs(v.best_q_runs.size());
+      for (std::size_t r = 0; r < as_runs.size(); ++r) as_runs[r].final_window.steps = v.best_q_runs[r];
+      const MeanError best = over_runs(as_runs, [](const RunRecord& r) { return r.final_window.steps; });
+      reference["best_q_mean_steps"] = best.mean;
+      reference["best_q_mean_steps_stderr"] = best.stderr_;
+    }
+    j["reference"] = reference;
+    // Timing is the only part that differs between two runs of the same configuration.
+    j["timing"] = {{"thread_seconds", v.seconds},
+                   {"decisions", v.decisions},
+                   {"decisions_per_second", v.seconds > 0.0 ? static_cast<double>(v.decisions) / v.seconds : 0.0}};
+    summary["variants"].push_back(j);
+  }
+  summary["timing"] = {{"wall_seconds", result.wall_seconds}, {"threads", result.threads},
+                       {"runs_resumed", result.runs_resumed}};
+  core::write_file_atomically(out / "curves.csv", curves.str());
+  core::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  core::write_file_atomically(out / "config.yaml",
+                              "# The effective scenario of this output, every default filled (cfq run can run it).\n" +
+                                  scenario::to_yaml(scenarios));
+}
+
+std::string summary_table(const ExperimentResult& result) {
+  std::ostringstream out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-24s %-10s %6s %6s %16s %14s %12s\n", "variant", "algorithm", "|S|", "|M|",
+                "final steps", "collisions", "reference");
+  out << line;
+  for (const VariantResult& v : result.variants) {
+    const MeanError steps = over_runs(v.runs, [](const RunRecord& r) { return r.final_window.steps; });
+    const MeanError collisions = over_runs(v.runs, [](const RunRecord& r) { return r.final_window.collisions; });
+    std::string reference = "-";
+    if (v.optimal_mean_steps) reference = "opt " + format(std::round(*v.optimal_mean_steps * 10.0) / 10.0);
+    char steps_text[48];
+    char collisions_text[48];
+    std::snprintf(steps_text, sizeof steps_text, "%.1f +- %.1f", steps.mean, steps.stderr_);
+    std::snprintf(collisions_text, sizeof collisions_text, "%.2f +- %.2f", collisions.mean, collisions.stderr_);
+    std::snprintf(line, sizeof line, "%-24s %-10s %6d %6d %16s %14s %12s\n", v.scenario.variant.c_str(),
+                  algorithm_of(v.scenario).c_str(), v.states, v.macro_states, steps_text, collisions_text,
+                  reference.c_str());
+    out << line;
+  }
+  return out.str();
+}
+
+}  // namespace cfq::experiment

@@ -1,0 +1,266 @@
+#include "cfq/experiment/runner.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include "cfq/core/atomic_file.hpp"
+#include "cfq/experiment/flow_maps.hpp"
+#include "cfq/experiment/outputs.hpp"
+#include "cfq/experiment/recording_environment.hpp"
+#include "cfq/learning/best_q.hpp"
+#include "cfq/learning/flow_learning.hpp"
+#include "cfq/learning/make_agent.hpp"
+#include "cfq/learning/value_iteration.hpp"
+#include "cfq/scenario/emit.hpp"
+#include "cfq/world/box2d_world.hpp"
+
+namespace cfq::experiment {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string numbered(const char* prefix, int index) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s-%05d.txt", prefix, index);
+  return name;
+}
+
+// What one variant's runs share: built once, read by every thread.
+struct Shared {
+  std::shared_ptr<const world::Layout> layout;
+  std::shared_ptr<const discretisation::MacroStates> macro_states;
+  std::shared_ptr<const learning::CompulsoryFlow> flow;
+  std::uint64_t fingerprint = 0;
+  std::filesystem::path runs_dir;
+};
+
+struct Job {
+  int variant;
+  int run;
+  bool best_q;
+};
+
+Shared prepare(const scenario::Scenario& variant, const std::filesystem::path& out) {
+  Shared shared;
+  shared.layout = std::make_shared<const world::Layout>(variant);
+  shared.macro_states = learning::make_macro_states(*shared.layout);
+  if (variant.learning.algorithm == scenario::Algorithm::cfq) {
+    core::Random random(core::derive_seed(variant.seed, variant.variant + "/flow", 0));
+    shared.flow = std::make_shared<const learning::CompulsoryFlow>(learning::make_flow(shared.layout, random));
+    write_flow_maps(*shared.flow, *shared.layout, out / "flow" / file_name(variant.variant));
+  }
+  shared.fingerprint = fingerprint(variant);
+  shared.runs_dir = out / "runs" / file_name(variant.variant);
+  return shared;
+}
+
+void save_best_q(double mean_steps, std::uint64_t fingerprint, const std::filesystem::path& file) {
+  char text[96];
+  std::snprintf(text, sizeof text, "cfq-best-q 1 %llu %.17g\n", static_cast<unsigned long long>(fingerprint), mean_steps);
+  core::write_file_atomically(file, text);
+}
+
+std::optional<double> load_best_q(std::uint64_t fingerprint, const std::filesystem::path& file) {
+  std::FILE* f = std::fopen(file.c_str(), "r");
+  if (f == nullptr) return std::nullopt;
+  unsigned long long saved = 0;
+  double value = 0.0;
+  const int read = std::fscanf(f, "cfq-best-q 1 %llu %lf", &saved, &value);
+  std::fclose(f);
+  if (read != 2) throw std::runtime_error("'" + file.string() + "' is not a cfq Best-Q record");
+  if (saved != fingerprint) {
+    throw std::runtime_error("'" + file.string() + "' was written with another configuration; run without --resume");
+  }
+  return value;
+}
+
+// What the figures show of a variant's first run: its learnt tables (with the scenario to replay them against),
+// the map of its cells and greedy actions, and a few greedy episodes as a trace.
+void save_first_run(learning::Agent& agent, const scenario::Scenario& variant, const Shared& shared,
+                    const std::filesystem::path& out) {
+  const std::string name = file_name(variant.variant);
+  const std::filesystem::path dir = out / "tables" / name;
+  std::filesystem::create_directories(dir);
+  agent.save_tables(dir);
+  core::write_file_atomically(dir / "scenario.yaml", scenario::to_yaml(variant));
+  const bool on_cells = variant.learning.algorithm == scenario::Algorithm::q;
+  const auto& lattice = shared.layout->lattice();
+  const learning::QTable q = learning::load_table("q", on_cells ? lattice.num_cells() : shared.macro_states->count(),
+                                                  lattice.num_actions(), dir / "q.txt");
+  write_cell_map(*shared.layout, *shared.macro_states, q, on_cells, out / "maps" / (name + ".csv"));
+  RecordingEnvironment recording(world::make_environment(shared.layout));
+  core::Random random(core::derive_seed(variant.seed, variant.variant + "/trace", 0));
+  for (int e = 0; e < sample_trajectories; ++e) (void)agent.greedy_episode(recording, random);
+  recording.write_csv(out / "traces" / (name + ".csv"), *shared.macro_states);
+}
+
+}  // namespace
+
+std::uint64_t run_seed(const scenario::Scenario& variant, int run) {
+  return core::derive_seed(variant.seed, variant.variant, static_cast<std::uint64_t>(run));
+}
+
+std::uint64_t fingerprint(const scenario::Scenario& variant) {
+  scenario::Scenario key = variant;
+  key.experiment.runs = 0;
+  key.experiment.threads = 0;
+  key.output = {};
+  return core::derive_seed(0, scenario::to_yaml(key), 0);
+}
+
+std::string file_name(const std::string& variant) {
+  std::string name;
+  for (const char c : variant) {
+    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+                      c == '_' || c == '.';
+    name += safe ? c : '_';
+  }
+  return name.empty() || name[0] == '.' ? "_" + name : name;
+}
+
+ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants, const RunnerOptions& options) {
+  const auto started = Clock::now();
+  ExperimentResult result;
+  int threads = options.threads > 0 ? options.threads : (variants.empty() ? 0 : variants.front().experiment.threads);
+  if (threads <= 0) threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  result.threads = threads;
+
+  std::vector<Shared> shared;
+  std::vector<Job> jobs;
+  Progress progress;
+  for (int v = 0; v < static_cast<int>(variants.size()); ++v) {
+    const scenario::Scenario& variant = variants[v];
+    shared.push_back(prepare(variant, options.out));
+    const Shared& s = shared.back();
+    VariantResult vr;
+    vr.scenario = variant;
+    vr.states = s.layout->lattice().num_cells();
+    vr.free_states = s.layout->free_space().free_count();
+    vr.macro_states = s.macro_states->count();
+    vr.actions = s.layout->lattice().num_actions();
+    vr.runs.resize(variant.experiment.runs);
+    if (variant.physics.backend == scenario::Backend::grid && variant.experiment.reference.optimal) {
+      vr.optimal_mean_steps = learning::optimal_steps(*s.layout).mean_from_starts;
+    }
+    if (!options.resume) std::filesystem::remove_all(s.runs_dir);
+    std::filesystem::create_directories(s.runs_dir);
+    for (int r = 0; r < variant.experiment.runs; ++r) {
+      if (std::optional<RunRecord> record = load_record(s.fingerprint, s.runs_dir / numbered("run", r))) {
+        vr.runs[r] = std::move(*record);
+        ++result.runs_resumed;
+        ++progress.runs_done;
+        progress.episodes_done += variant.experiment.episodes;
+      } else {
+        jobs.push_back({v, r, false});
+      }
+    }
+    if (const auto& best_q = variant.experiment.reference.best_q) {
+      vr.best_q_runs.resize(variant.experiment.runs);
+      for (int r = 0; r < variant.experiment.runs; ++r) {
+        if (const auto value = load_best_q(s.fingerprint, s.runs_dir / numbered("best-q", r))) {
+          vr.best_q_runs[r] = *value;
+          progress.episodes_done += best_q->episodes + best_q->eval_episodes;
+        } else {
+          jobs.push_back({v, r, true});
+        }
+      }
+      progress.episodes_total += variant.experiment.runs * (best_q->episodes + best_q->eval_episodes);
+    }
+    progress.episodes_total += static_cast<long long>(variant.experiment.runs) * variant.experiment.episodes;
+    progress.runs_total += variant.experiment.runs;
+    result.variants.push_back(std::move(vr));
+  }
+  // The longest jobs first (Best-Q runs), so that the threads finish together.
+  std::stable_partition(jobs.begin(), jobs.end(), [](const Job& j) { return j.best_q; });
+
+  std::atomic<long long> episodes_done{progress.episodes_done};
+  std::atomic<int> runs_done{progress.runs_done};
+  std::atomic<bool> incomplete{false};
+  std::mutex report;
+  auto last_report = Clock::now();
+  const auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
+  const auto tick = [&] {
+    if (!options.on_progress) return;
+    std::unique_lock<std::mutex> lock(report, std::try_to_lock);
+    if (!lock.owns_lock() || Clock::now() - last_report < std::chrono::milliseconds(200)) return;
+    last_report = Clock::now();
+    options.on_progress({episodes_done.load(), progress.episodes_total, runs_done.load(), progress.runs_total});
+  };
+  std::vector<double> job_seconds(jobs.size(), 0.0);
+  std::vector<long long> job_decisions(jobs.size(), 0);
+  std::string failure;
+
+  world::Box2DWorld::prepare_for_threads();  // Box2D's lazily built contact table, before any worker starts
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (stopped() || incomplete.load()) {
+      incomplete = true;
+      continue;
+    }
+    const Job job = jobs[j];
+    const scenario::Scenario& variant = variants[job.variant];
+    const Shared& s = shared[job.variant];
+    const auto job_start = Clock::now();
+    try {
+      if (job.best_q) {
+        const auto& config = *variant.experiment.reference.best_q;
+        const learning::BestQRun run =
+            learning::best_q_run(s.layout, config, core::derive_seed(variant.seed, variant.variant + "/best-q", job.run));
+        save_best_q(run.mean_steps, s.fingerprint, s.runs_dir / numbered("best-q", job.run));
+        result.variants[job.variant].best_q_runs[job.run] = run.mean_steps;
+        episodes_done += config.episodes + config.eval_episodes;
+      } else {
+        const auto agent = learning::make_agent({s.layout, s.macro_states, s.flow});
+        const auto environment = world::make_environment(s.layout);
+        core::Random random(run_seed(variant, job.run));
+        RunRecorder recorder(variant.experiment.episodes, variant.experiment.block, variant.experiment.final_window);
+        bool finished = true;
+        for (long long e = 0; e < variant.experiment.episodes; ++e) {
+          if (stopped()) {
+            finished = false;
+            break;
+          }
+          const learning::EpisodeStats stats = agent->learn_episode(*environment, random, e);
+          recorder.add(stats.steps, stats.time, stats.total_reward, stats.collisions);
+          ++episodes_done;
+          tick();
+        }
+        if (!finished) {
+          incomplete = true;
+          continue;
+        }
+        RunRecord record = recorder.finish();
+        job_decisions[j] = record.decisions;
+        if (job.run == 0) save_first_run(*agent, variant, s, options.out);
+        save_record(record, s.fingerprint, s.runs_dir / numbered("run", job.run));
+        result.variants[job.variant].runs[job.run] = std::move(record);
+      }
+      ++runs_done;
+      tick();
+    } catch (const std::exception& e) {
+#pragma omp critical(cfq_runner_failure)
+      failure = e.what();
+      incomplete = true;
+    }
+    job_seconds[j] = std::chrono::duration<double>(Clock::now() - job_start).count();
+  }
+  if (!failure.empty()) throw std::runtime_error(failure);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (jobs[j].best_q) continue;
+    result.variants[jobs[j].variant].seconds += job_seconds[j];
+    result.variants[jobs[j].variant].decisions += job_decisions[j];
+  }
+  result.complete = !incomplete.load();
+  if (options.on_progress) {
+    options.on_progress({episodes_done.load(), progress.episodes_total, runs_done.load(), progress.runs_total});
+  }
+  result.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
+  return result;
+}
+
+}  // namespace cfq::experiment

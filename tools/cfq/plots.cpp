@@ -1,0 +1,56 @@
+#include "plots.hpp"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace cfq::cli {
+
+namespace {
+
+std::string shell_quoted(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::filesystem::path plot_script() {
+  // The installed copy next to the program (PREFIX/bin/cfq -> PREFIX/share/cfq/plot.py), else the source tree's.
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = self.parent_path().parent_path() / "share" / "cfq" / "plot.py";
+    if (std::filesystem::exists(installed)) return installed;
+  }
+  return std::filesystem::path(CFQ_SOURCE_DIR) / "tools" / "plot.py";
+}
+
+std::string python_with_matplotlib() {
+  std::vector<std::string> candidates;
+  if (const char* chosen = std::getenv("CFQ_PYTHON")) candidates.emplace_back(chosen);
+  candidates.emplace_back("/usr/bin/python3");
+  candidates.emplace_back("python3");
+  for (const std::string& python : candidates) {
+    const std::string probe = shell_quoted(python) + " -c 'import matplotlib' >/dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) return python;
+  }
+  return "";
+}
+
+}  // namespace
+
+void draw_plots(const std::filesystem::path& out, bool quiet) {
+  const std::string python = python_with_matplotlib();
+  if (python.empty()) {
+    std::cerr << "cfq run: no Python with matplotlib found (install python3-matplotlib, or set CFQ_PYTHON); no figures\n";
+    return;
+  }
+  const std::string command = shell_quoted(python) + " " + shell_quoted(plot_script().string()) + " " +
+                              shell_quoted(out.string()) + (quiet ? " --quiet" : "");
+  if (std::system(command.c_str()) != 0) std::cerr << "cfq run: drawing the figures failed\n";
+}
+
+}  // namespace cfq::cli
