@@ -96,6 +96,7 @@ int run(const RunOptions& options) {
   experiment::write_outputs(result, out);
   std::cout << experiment::summary_table(result) << "\nwrote " << (out / "curves.csv").string() << ", "
             << (out / "summary.json").string() << ", " << (out / "config.yaml").string() << "\n";
+  std::cout.flush();  // before the plot script writes to the same stream
   if (variants.front().output.plots) draw_plots(out, options.quiet);
   return 0;
 }

@@ -1,0 +1,220 @@
+#!/usr/bin/env python3
+"""Draws the figures of a cfq output directory (cfq run calls it).
+
+    plot.py OUT [--quiet]
+
+Writes OUT/figures/*.png and prints their paths:
+  curves.png                   mean steps per episode against episodes, one line per variant, with a band of one
+                               standard error over runs and the references dashed (the paper's Figures 9-11);
+  flow-VARIANT.png             mean_a N_TF per cell (Figure 5) and the region R_TF (Figure 6);
+  macro-VARIANT.png            the macro-state partition (Figure 8);
+  policy-VARIANT.png           the first run's greedy policy as arrows, and its sample trajectories over the map with
+                               walls, ground patches and the goal.
+Needs matplotlib (Debian: python3-matplotlib). When the python3 that runs it lacks matplotlib and Debian's
+/usr/bin/python3 has it, it runs itself again with that one.
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+except ImportError:
+    if os.path.realpath(sys.executable) != os.path.realpath("/usr/bin/python3") and os.path.exists("/usr/bin/python3"):
+        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
+    sys.exit("plot.py: matplotlib is missing (Debian: apt-get install python3-matplotlib)")
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.colors import ListedColormap  # noqa: E402
+
+# Square8, square4 and hex6 action directions in the lattice's order (counter-clockwise from east).
+DIRECTIONS = {
+    8: [(math.cos(k * math.pi / 4), math.sin(k * math.pi / 4)) for k in range(8)],
+    4: [(math.cos(k * math.pi / 2), math.sin(k * math.pi / 2)) for k in range(4)],
+    6: [(math.cos(k * math.pi / 3), math.sin(k * math.pi / 3)) for k in range(6)],
+}
+
+
+def read_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def read_matrix(path):
+    with open(path, newline="") as f:
+        return [[float(v) if v not in ("",) else math.nan for v in row] for row in csv.reader(f)]
+
+
+def save(fig, path, written):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    os.replace(tmp, path)
+    written.append(path)
+
+
+def plot_curves(out, summary, written):
+    fig, ax = plt.subplots(figsize=(8, 5))
+    references = []
+    for variant in summary["variants"]:
+        curve = variant["curve"]
+        if not curve:
+            continue
+        x = [p["block_end_episode"] for p in curve]
+        y = [p["mean_steps"] for p in curve]
+        e = [p["mean_steps_stderr"] for p in curve]
+        label = f'{variant["name"]} ({variant["algorithm"]}, |M|={variant["macro_states"]})'
+        line, = ax.plot(x, y, label=label, linewidth=1.2)
+        ax.fill_between(x, [a - b for a, b in zip(y, e)], [a + b for a, b in zip(y, e)], color=line.get_color(),
+                        alpha=0.25, linewidth=0)
+        reference = variant.get("reference", {})
+        for key, name in (("optimal_mean_steps", "optimum"), ("best_q_mean_steps", "Best Q-learning")):
+            if key in reference and (name, reference[key]) not in references:
+                references.append((name, reference[key]))
+    for name, value in references:
+        ax.axhline(value, linestyle="--", color="black" if name == "optimum" else "grey", linewidth=1.0,
+                   label=f"{name} ({value:.1f})")
+    ax.set_xlabel("episode")
+    ax.set_ylabel("steps per episode (mean over runs and block)")
+    ax.set_yscale("log")
+    ax.grid(True, which="both", alpha=0.3)
+    runs = summary["variants"][0]["runs"] if summary["variants"] else 0
+    block = summary["variants"][0]["block"] if summary["variants"] else 0
+    ax.set_title(f"learning curves: {runs} runs, blocks of {block} episodes, band = 1 standard error")
+    ax.legend(fontsize=8)
+    save(fig, os.path.join(out, "figures", "curves.png"), written)
+
+
+def cell_grid(rows, key, cols_count, rows_count, default=math.nan):
+    grid = [[default] * cols_count for _ in range(rows_count)]
+    for r in rows:
+        grid[rows_count - 1 - int(r["row"])][int(r["col"])] = float(r[key])
+    return grid
+
+
+def extent_of(rows):
+    xs = [float(r["x"]) for r in rows]
+    ys = [float(r["y"]) for r in rows]
+    cols_count = max(int(r["col"]) for r in rows) + 1
+    rows_count = max(int(r["row"]) for r in rows) + 1
+    dx = (max(xs) - min(xs)) / max(cols_count - 1, 1)
+    dy = (max(ys) - min(ys)) / max(rows_count - 1, 1)
+    return [min(xs) - dx / 2, max(xs) + dx / 2, min(ys) - dy / 2, max(ys) + dy / 2], cols_count, rows_count
+
+
+def draw_floor(ax, rows, extent, cols_count, rows_count):
+    """Walls black, patches tinted, the goal green."""
+    layer = [[0.0] * cols_count for _ in range(rows_count)]
+    for r in rows:
+        i, j = rows_count - 1 - int(r["row"]), int(r["col"])
+        if r["free"] == "0":
+            layer[i][j] = 3.0
+        elif r["goal"] == "1":
+            layer[i][j] = 2.0
+        elif int(r["patch"]) >= 0:
+            layer[i][j] = 1.0
+    cmap = ListedColormap(["white", "#f3d9a4", "#8fd18f", "black"])
+    ax.imshow(layer, extent=extent, cmap=cmap, vmin=0, vmax=3, interpolation="nearest", origin="upper")
+
+
+def plot_flow(out, name, written):
+    flow_dir = os.path.join(out, "flow", name)
+    mean_path = os.path.join(flow_dir, "n_tf_mean.csv")
+    if not os.path.exists(mean_path):
+        return
+    mean = read_matrix(mean_path)
+    region = read_matrix(os.path.join(flow_dir, "r_tf.csv"))
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 5))
+    gray = plt.get_cmap("gray").copy()
+    gray.set_bad("#9c2a2a")  # walls, which have no N_TF
+    image = a.imshow(mean, cmap=gray, interpolation="nearest")
+    fig.colorbar(image, ax=a, fraction=0.046, label="mean N_TF")
+    a.set_title(f"{name}: mean_a N_TF(s, a), walls red (Figure 5)")
+    b.imshow(region, cmap=ListedColormap(["black", "white", "#7a7a7a"]), vmin=-1, vmax=1, interpolation="nearest")
+    b.set_title("R_TF in grey (Figure 6)")
+    for ax in (a, b):
+        ax.set_xticks([])
+        ax.set_yticks([])
+    save(fig, os.path.join(out, "figures", f"flow-{name}.png"), written)
+
+
+def plot_macro(out, name, rows, written):
+    extent, cols_count, rows_count = extent_of(rows)
+    grid = cell_grid(rows, "macro_state", cols_count, rows_count)
+    walls = cell_grid(rows, "free", cols_count, rows_count)
+    for i in range(rows_count):
+        for j in range(cols_count):
+            if walls[i][j] == 0:
+                grid[i][j] = math.nan
+    fig, ax = plt.subplots(figsize=(6, 6))
+    ax.set_facecolor("black")
+    ax.imshow(grid, extent=extent, cmap="tab20", interpolation="nearest", origin="upper")
+    count = len({r["macro_state"] for r in rows if r["macro_state"] != "-1"})
+    ax.set_title(f"{name}: {count} macro-states (Figure 8)")
+    save(fig, os.path.join(out, "figures", f"macro-{name}.png"), written)
+
+
+def plot_policy(out, name, rows, written):
+    extent, cols_count, rows_count = extent_of(rows)
+    fig, ax = plt.subplots(figsize=(7, 7))
+    draw_floor(ax, rows, extent, cols_count, rows_count)
+    actions = max(int(r["greedy_action"]) for r in rows) + 1
+    directions = DIRECTIONS[8 if actions > 6 else (6 if actions > 4 else 4)]
+    stride = max(1, cols_count // 25)
+    xs, ys, us, vs = [], [], [], []
+    for r in rows:
+        a = int(r["greedy_action"])
+        if a < 0 or r["free"] == "0" or int(r["col"]) % stride or int(r["row"]) % stride:
+            continue
+        xs.append(float(r["x"]))
+        ys.append(float(r["y"]))
+        us.append(directions[a][0])
+        vs.append(directions[a][1])
+    ax.quiver(xs, ys, us, vs, color="#1f4e9c", scale=45, width=0.002)
+    trace = os.path.join(out, "traces", f"{name}.csv")
+    if os.path.exists(trace):
+        episodes = {}
+        for r in read_rows(trace):
+            episodes.setdefault(r["episode"], []).append((float(r["x"]), float(r["y"])))
+        for points in episodes.values():
+            ax.plot([p[0] for p in points], [p[1] for p in points], color="#c0392b", linewidth=1.2)
+            ax.plot(points[0][0], points[0][1], "o", color="#c0392b", markersize=4)
+    ax.set_xlim(extent[0], extent[1])
+    ax.set_ylim(extent[2], extent[3])
+    ax.set_aspect("equal")
+    ax.set_title(f"{name}: greedy policy of run 0 and {len(episodes) if os.path.exists(trace) else 0} greedy episodes")
+    save(fig, os.path.join(out, "figures", f"policy-{name}.png"), written)
+
+
+def main(argv):
+    args = [a for a in argv[1:] if not a.startswith("--")]
+    quiet = "--quiet" in argv
+    if len(args) != 1:
+        sys.exit(__doc__)
+    out = args[0]
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    written = []
+    plot_curves(out, summary, written)
+    for variant in summary["variants"]:
+        name = "".join(c if (c.isascii() and c.isalnum()) or c in "-_." else "_" for c in variant["name"])
+        if not name or name[0] == ".":
+            name = "_" + name  # as the runner names its files
+        plot_flow(out, name, written)
+        map_path = os.path.join(out, "maps", f"{name}.csv")
+        if os.path.exists(map_path):
+            rows = read_rows(map_path)
+            plot_macro(out, name, rows, written)
+            plot_policy(out, name, rows, written)
+    if not quiet:
+        print("figures:")
+    for path in written:
+        print("  " + path)
+
+
+if __name__ == "__main__":
+    main(sys.argv)
