@@ -165,8 +165,10 @@ std::string summary_table(const ExperimentResult& result) {
     char collisions_text[48];
     std::snprintf(steps_text, sizeof steps_text, "%.1f +- %.1f", steps.mean, steps.stderr_);
     std::snprintf(collisions_text, sizeof collisions_text, "%.2f +- %.2f", collisions.mean, collisions.stderr_);
-    std::snprintf(line, sizeof line, "%-24s %-10s %6d %6d %16s %14s %12s\n", v.scenario.variant.c_str(),
-                  algorithm_of(v.scenario).c_str(), v.states, v.macro_states, steps_text, collisions_text,
+    // Q-learning learns on S: its macro-states are not used.
+    const std::string macro = v.scenario.learning.algorithm == scenario::Algorithm::q ? "-" : std::to_string(v.macro_states);
+    std::snprintf(line, sizeof line, "%-24s %-10s %6d %6s %16s %14s %12s\n", v.scenario.variant.c_str(),
+                  algorithm_of(v.scenario).c_str(), v.states, macro.c_str(), steps_text, collisions_text,
                   reference.c_str());
     out << line;
   }

@@ -40,9 +40,18 @@ struct Shared {
 };
 
 struct Job {
-  int variant;
+  int variant;   // for a Best-Q job: the first variant of its reference
   int run;
-  bool best_q;
+  int reference;  // -1 for a learning run, else the index of the Best-Q reference
+};
+
+// The "Best Q-learning" runs of one environment, shared by every variant (and, through output.cache, every output)
+// with the same environment, learning parameters and Best-Q settings.
+struct Reference {
+  std::uint64_t key = 0;
+  std::filesystem::path dir;
+  std::vector<double> runs;
+  std::vector<int> variants;
 };
 
 Shared prepare(const scenario::Scenario& variant, const std::filesystem::path& out) {
@@ -105,6 +114,22 @@ std::uint64_t run_seed(const scenario::Scenario& variant, int run) {
   return core::derive_seed(variant.seed, variant.variant, static_cast<std::uint64_t>(run));
 }
 
+std::uint64_t best_q_key(const scenario::Scenario& variant) {
+  // Best-Q runs depend on the environment, the learning parameters and the Best-Q settings, not on the variant's
+  // algorithm, macro-states, name or experiment length.
+  scenario::Scenario key = variant;
+  key.variant.clear();
+  key.macro_states = {};
+  key.learning.algorithm = scenario::Algorithm::q;
+  key.learning.flow = {};
+  key.learning.cfq = {};
+  key.experiment = {};
+  key.experiment.max_steps = variant.experiment.max_steps;
+  key.experiment.reference.best_q = variant.experiment.reference.best_q;
+  key.output = {};
+  return core::derive_seed(0, scenario::to_yaml(key), 1);
+}
+
 std::uint64_t fingerprint(const scenario::Scenario& variant) {
   scenario::Scenario key = variant;
   key.experiment.runs = 0;
@@ -131,6 +156,7 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
   result.threads = threads;
 
   std::vector<Shared> shared;
+  std::vector<Reference> references;
   std::vector<Job> jobs;
   Progress progress;
   for (int v = 0; v < static_cast<int>(variants.size()); ++v) {
@@ -156,27 +182,40 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
         ++progress.runs_done;
         progress.episodes_done += variant.experiment.episodes;
       } else {
-        jobs.push_back({v, r, false});
+        jobs.push_back({v, r, -1});
       }
     }
     if (const auto& best_q = variant.experiment.reference.best_q) {
-      vr.best_q_runs.resize(variant.experiment.runs);
-      for (int r = 0; r < variant.experiment.runs; ++r) {
-        if (const auto value = load_best_q(s.fingerprint, s.runs_dir / numbered("best-q", r))) {
-          vr.best_q_runs[r] = *value;
-          progress.episodes_done += best_q->episodes + best_q->eval_episodes;
-        } else {
-          jobs.push_back({v, r, true});
+      const std::uint64_t key = best_q_key(variant);
+      auto it = std::find_if(references.begin(), references.end(), [&](const Reference& r) { return r.key == key; });
+      if (it == references.end()) {
+        Reference reference;
+        reference.key = key;
+        char hex[20];
+        std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(key));
+        const std::filesystem::path root = variant.output.cache.empty() ? options.out / "best-q" : std::filesystem::path(variant.output.cache);
+        reference.dir = root / hex;
+        std::filesystem::create_directories(reference.dir);
+        reference.runs.resize(variant.experiment.runs);
+        for (int r = 0; r < variant.experiment.runs; ++r) {
+          if (const auto value = load_best_q(key, reference.dir / numbered("best-q", r))) {
+            reference.runs[r] = *value;
+          } else {
+            jobs.push_back({v, r, static_cast<int>(references.size())});
+            progress.episodes_total += best_q->episodes + best_q->eval_episodes;
+          }
         }
+        references.push_back(std::move(reference));
+        it = references.end() - 1;
       }
-      progress.episodes_total += variant.experiment.runs * (best_q->episodes + best_q->eval_episodes);
+      it->variants.push_back(v);
     }
     progress.episodes_total += static_cast<long long>(variant.experiment.runs) * variant.experiment.episodes;
     progress.runs_total += variant.experiment.runs;
     result.variants.push_back(std::move(vr));
   }
   // The longest jobs first (Best-Q runs), so that the threads finish together.
-  std::stable_partition(jobs.begin(), jobs.end(), [](const Job& j) { return j.best_q; });
+  std::stable_partition(jobs.begin(), jobs.end(), [](const Job& j) { return j.reference >= 0; });
 
   std::atomic<long long> episodes_done{progress.episodes_done};
   std::atomic<int> runs_done{progress.runs_done};
@@ -207,12 +246,13 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
     const Shared& s = shared[job.variant];
     const auto job_start = Clock::now();
     try {
-      if (job.best_q) {
+      if (job.reference >= 0) {
+        Reference& reference = references[job.reference];
         const auto& config = *variant.experiment.reference.best_q;
         const learning::BestQRun run =
-            learning::best_q_run(s.layout, config, core::derive_seed(variant.seed, variant.variant + "/best-q", job.run));
-        save_best_q(run.mean_steps, s.fingerprint, s.runs_dir / numbered("best-q", job.run));
-        result.variants[job.variant].best_q_runs[job.run] = run.mean_steps;
+            learning::best_q_run(s.layout, config, core::derive_seed(variant.seed, "best-q", job.run));
+        save_best_q(run.mean_steps, reference.key, reference.dir / numbered("best-q", job.run));
+        reference.runs[job.run] = run.mean_steps;
         episodes_done += config.episodes + config.eval_episodes;
       } else {
         const auto agent = learning::make_agent({s.layout, s.macro_states, s.flow});
@@ -250,8 +290,11 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
     job_seconds[j] = std::chrono::duration<double>(Clock::now() - job_start).count();
   }
   if (!failure.empty()) throw std::runtime_error(failure);
+  for (const Reference& reference : references) {
+    for (const int v : reference.variants) result.variants[v].best_q_runs = reference.runs;
+  }
   for (std::size_t j = 0; j < jobs.size(); ++j) {
-    if (jobs[j].best_q) continue;
+    if (jobs[j].reference >= 0) continue;
     result.variants[jobs[j].variant].seconds += job_seconds[j];
     result.variants[jobs[j].variant].decisions += job_decisions[j];
   }

@@ -62,18 +62,24 @@ CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfi
   // with M the (symmetric) matrix of free moves and d(s) the number of free moves from s.
   // A cliff's cells (a reset_to_start patch) are left out like walls: a move into one ends the walk like a
   // collision, and the moves between the remaining cells stay symmetric.
-  const auto cliff = [&](int cell) {
+  // On Box2D the robot's centre never reaches a cell whose centre is nearer a wall than the robot's radius: those
+  // cells are obstacles of the model too (reading F2).
+  const bool disc = s.physics.backend == scenario::Backend::box2d;
+  std::vector<std::uint8_t> blocked(n, 0);
+  for (int cell = 0; cell < n; ++cell) {
     const int patch = layout.patch_of_cell(cell);
-    return patch >= 0 && s.world.ground.patches[patch].reset_to_start;
-  };
+    const bool cliff = patch >= 0 && s.world.ground.patches[patch].reset_to_start;
+    const bool no_room = disc && s.world.clearance(layout.lattice().centre(cell)) < s.robot.radius;
+    blocked[cell] = cliff || no_room ? 1 : 0;
+  }
   const auto target = [&](int cell, int e) {
     const int next = free_space.move_target(cell, e);
-    return next < 0 || cliff(next) ? -1 : next;
+    return next < 0 || blocked[next] ? -1 : next;
   };
   std::vector<int> index(n, -1);
   int unknowns = 0;
   for (int cell = 0; cell < n; ++cell) {
-    if (free_space.is_free(cell) && !cliff(cell)) index[cell] = unknowns++;
+    if (free_space.is_free(cell) && !blocked[cell]) index[cell] = unknowns++;
   }
   std::vector<Eigen::Triplet<double>> entries;
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);

@@ -159,7 +159,8 @@ void body(std::ostringstream& out, const Scenario& s) {
   } else {
     out << "false\n";
   }
-  out << "output: {dir: " << quoted(s.output.dir) << ", plots: " << boolean(s.output.plots) << "}\n";
+  out << "output: {dir: " << quoted(s.output.dir) << ", plots: " << boolean(s.output.plots)
+      << ", cache: " << quoted(s.output.cache) << "}\n";
 }
 
 std::string indented(const std::string& text, const std::string& first, const std::string& rest) {

@@ -470,6 +470,7 @@ Scenario parse_scenario(const Node& document) {
     MapReader o(*output, "output");
     s.output.dir = o.string("dir", "results/" + s.name);
     s.output.plots = o.boolean("plots", true);
+    s.output.cache = o.string("cache", "");
     o.finish();
   } else {
     s.output.dir = "results/" + s.name;
@@ -505,6 +506,19 @@ std::vector<Node> variant_documents(const std::filesystem::path& file, const std
       Node document = base;
       Node over = variant;
       over.erase("name");
+      if (const Node* include = variant.find("include")) {
+        // A variant may include a file too (relative to the file holding the variant): the variant's own keys win.
+        if (!include->is_scalar()) fail(*include, path + ".include", "expected a file name");
+        const std::filesystem::path included = std::filesystem::path(include->where.file).parent_path() / include->scalar;
+        if (!std::filesystem::is_regular_file(included)) {
+          fail(*include, path + ".include", "cannot read file '" + included.string() + "'");
+        }
+        Node layered = load_document(included);
+        layered.erase("include");
+        over.erase("include");
+        merge_into(layered, over);
+        over = std::move(layered);
+      }
       merge_into(document, over);
       Node name_node = *name;
       document.set("variant", name->where, name_node);

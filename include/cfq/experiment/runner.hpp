@@ -37,7 +37,7 @@ struct VariantResult {
   int actions = 0;
   std::vector<RunRecord> runs;             // in run order
   std::optional<double> optimal_mean_steps;
-  std::vector<double> best_q_runs;          // the mean steps of each Best-Q run
+  std::vector<double> best_q_runs;          // the mean steps of each Best-Q run of its reference
   double seconds = 0.0;                     // thread time spent in this variant's runs (this session)
   long long decisions = 0;                  // decisions in this session's runs
 };
@@ -55,6 +55,9 @@ struct ExperimentResult {
 // A hash of everything in a variant that changes its results (not runs, threads or output): records of another
 // fingerprint are not resumed.
 [[nodiscard]] std::uint64_t fingerprint(const scenario::Scenario& variant);
+// The key of a variant's Best-Q reference: variants with the same environment, learning parameters and Best-Q
+// settings share one set of Best-Q runs (in output.cache, when set, across outputs).
+[[nodiscard]] std::uint64_t best_q_key(const scenario::Scenario& variant);
 // The variant's name as a file name.
 [[nodiscard]] std::string file_name(const std::string& variant);
 

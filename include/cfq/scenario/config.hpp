@@ -178,6 +178,7 @@ struct ExperimentConfig {
 struct OutputConfig {
   std::string dir = "results";
   bool plots = true;
+  std::string cache;  // where Best-Q runs are kept for reuse by other outputs; empty = inside dir
 };
 
 struct Scenario {

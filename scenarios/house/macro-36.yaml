@@ -1,0 +1,43 @@
+# 36 macro-states for the house: a 6 x 6 grid of rectangles whose lines follow the house's walls
+# (x = 5, y = 5, and y = 2.5 for the closet) and pass beside the furniture, so that no macro-state is split by a wall
+# (constraint C1) and each has an action for every neighbour (C3): `cfq check` verifies it.
+# Include it (at the top or in a variant) to use it instead of the base's macro_states.
+macro_states:
+  uniform: null   # null removes the base's uniform partition in the merge
+  rects:
+    - [0, 0, 1.7, 1.2]
+    - [1.7, 0, 3.4, 1.2]
+    - [3.4, 0, 5, 1.2]
+    - [5, 0, 6.7, 1.2]
+    - [6.7, 0, 8.4, 1.2]
+    - [8.4, 0, 10, 1.2]
+    - [0, 1.2, 1.7, 2.5]
+    - [1.7, 1.2, 3.4, 2.5]
+    - [3.4, 1.2, 5, 2.5]
+    - [5, 1.2, 6.7, 2.5]
+    - [6.7, 1.2, 8.4, 2.5]
+    - [8.4, 1.2, 10, 2.5]
+    - [0, 2.5, 1.7, 5]
+    - [1.7, 2.5, 3.4, 5]
+    - [3.4, 2.5, 5, 5]
+    - [5, 2.5, 6.7, 5]
+    - [6.7, 2.5, 8.4, 5]
+    - [8.4, 2.5, 10, 5]
+    - [0, 5, 1.7, 6.7]
+    - [1.7, 5, 3.4, 6.7]
+    - [3.4, 5, 5, 6.7]
+    - [5, 5, 6.7, 6.7]
+    - [6.7, 5, 8.4, 6.7]
+    - [8.4, 5, 10, 6.7]
+    - [0, 6.7, 1.7, 8.4]
+    - [1.7, 6.7, 3.4, 8.4]
+    - [3.4, 6.7, 5, 8.4]
+    - [5, 6.7, 6.7, 8.4]
+    - [6.7, 6.7, 8.4, 8.4]
+    - [8.4, 6.7, 10, 8.4]
+    - [0, 8.4, 1.7, 10]
+    - [1.7, 8.4, 3.4, 10]
+    - [3.4, 8.4, 5, 10]
+    - [5, 8.4, 6.7, 10]
+    - [6.7, 8.4, 8.4, 10]
+    - [8.4, 8.4, 10, 10]
