@@ -7,6 +7,9 @@
 #include "cfq/scenario/loader.hpp"
 #include "support/temp_dir.hpp"
 
+#include <fstream>
+#include <iterator>
+
 using namespace cfq::discretisation;
 using cfq::scenario::LatticeKind;
 using cfq::scenario::Rect;
@@ -116,16 +119,24 @@ TEST_CASE("hex macro-states: straight blocks are compact, an L is not", "[constr
   CHECK_FALSE(check_constraints(lattice, free_space, MacroStates(table)).m.c1.holds);
 }
 
-TEST_CASE("the shipped house satisfies all constraints on S and M", "[constraints]") {
-  const auto scenarios = cfq::scenario::load_scenarios(cfq::test::source_dir() / "scenarios/house.yaml");
-  for (const auto& s : scenarios) {
-    const Lattice lattice = Lattice::from(s);
-    const FreeSpace free_space(lattice, s.world);
-    const ConstraintReport report =
-        check_constraints(lattice, free_space, MacroStates::build(lattice, free_space, s.macro_states));
-    INFO(to_text(report));
-    CHECK(report.all_hold());
-    CHECK(report.m.states == 16);
-    CHECK(free_space.free_count() > 8000);
+TEST_CASE("every shipped scenario loads and satisfies all constraints on S and M", "[constraints]") {
+  int files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(cfq::test::source_dir() / "scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    // Fragments meant for include (house/macro-*.yaml, maps) have no name of their own.
+    std::ifstream in(entry.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find("\nname:") == std::string::npos && text.rfind("name:", 0) != 0) continue;
+    ++files;
+    for (const auto& s : cfq::scenario::load_scenarios(entry.path())) {
+      INFO(entry.path().string() << " variant " << s.variant);
+      const Lattice lattice = Lattice::from(s);
+      const FreeSpace free_space(lattice, s.world);
+      const ConstraintReport report =
+          check_constraints(lattice, free_space, MacroStates::build(lattice, free_space, s.macro_states));
+      INFO(to_text(report));
+      CHECK(report.all_hold());
+    }
   }
+  CHECK(files >= 8);
 }

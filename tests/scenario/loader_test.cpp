@@ -397,10 +397,13 @@ TEST_CASE("P5 maps read like P2 maps", "[scenario][loader][ros]") {
   CHECK_FALSE(s.world.occupied(Vec2(0.5, 0.5)));
 }
 
-TEST_CASE("the shipped scenarios load", "[scenario][loader]") {
-  const Scenario s = load_one(cfq::test::source_dir() / "scenarios/house.yaml");
-  CHECK(s.name == "house");
-  CHECK(s.seed == 7);
-  CHECK(s.world.walls.size() > 10);
-  CHECK(s.goal.contains(Vec2(0.5, 9.5)));
+TEST_CASE("the shipped house loads with its four learners", "[scenario][loader]") {
+  const std::vector<Scenario> all = load_scenarios(cfq::test::source_dir() / "scenarios/house.yaml");
+  REQUIRE(all.size() == 4);
+  CHECK(all[0].name == "house");
+  CHECK(all[0].variant == "q-100x100");
+  CHECK(all[2].learning.algorithm == Algorithm::cfq);
+  CHECK(all[0].seed == 7);
+  CHECK(all[0].world.walls.size() > 10);
+  CHECK(all[0].goal.contains(Vec2(0.5, 9.5)));
 }
