@@ -6,6 +6,7 @@ add_executable(cfq_tests
   scenario/emit_test.cpp
   scenario/loader_test.cpp
   discretisation/constraints_test.cpp
+  experiment/runner_test.cpp
   discretisation/free_space_test.cpp
   discretisation/lattice_test.cpp
   discretisation/macro_states_test.cpp
@@ -19,7 +20,7 @@ add_executable(cfq_tests
   world/grid_world_test.cpp
 )
 target_include_directories(cfq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cfq_tests PRIVATE cfq::cfq Catch2::Catch2)
+target_link_libraries(cfq_tests PRIVATE cfq::cfq Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_compile_definitions(cfq_tests PRIVATE CFQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CFQ_BINARY_DIR="${PROJECT_BINARY_DIR}")
 catch_discover_tests(cfq_tests)
 
@@ -49,3 +50,6 @@ cfq_cli_test(simulate.trace 0 "wrote .*trace.csv: 2 episodes"
              --set experiment.max_steps=200)
 cfq_cli_test(flow 0 "wrote .*flow/flow.txt, n_tf_mean.csv, r_tf.csv: [0-9]+ of 8876 free cells in R_TF"
              flow ${SCENARIOS}/house.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/flow)
+cfq_cli_test(run.small 0 "figures/curves.png"
+             run ${SCENARIOS}/house.yaml --runs 2 --episodes 30 --threads 2 --quiet --set physics.backend=grid
+             --out ${CMAKE_CURRENT_BINARY_DIR}/run-small)

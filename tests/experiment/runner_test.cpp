@@ -1,0 +1,141 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cfq/experiment/outputs.hpp"
+#include "cfq/experiment/runner.hpp"
+#include "cfq/scenario/loader.hpp"
+#include "support/temp_dir.hpp"
+
+using namespace cfq;
+
+namespace {
+
+std::vector<scenario::Scenario> small_experiment(const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> overrides{"physics.backend=grid", "experiment.runs=6", "experiment.episodes=120",
+                                     "experiment.block=25", "experiment.final_window=30",
+                                     "experiment.reference.optimal=true"};
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  return scenario::load_scenarios(test::source_dir() / "scenarios/house.yaml", overrides);
+}
+
+std::string read(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// summary.json without its timing, the one part that differs between two runs of one configuration.
+nlohmann::json untimed_summary(const std::filesystem::path& out) {
+  nlohmann::json j = nlohmann::json::parse(read(out / "summary.json"));
+  j.erase("timing");
+  for (auto& v : j["variants"]) v.erase("timing");
+  return j;
+}
+
+experiment::ExperimentResult run(const std::vector<scenario::Scenario>& variants, const std::filesystem::path& out,
+                                 int threads, bool resume = false, const std::atomic<bool>* stop = nullptr) {
+  experiment::RunnerOptions options;
+  options.out = out;
+  options.threads = threads;
+  options.resume = resume;
+  options.stop = stop;
+  experiment::ExperimentResult result = experiment::run_experiment(variants, options);
+  if (result.complete) experiment::write_outputs(result, out);
+  return result;
+}
+
+}  // namespace
+
+TEST_CASE("one and two threads give byte-identical outputs", "[experiment][runner]") {
+  test::TempDir dir;
+  const auto variants = small_experiment();
+  (void)run(variants, dir.path() / "one", 1);
+  (void)run(variants, dir.path() / "two", 2);
+  const std::string curves = read(dir.path() / "one" / "curves.csv");
+  CHECK(curves.size() > 1000);
+  CHECK(curves == read(dir.path() / "two" / "curves.csv"));
+  CHECK(untimed_summary(dir.path() / "one") == untimed_summary(dir.path() / "two"));
+  CHECK(read(dir.path() / "one" / "config.yaml") == read(dir.path() / "two" / "config.yaml"));
+  CHECK(read(dir.path() / "one" / "tables/cfq-16/q.txt") == read(dir.path() / "two" / "tables/cfq-16/q.txt"));
+}
+
+TEST_CASE("an interrupted and resumed experiment ends byte-identical to an uninterrupted one", "[experiment][runner]") {
+  test::TempDir dir;
+  const auto variants = small_experiment({"experiment.runs=12", "experiment.episodes=400"});
+  (void)run(variants, dir.path() / "whole", 2);
+
+  // Stop as soon as the first run record is on disk.
+  std::atomic<bool> stop{false};
+  experiment::ExperimentResult first;
+  std::thread worker([&] { first = run(variants, dir.path() / "parts", 2, false, &stop); });
+  const auto records = dir.path() / "parts" / "runs" / "q-100x100";
+  while (!stop) {
+    std::error_code ec;
+    if (std::filesystem::exists(records / "run-00000.txt", ec)) stop = true;
+    std::this_thread::yield();
+  }
+  worker.join();
+  if (first.complete) {
+    // The machine finished everything before the stop was seen: drop records by hand to resume from.
+    WARN("the experiment completed before the stop; removing records instead");
+    for (const char* name : {"run-00003.txt", "run-00007.txt"}) std::filesystem::remove(records / name);
+  } else {
+    CHECK_FALSE(std::filesystem::exists(dir.path() / "parts" / "curves.csv"));
+  }
+  const experiment::ExperimentResult resumed = run(variants, dir.path() / "parts", 2, true);
+  CHECK(resumed.complete);
+  CHECK(resumed.runs_resumed > 0);
+  CHECK(resumed.runs_resumed < 48);
+  CHECK(read(dir.path() / "parts" / "curves.csv") == read(dir.path() / "whole" / "curves.csv"));
+  CHECK(untimed_summary(dir.path() / "parts") == untimed_summary(dir.path() / "whole"));
+}
+
+TEST_CASE("a stop before the start keeps nothing and reports the experiment incomplete", "[experiment][runner]") {
+  test::TempDir dir;
+  const std::atomic<bool> stop{true};
+  const auto result = run(small_experiment(), dir.path(), 2, false, &stop);
+  CHECK_FALSE(result.complete);
+  CHECK(std::filesystem::is_empty(dir.path() / "runs" / "cfq-16"));
+}
+
+TEST_CASE("resuming records of another configuration is refused", "[experiment][runner]") {
+  test::TempDir dir;
+  (void)run(small_experiment(), dir.path(), 2);
+  CHECK_THROWS_WITH(run(small_experiment({"learning.gamma=0.9"}), dir.path(), 2, true),
+                    Catch::Contains("another configuration"));
+}
+
+TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
+  test::TempDir dir;
+  (void)run(small_experiment(), dir.path(), 2);
+  const nlohmann::json j = nlohmann::json::parse(read(dir.path() / "summary.json"));
+  REQUIRE(j["variants"].size() == 4);
+  for (const auto& v : j["variants"]) {
+    for (const char* key : {"name", "algorithm", "states", "macro_states", "actions", "runs", "episodes", "block",
+                            "curve", "final", "reference", "timing"}) {
+      INFO(key);
+      CHECK(v.contains(key));
+    }
+    CHECK(v["runs"] == 6);
+    CHECK(v["curve"].size() == 5);  // 120 episodes in blocks of 25: 25, 50, 75, 100, 120
+    CHECK(v["curve"].back()["block_end_episode"] == 120);
+    for (const char* key : {"mean_steps", "mean_time_s", "mean_return", "collisions", "mean_steps_stderr"}) {
+      INFO(key);
+      CHECK(v["final"].contains(key));
+    }
+    CHECK(v["reference"]["optimal_mean_steps"].get<double>() == Approx(63.6).epsilon(0.01));
+    CHECK(v["timing"]["decisions_per_second"].get<double>() > 0.0);
+    // On the grid world one step is one time unit: time equals steps, return is minus the steps.
+    CHECK(v["final"]["mean_time_s"].get<double>() == Approx(v["final"]["mean_steps"].get<double>()));
+    CHECK(v["final"]["mean_return"].get<double>() == Approx(-v["final"]["mean_steps"].get<double>()));
+  }
+  CHECK(j["variants"][0]["algorithm"] == "q");
+  CHECK(j["variants"][0]["states"] == 10000);
+  CHECK(j["variants"][2]["macro_states"] == 16);
+  // The curve's points are means over runs of curves.csv's rows.
+  const std::string curves = read(dir.path() / "curves.csv");
+  CHECK(curves.rfind("variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions\n", 0) == 0);
+}
