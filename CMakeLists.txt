@@ -35,8 +35,7 @@ add_subdirectory(tools/cfq)
 if(CFQ_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
-    # tools/bench is added by the performance work
-    # add_subdirectory(tools/bench)
+    add_subdirectory(tools/bench)
   endif()
 endif()
 

@@ -18,18 +18,19 @@ add_library(cfq
   world/layout.cpp
   world/sampling.cpp
   core/atomic_file.cpp
+  experiment/comparison.cpp
   experiment/flow_maps.cpp
   experiment/outputs.cpp
   experiment/recording_environment.cpp
   experiment/run_record.cpp
   experiment/runner.cpp
-  experiment/trace.cpp
   learning/best_q.cpp
   learning/cfq_learning.cpp
   learning/coarse_q_learning.cpp
   learning/compulsory_flow.cpp
   learning/flow_learning.cpp
   learning/make_agent.cpp
+  learning/planner.cpp
   learning/q_learning.cpp
   learning/q_table.cpp
   learning/schedule.cpp

@@ -53,3 +53,12 @@ cfq_cli_test(flow 0 "wrote .*flow/flow.txt, n_tf_mean.csv, r_tf.csv: [0-9]+ of 8
 cfq_cli_test(run.small 0 "figures/curves.png"
              run ${SCENARIOS}/house.yaml --runs 2 --episodes 30 --threads 2 --quiet --set physics.backend=grid
              --out ${CMAKE_CURRENT_BINARY_DIR}/run-small)
+cfq_cli_test(compare 0 "compare.png"
+             compare ${SCENARIOS}/slippery/normal.yaml ${SCENARIOS}/slippery/oil.yaml --runs 1 --episodes 4 --quiet
+             --set experiment.block=2 --set experiment.final_window=2 --set experiment.max_steps=3000
+             --out ${CMAKE_CURRENT_BINARY_DIR}/compare)
+cfq_cli_test(simulate.learnt 0 "wrote .*learnt.csv: 2 episodes, [0-9]+ decisions, 2 reached the goal"
+             simulate ${CMAKE_CURRENT_BINARY_DIR}/run-small/tables/cfq-16/scenario.yaml
+             --policy ${CMAKE_CURRENT_BINARY_DIR}/run-small/tables/cfq-16 --episodes 2
+             --trace ${CMAKE_CURRENT_BINARY_DIR}/learnt.csv)
+set_tests_properties(cli.simulate.learnt PROPERTIES DEPENDS cli.run.small)

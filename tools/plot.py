@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""Draws the figures of a cfq output directory (cfq run calls it).
+"""Draws the figures of a cfq output directory (cfq run calls it), or of a comparison (cfq compare calls it).
 
     plot.py OUT [--quiet]
+    plot.py --compare DIR OUT_A OUT_B ... [--quiet]     DIR/figures/compare.png: time to goal and collisions of
+                                                        each variant on each ground (one output per ground)
 
 Writes OUT/figures/*.png and prints their paths:
   curves.png                   mean steps per episode against episodes, one line per variant, with a band of one
@@ -190,9 +192,46 @@ def plot_policy(out, name, rows, written):
     save(fig, os.path.join(out, "figures", f"policy-{name}.png"), written)
 
 
+def plot_comparison(dir_, outs, written):
+    grounds = []
+    for out in outs:
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        grounds.append((os.path.basename(os.path.normpath(out)), {v["name"]: v for v in summary["variants"]}))
+    names = []
+    for _, variants in grounds:
+        names += [n for n in variants if n not in names]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    width = 0.8 / max(len(grounds), 1)
+    for g, (ground, variants) in enumerate(grounds):
+        xs = [i + (g - (len(grounds) - 1) / 2) * width for i in range(len(names))]
+        for ax, key, label in ((axes[0], "mean_time_s", "time to goal (s)"), (axes[1], "collisions",
+                                                                              "collisions per episode")):
+            values = [variants[n]["final"][key] if n in variants else 0.0 for n in names]
+            errors = [variants[n]["final"][key + "_stderr"] if n in variants else 0.0 for n in names]
+            ax.bar(xs, values, width, yerr=errors, label=ground, capsize=3)
+            ax.set_ylabel(label)
+    for ax in axes:
+        ax.set_xticks(range(len(names)))
+        ax.set_xticklabels(names, rotation=30, ha="right")
+        ax.grid(True, axis="y", alpha=0.3)
+        ax.legend()
+    axes[0].set_title("final window: mean time to goal per episode")
+    axes[1].set_title("final window: collisions per episode")
+    save(fig, os.path.join(dir_, "figures", "compare.png"), written)
+
+
 def main(argv):
     args = [a for a in argv[1:] if not a.startswith("--")]
     quiet = "--quiet" in argv
+    if "--compare" in argv:
+        if len(args) < 2:
+            sys.exit(__doc__)
+        written = []
+        plot_comparison(args[0], args[1:], written)
+        for path in written:
+            print("  " + path)
+        return
     if len(args) != 1:
         sys.exit(__doc__)
     out = args[0]

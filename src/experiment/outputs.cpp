@@ -12,7 +12,7 @@ namespace cfq::experiment {
 
 namespace {
 
-constexpr const char* algorithm_names[] = {"q", "coarse-q", "cfq", "cfq-online"};
+constexpr const char* algorithm_names[] = {"q", "coarse-q", "cfq", "cfq-online", "planner"};
 
 std::string format(double v) {
   char text[32];
@@ -166,7 +166,9 @@ std::string summary_table(const ExperimentResult& result) {
     std::snprintf(steps_text, sizeof steps_text, "%.1f +- %.1f", steps.mean, steps.stderr_);
     std::snprintf(collisions_text, sizeof collisions_text, "%.2f +- %.2f", collisions.mean, collisions.stderr_);
     // Q-learning learns on S: its macro-states are not used.
-    const std::string macro = v.scenario.learning.algorithm == scenario::Algorithm::q ? "-" : std::to_string(v.macro_states);
+    const bool on_cells = v.scenario.learning.algorithm == scenario::Algorithm::q ||
+                          v.scenario.learning.algorithm == scenario::Algorithm::planner;
+    const std::string macro = on_cells ? "-" : std::to_string(v.macro_states);
     std::snprintf(line, sizeof line, "%-24s %-10s %6d %6s %16s %14s %12s\n", v.scenario.variant.c_str(),
                   algorithm_of(v.scenario).c_str(), v.states, macro.c_str(), steps_text, collisions_text,
                   reference.c_str());

@@ -20,10 +20,11 @@ world::Observation RecordingEnvironment::do_reset_at(const world::Vec2& position
 }
 
 world::StepResult RecordingEnvironment::do_step(int action, core::Random&) {
-  TraceRow row{episode_, inner_->observation(), action, false, 0.0};
+  TraceRow row{episode_, inner_->observation(), action, false, 0.0, false};
   const world::StepResult result = inner_->step(action);
   row.collided = result.collided;
   row.reward = result.reward;
+  row.terminated = result.terminated;
   rows_.push_back(row);
   return result;
 }

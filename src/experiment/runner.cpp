@@ -37,7 +37,14 @@ struct Shared {
   std::shared_ptr<const learning::CompulsoryFlow> flow;
   std::uint64_t fingerprint = 0;
   std::filesystem::path runs_dir;
+  std::filesystem::path cache_dir;  // output.cache/runs/FINGERPRINT, when output.cache is set
 };
+
+std::string hex(std::uint64_t key) {
+  char text[20];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(key));
+  return text;
+}
 
 struct Job {
   int variant;   // for a Best-Q job: the first variant of its reference
@@ -65,6 +72,10 @@ Shared prepare(const scenario::Scenario& variant, const std::filesystem::path& o
   }
   shared.fingerprint = fingerprint(variant);
   shared.runs_dir = out / "runs" / file_name(variant.variant);
+  if (!variant.output.cache.empty()) {
+    shared.cache_dir = std::filesystem::path(variant.output.cache) / "runs" / hex(shared.fingerprint);
+    std::filesystem::create_directories(shared.cache_dir);
+  }
   return shared;
 }
 
@@ -88,6 +99,17 @@ std::optional<double> load_best_q(std::uint64_t fingerprint, const std::filesyst
   return value;
 }
 
+// The files save_first_run writes for a variant, from one output (or cache) directory to another.
+void copy_first_run(const std::filesystem::path& from, const std::filesystem::path& to, const std::string& name) {
+  const auto options = std::filesystem::copy_options::overwrite_existing | std::filesystem::copy_options::recursive;
+  for (const std::filesystem::path& part : {std::filesystem::path("tables") / name, std::filesystem::path("maps") / (name + ".csv"),
+                                           std::filesystem::path("traces") / (name + ".csv")}) {
+    if (!std::filesystem::exists(from / part)) continue;
+    std::filesystem::create_directories((to / part).parent_path());
+    std::filesystem::copy(from / part, to / part, options);
+  }
+}
+
 // What the figures show of a variant's first run: its learnt tables (with the scenario to replay them against),
 // the map of its cells and greedy actions, and a few greedy episodes as a trace.
 void save_first_run(learning::Agent& agent, const scenario::Scenario& variant, const Shared& shared,
@@ -97,7 +119,8 @@ void save_first_run(learning::Agent& agent, const scenario::Scenario& variant, c
   std::filesystem::create_directories(dir);
   agent.save_tables(dir);
   core::write_file_atomically(dir / "scenario.yaml", scenario::to_yaml(variant));
-  const bool on_cells = variant.learning.algorithm == scenario::Algorithm::q;
+  const bool on_cells = variant.learning.algorithm == scenario::Algorithm::q ||
+                        variant.learning.algorithm == scenario::Algorithm::planner;
   const auto& lattice = shared.layout->lattice();
   const learning::QTable q = learning::load_table("q", on_cells ? lattice.num_cells() : shared.macro_states->count(),
                                                   lattice.num_actions(), dir / "q.txt");
@@ -106,6 +129,7 @@ void save_first_run(learning::Agent& agent, const scenario::Scenario& variant, c
   core::Random random(core::derive_seed(variant.seed, variant.variant + "/trace", 0));
   for (int e = 0; e < sample_trajectories; ++e) (void)agent.greedy_episode(recording, random);
   recording.write_csv(out / "traces" / (name + ".csv"), *shared.macro_states);
+  if (!shared.cache_dir.empty()) copy_first_run(out, shared.cache_dir / "first-run", name);
 }
 
 }  // namespace
@@ -118,6 +142,7 @@ std::uint64_t best_q_key(const scenario::Scenario& variant) {
   // Best-Q runs depend on the environment, the learning parameters and the Best-Q settings, not on the variant's
   // algorithm, macro-states, name or experiment length.
   scenario::Scenario key = variant;
+  key.name.clear();
   key.variant.clear();
   key.macro_states = {};
   key.learning.algorithm = scenario::Algorithm::q;
@@ -131,11 +156,14 @@ std::uint64_t best_q_key(const scenario::Scenario& variant) {
 }
 
 std::uint64_t fingerprint(const scenario::Scenario& variant) {
+  // The variant's name seeds its runs (run_seed); the scenario's name does not, so two files with the same variant
+  // share their records through output.cache.
   scenario::Scenario key = variant;
+  key.name.clear();
   key.experiment.runs = 0;
   key.experiment.threads = 0;
   key.output = {};
-  return core::derive_seed(0, scenario::to_yaml(key), 0);
+  return core::derive_seed(0, scenario::to_yaml(key) + "\nvariant: " + variant.variant, 0);
 }
 
 std::string file_name(const std::string& variant) {
@@ -176,7 +204,14 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
     if (!options.resume) std::filesystem::remove_all(s.runs_dir);
     std::filesystem::create_directories(s.runs_dir);
     for (int r = 0; r < variant.experiment.runs; ++r) {
-      if (std::optional<RunRecord> record = load_record(s.fingerprint, s.runs_dir / numbered("run", r))) {
+      std::optional<RunRecord> record = load_record(s.fingerprint, s.runs_dir / numbered("run", r));
+      if (!record && !s.cache_dir.empty()) {
+        // Another output with the same configuration of this variant computed it already.
+        record = load_record(s.fingerprint, s.cache_dir / numbered("run", r));
+        if (record) save_record(*record, s.fingerprint, s.runs_dir / numbered("run", r));
+        if (record && r == 0) copy_first_run(s.cache_dir / "first-run", options.out, file_name(variant.variant));
+      }
+      if (record) {
         vr.runs[r] = std::move(*record);
         ++result.runs_resumed;
         ++progress.runs_done;
@@ -191,10 +226,8 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
       if (it == references.end()) {
         Reference reference;
         reference.key = key;
-        char hex[20];
-        std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(key));
         const std::filesystem::path root = variant.output.cache.empty() ? options.out / "best-q" : std::filesystem::path(variant.output.cache);
-        reference.dir = root / hex;
+        reference.dir = root / hex(key);
         std::filesystem::create_directories(reference.dir);
         reference.runs.resize(variant.experiment.runs);
         for (int r = 0; r < variant.experiment.runs; ++r) {
@@ -278,6 +311,7 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
         job_decisions[j] = record.decisions;
         if (job.run == 0) save_first_run(*agent, variant, s, options.out);
         save_record(record, s.fingerprint, s.runs_dir / numbered("run", job.run));
+        if (!s.cache_dir.empty()) save_record(record, s.fingerprint, s.cache_dir / numbered("run", job.run));
         result.variants[job.variant].runs[job.run] = std::move(record);
       }
       ++runs_done;

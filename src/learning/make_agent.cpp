@@ -4,6 +4,7 @@
 
 #include "cfq/learning/cfq_learning.hpp"
 #include "cfq/learning/coarse_q_learning.hpp"
+#include "cfq/learning/planner.hpp"
 #include "cfq/learning/q_learning.hpp"
 
 namespace cfq::learning {
@@ -47,6 +48,7 @@ std::unique_ptr<Agent> make_agent(const AgentContext& context) {
       if (!context.flow) throw std::invalid_argument("off-line CFQ needs a flow");
       return std::make_unique<CfqLearning>(context.macro_states, context.flow, parameters, alpha, epsilon);
     }
+    case scenario::Algorithm::planner: return std::make_unique<Planner>(context.layout);
   }
   throw std::logic_error("unknown algorithm");
 }

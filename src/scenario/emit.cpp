@@ -97,7 +97,7 @@ void world(std::ostringstream& out, const WorldConfig& w) {
 constexpr std::string_view backend_names[] = {"box2d", "grid"};
 constexpr std::string_view lattice_names[] = {"square8", "square4", "hex6"};
 constexpr std::string_view hold_names[] = {"until_transition", "fixed"};
-constexpr std::string_view algorithm_names[] = {"q", "coarse-q", "cfq", "cfq-online"};
+constexpr std::string_view algorithm_names[] = {"q", "coarse-q", "cfq", "cfq-online", "planner"};
 constexpr std::string_view source_names[] = {"exact", "learn", "file"};
 constexpr std::string_view rule_names[] = {"safe", "literal"};
 

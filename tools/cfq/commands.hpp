@@ -19,6 +19,7 @@ Subcommand add_check(CLI::App& app);
 Subcommand add_simulate(CLI::App& app);
 Subcommand add_flow(CLI::App& app);
 Subcommand add_run(CLI::App& app);
+Subcommand add_compare(CLI::App& app);
 
 // The scenario options every command takes: FILE and --set KEY.PATH=VALUE.
 struct ScenarioOptions {

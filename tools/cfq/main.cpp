@@ -17,7 +17,7 @@ void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
 int main(int argc, char** argv) {
   CLI::App app{"cfq: Compulsory Flow Q-Learning for robot navigation"};
   app.require_subcommand(1);
-  const std::vector<cfq::cli::Subcommand> commands{cfq::cli::add_run(app), cfq::cli::add_check(app),
+  const std::vector<cfq::cli::Subcommand> commands{cfq::cli::add_run(app), cfq::cli::add_compare(app), cfq::cli::add_check(app),
                                                   cfq::cli::add_simulate(app), cfq::cli::add_flow(app)};
 
   try {

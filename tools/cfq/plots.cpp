@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -42,14 +43,18 @@ std::string python_with_matplotlib() {
 
 }  // namespace
 
-void draw_plots(const std::filesystem::path& out, bool quiet) {
+void draw_plots(const std::vector<std::string>& arguments, bool quiet) {
   const std::string python = python_with_matplotlib();
   if (python.empty()) {
     std::cerr << "cfq run: no Python with matplotlib found (install python3-matplotlib, or set CFQ_PYTHON); no figures\n";
     return;
   }
-  const std::string command = shell_quoted(python) + " " + shell_quoted(plot_script().string()) + " " +
-                              shell_quoted(out.string()) + (quiet ? " --quiet" : "");
+  std::string command = shell_quoted(python) + " " + shell_quoted(plot_script().string());
+  for (const std::string& argument : arguments) {
+    command += ' ';  // appended apart: GCC 12 warns falsely (-Wrestrict) on " " + std::string
+    command += shell_quoted(argument);
+  }
+  if (quiet) command += " --quiet";
   if (std::system(command.c_str()) != 0) std::cerr << "cfq run: drawing the figures failed\n";
 }
 

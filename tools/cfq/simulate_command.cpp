@@ -1,11 +1,12 @@
-// cfq simulate FILE --policy random --episodes N --trace trace.csv: run a policy and write its trajectory.
+// cfq simulate FILE --policy P --episodes N --trace trace.csv: run a policy and write its trajectory.
+// P is random, constant:A (always action A), or a learnt policy: the tables directory of an output
+// (OUT/tables/VARIANT), replayed greedily.
 #include <iostream>
 #include <memory>
 
-#include "cfq/discretisation/macro_states.hpp"
-#include "cfq/experiment/trace.hpp"
+#include "cfq/experiment/recording_environment.hpp"
+#include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
-#include "cfq/world/environment.hpp"
 #include "commands.hpp"
 
 namespace cfq::cli {
@@ -14,40 +15,78 @@ namespace {
 
 struct SimulateOptions {
   ScenarioOptions scenario;
+  std::string variant;
   std::string policy = "random";
   long long episodes = 1;
   std::string trace = "trace.csv";
 };
 
-// random | constant:A (always action A, 0-based in the lattice's action order).
-experiment::Policy make_policy(const std::string& name, int num_actions) {
-  if (name == "random") return experiment::random_policy(num_actions);
-  if (name.rfind("constant:", 0) == 0) {
-    const int action = std::stoi(name.substr(9));
-    if (action < 0 || action >= num_actions) {
-      throw std::invalid_argument("--policy " + name + ": the action must be in [0, " + std::to_string(num_actions) + ")");
-    }
-    return experiment::constant_policy(action);
+scenario::Scenario chosen_variant(const SimulateOptions& options) {
+  std::vector<scenario::Scenario> variants = scenario::load_scenarios(options.scenario.file, options.scenario.overrides);
+  if (options.variant.empty()) return variants.front();
+  for (scenario::Scenario& v : variants) {
+    if (v.variant == options.variant) return v;
   }
-  throw std::invalid_argument("--policy " + name + ": expected random or constant:A");
+  throw std::invalid_argument("the scenario has no variant '" + options.variant + "'");
+}
+
+// Episodes of a fixed rule: random or constant:A.
+void run_rule(world::Environment& environment, const std::string& rule, long long episodes, core::Random& random) {
+  int constant = -1;
+  if (rule.rfind("constant:", 0) == 0) {
+    constant = std::stoi(rule.substr(9));
+    if (constant < 0 || constant >= environment.num_actions()) {
+      throw std::invalid_argument("--policy " + rule + ": the action must be in [0, " +
+                                  std::to_string(environment.num_actions()) + ")");
+    }
+  } else if (rule != "random") {
+    throw std::invalid_argument("--policy " + rule + ": expected random, constant:A or a tables directory");
+  }
+  for (long long e = 0; e < episodes; ++e) {
+    environment.reset(random());
+    while (true) {
+      const int action =
+          constant >= 0 ? constant : static_cast<int>(random.below(static_cast<std::uint32_t>(environment.num_actions())));
+      const world::StepResult step = environment.step(action);
+      if (step.terminated || step.truncated) break;
+    }
+  }
+}
+
+// Episodes of a learnt policy: the agent the scenario names, with the tables of `dir`, greedily.
+void run_learnt(world::Environment& environment, const std::shared_ptr<const world::Layout>& layout,
+                const std::shared_ptr<const discretisation::MacroStates>& macro_states,
+                const std::filesystem::path& dir, long long episodes, core::Random& random) {
+  std::shared_ptr<const learning::CompulsoryFlow> flow;
+  const auto& learning = layout->scenario().learning;
+  if (learning.algorithm == scenario::Algorithm::cfq) {
+    flow = std::make_shared<const learning::CompulsoryFlow>(
+        learning::CompulsoryFlow::load(dir / "flow.txt", layout->lattice(), learning.flow.n_min, learning.cfq.pi_tf));
+  }
+  const auto agent = learning::make_agent({layout, macro_states, flow});
+  agent->load_tables(dir);
+  for (long long e = 0; e < episodes; ++e) (void)agent->greedy_episode(environment, random);
 }
 
 int run(const SimulateOptions& options) {
-  std::vector<scenario::Scenario> scenarios = scenario::load_scenarios(options.scenario.file, options.scenario.overrides);
-  if (scenarios.size() > 1) {
-    std::cerr << "cfq simulate: the scenario has " << scenarios.size() << " variants; simulating the first, '"
-              << scenarios.front().variant << "'\n";
+  const auto layout = std::make_shared<const world::Layout>(chosen_variant(options));
+  const auto macro_states = learning::make_macro_states(*layout);
+  experiment::RecordingEnvironment environment(world::make_environment(layout));
+  core::Random random(core::derive_seed(layout->scenario().seed, "simulate", 0));
+  if (std::filesystem::is_directory(options.policy)) {
+    run_learnt(environment, layout, macro_states, options.policy, options.episodes, random);
+  } else {
+    run_rule(environment, options.policy, options.episodes, random);
   }
-  const auto layout = std::make_shared<const world::Layout>(std::move(scenarios.front()));
-  const auto macro = discretisation::MacroStates::build(layout->lattice(), layout->free_space(),
-                                                        layout->scenario().macro_states);
-  const auto environment = world::make_environment(layout);
-  const experiment::Policy policy = make_policy(options.policy, environment->num_actions());
-  const std::uint64_t seed = core::derive_seed(layout->scenario().seed, "simulate", 0);
-  const auto summary = experiment::write_trace(*environment, macro, policy, options.episodes, seed, options.trace);
-  std::cout << "wrote " << options.trace << ": " << summary.episodes << " episodes, " << summary.decisions
-            << " decisions, " << summary.reached_goal << " reached the goal, " << summary.collisions
-            << " decisions with a collision\n";
+  environment.write_csv(options.trace, *macro_states);
+  long long reached = 0;
+  long long collisions = 0;
+  for (const auto& row : environment.rows()) {
+    collisions += row.collided ? 1 : 0;
+    reached += row.terminated ? 1 : 0;
+  }
+  std::cout << "wrote " << options.trace << ": " << environment.episodes() << " episodes, " << environment.rows().size()
+            << " decisions, " << reached << " reached the goal, " << collisions << " decisions with a collision\n";
   return 0;
 }
 
@@ -57,7 +96,9 @@ Subcommand add_simulate(CLI::App& app) {
   auto options = std::make_shared<SimulateOptions>();
   CLI::App* command = app.add_subcommand("simulate", "Run a policy on a scenario and write a trajectory trace");
   add_scenario_options(*command, options->scenario);
-  command->add_option("--policy", options->policy, "random, or constant:A (always action A)");
+  command->add_option("--variant", options->variant, "the variant to simulate (default: the first)");
+  command->add_option("--policy", options->policy,
+                      "random, constant:A (always action A), or a learnt policy's tables directory (OUT/tables/VARIANT)");
   command->add_option("--episodes", options->episodes, "number of episodes")->check(CLI::PositiveNumber);
   command->add_option("--trace", options->trace, "CSV file to write");
   return {command, [options] { return run(*options); }};

@@ -17,6 +17,7 @@ struct TraceRow {
   int action = 0;
   bool collided = false;
   double reward = 0.0;
+  bool terminated = false;  // the action reached the goal
 };
 
 class RecordingEnvironment final : public world::Environment {

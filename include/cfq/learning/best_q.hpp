@@ -1,6 +1,6 @@
 // The paper's "Best Q-learning" reference (Section 5): Q-learning on S for `episodes` episodes finds a "best policy",
-// which is then applied greedily for `eval_episodes` episodes; the result is the mean number of steps. The paper
-// averages it over 200 runs (the experiment runner does, one call per run).
+// which is then applied for `eval_episodes` episodes (still updating, reading B1); the result is the mean number of
+// steps. The paper averages it over 200 runs (the experiment runner does, one call per run).
 #pragma once
 
 #include <memory>

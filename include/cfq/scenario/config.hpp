@@ -120,7 +120,7 @@ struct ScheduleConfig {
   double decay = 1.0;
 };
 
-enum class Algorithm { q, coarse_q, cfq, cfq_online };
+enum class Algorithm { q, coarse_q, cfq, cfq_online, planner };
 enum class FlowSource { exact, learn, file };
 
 struct FlowConfig {

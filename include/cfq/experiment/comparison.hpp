@@ -1,0 +1,23 @@
+// The slippery-versus-normal study: the same learners (and the planner) on several grounds, side by side.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cfq/experiment/runner.hpp"
+
+namespace cfq::experiment {
+
+struct GroundResult {
+  std::string ground;  // the scenario's name
+  std::filesystem::path out;
+  ExperimentResult result;
+};
+
+// Writes (atomically) DIR/compare.csv: ground, variant, algorithm, then the final window's mean_time_s,
+// mean_time_s_stderr, collisions, collisions_stderr, mean_steps, mean_steps_stderr, reached (fraction of final
+// episodes not truncated is not kept: the step cap shows in the time) ; and DIR/compare.md, the same as a table.
+void write_comparison(const std::vector<GroundResult>& grounds, const std::filesystem::path& dir);
+
+}  // namespace cfq::experiment

@@ -1,0 +1,37 @@
+// The planner baseline of the slippery study: it knows the map but not the ground. It plans the shortest path on the
+// S lattice (Dijkstra over free moves, each costing its length; on Box2D only over cells with room for the robot's
+// disc) and tracks it with a closed-loop controller: each decision it aims at the point a few cells ahead along the
+// path from the robot's current cell and takes the action nearest to that direction. It learns nothing.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "cfq/learning/agent.hpp"
+
+namespace cfq::learning {
+
+class Planner final : public Agent {
+ public:
+  // `lookahead`: how many cells ahead of the robot's cell along the path it aims.
+  explicit Planner(std::shared_ptr<const world::Layout> layout, int lookahead = 3);
+
+  EpisodeStats learn_episode(world::Environment& environment, core::Random& random, long long episode) override;
+  EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) override;
+  [[nodiscard]] std::string_view name() const override { return "planner"; }
+  void save_tables(const std::filesystem::path& dir) const override;
+  void load_tables(const std::filesystem::path&) override {}
+
+  // The path length (m) from each cell to the goal, -1 where none.
+  [[nodiscard]] const std::vector<double>& distance() const { return distance_; }
+  [[nodiscard]] int action_at(const world::Observation& observation) const;
+
+ private:
+  [[nodiscard]] int next_cell(int cell) const;
+
+  std::shared_ptr<const world::Layout> layout_;
+  int lookahead_;
+  std::vector<double> distance_;
+};
+
+}  // namespace cfq::learning

@@ -1,0 +1,67 @@
+#include "cfq/experiment/comparison.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "cfq/core/atomic_file.hpp"
+
+namespace cfq::experiment {
+
+namespace {
+
+constexpr const char* algorithm_names[] = {"q", "coarse-q", "cfq", "cfq-online", "planner"};
+
+struct Stat {
+  double mean = 0.0;
+  double error = 0.0;
+};
+
+Stat final_stat(const VariantResult& v, double EpisodeMeans::*member) {
+  Stat s;
+  const double n = static_cast<double>(v.runs.size());
+  for (const RunRecord& r : v.runs) s.mean += r.final_window.*member / n;
+  if (v.runs.size() > 1) {
+    double squares = 0.0;
+    for (const RunRecord& r : v.runs) squares += std::pow(r.final_window.*member - s.mean, 2.0);
+    s.error = std::sqrt(squares / (n - 1.0) / n);
+  }
+  return s;
+}
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+}  // namespace
+
+void write_comparison(const std::vector<GroundResult>& grounds, const std::filesystem::path& dir) {
+  std::ostringstream csv;
+  std::ostringstream md;
+  csv << "ground,variant,algorithm,mean_time_s,mean_time_s_stderr,collisions,collisions_stderr,mean_steps,"
+         "mean_steps_stderr\n";
+  md << "| ground | variant | algorithm | time to goal (s) | collisions per episode | steps per episode |\n"
+        "| --- | --- | --- | ---: | ---: | ---: |\n";
+  for (const GroundResult& g : grounds) {
+    for (const VariantResult& v : g.result.variants) {
+      const Stat time = final_stat(v, &EpisodeMeans::time);
+      const Stat collisions = final_stat(v, &EpisodeMeans::collisions);
+      const Stat steps = final_stat(v, &EpisodeMeans::steps);
+      const char* algorithm = algorithm_names[static_cast<int>(v.scenario.learning.algorithm)];
+      csv << g.ground << ',' << v.scenario.variant << ',' << algorithm << ',' << number(time.mean) << ','
+          << number(time.error) << ',' << number(collisions.mean) << ',' << number(collisions.error) << ','
+          << number(steps.mean) << ',' << number(steps.error) << '\n';
+      char row[256];
+      std::snprintf(row, sizeof row, "| %s | %s | %s | %.1f +- %.1f | %.2f +- %.2f | %.0f +- %.0f |\n", g.ground.c_str(),
+                    v.scenario.variant.c_str(), algorithm, time.mean, time.error, collisions.mean, collisions.error,
+                    steps.mean, steps.error);
+      md << row;
+    }
+  }
+  core::write_file_atomically(dir / "compare.csv", csv.str());
+  core::write_file_atomically(dir / "compare.md", md.str());
+}
+
+}  // namespace cfq::experiment

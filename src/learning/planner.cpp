@@ -1,0 +1,105 @@
+#include "cfq/learning/planner.hpp"
+
+#include <limits>
+#include <queue>
+
+#include "cfq/learning/q_table.hpp"
+
+namespace cfq::learning {
+
+Planner::Planner(std::shared_ptr<const world::Layout> layout, int lookahead)
+    : layout_(std::move(layout)), lookahead_(lookahead) {
+  const auto& s = layout_->scenario();
+  const auto& lattice = layout_->lattice();
+  const auto& free_space = layout_->free_space();
+  const int n = lattice.num_cells();
+  const bool disc = s.physics.backend == scenario::Backend::box2d;
+  std::vector<char> usable(n, 0);
+  for (int cell = 0; cell < n; ++cell) {
+    usable[cell] = free_space.is_free(cell) &&
+                   (!disc || layout_->is_goal_cell(cell) || s.world.clearance(lattice.centre(cell)) >= s.robot.radius);
+  }
+  // Dijkstra from the goal cells over usable cells; moves are symmetric, so this is the distance to the goal.
+  distance_.assign(n, -1.0);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (const int g : layout_->goal_cells()) {
+    distance_[g] = 0.0;
+    queue.emplace(0.0, g);
+  }
+  while (!queue.empty()) {
+    const auto [d, cell] = queue.top();
+    queue.pop();
+    if (d > distance_[cell]) continue;
+    for (int a = 0; a < lattice.num_actions(); ++a) {
+      const int next = free_space.move_target(cell, a);
+      if (next < 0 || !usable[next]) continue;
+      const double candidate = d + (lattice.centre(next) - lattice.centre(cell)).norm();
+      if (distance_[next] < 0.0 || candidate < distance_[next]) {
+        distance_[next] = candidate;
+        queue.emplace(candidate, next);
+      }
+    }
+  }
+}
+
+int Planner::next_cell(int cell) const {
+  const auto& free_space = layout_->free_space();
+  int best = -1;
+  for (int a = 0; a < free_space.num_actions(); ++a) {
+    const int next = free_space.move_target(cell, a);
+    if (next < 0 || distance_[next] < 0.0) continue;
+    if (best < 0 || distance_[next] < distance_[best]) best = next;
+  }
+  return best;
+}
+
+int Planner::action_at(const world::Observation& observation) const {
+  const auto& lattice = layout_->lattice();
+  int cell = observation.cell;
+  // Off the planned cells (pushed next to a wall), aim at the best usable neighbour first.
+  int target = distance_[cell] >= 0.0 ? cell : next_cell(cell);
+  for (int k = 0; k < lookahead_ && target >= 0 && distance_[target] > 0.0; ++k) {
+    const int next = next_cell(target);
+    if (next < 0 || distance_[next] >= distance_[target]) break;
+    target = next;
+  }
+  if (target < 0) return 0;
+  const world::Vec2 heading = lattice.centre(target) - observation.position;
+  int best = 0;
+  for (int a = 1; a < lattice.num_actions(); ++a) {
+    if (lattice.action_direction(a).dot(heading) > lattice.action_direction(best).dot(heading)) best = a;
+  }
+  return best;
+}
+
+EpisodeStats Planner::greedy_episode(world::Environment& environment, core::Random& random) {
+  EpisodeStats stats;
+  world::Observation observation = environment.reset(random());
+  while (true) {
+    const world::StepResult step = environment.step(action_at(observation));
+    record(stats, step);
+    if (step.terminated || step.truncated) return stats;
+    observation = step.observation;
+  }
+}
+
+EpisodeStats Planner::learn_episode(world::Environment& environment, core::Random& random, long long) {
+  return greedy_episode(environment, random);
+}
+
+void Planner::save_tables(const std::filesystem::path& dir) const {
+  // The policy as a table over S (1 for the planned action), so that the figures can draw it like a Q table's.
+  const auto& lattice = layout_->lattice();
+  QTable q = QTable::Zero(lattice.num_cells(), lattice.num_actions());
+  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
+    if (distance_[cell] <= 0.0) continue;
+    world::Observation o;
+    o.cell = cell;
+    o.position = lattice.centre(cell);
+    q(cell, action_at(o)) = 1.0;
+  }
+  save_table(q, "q", dir / "q.txt");
+}
+
+}  // namespace cfq::learning

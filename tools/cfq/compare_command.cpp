@@ -1,0 +1,53 @@
+// cfq compare A.yaml B.yaml ...: the same learners on several grounds (docs/slippery.md), side by side.
+#include <iostream>
+#include <memory>
+
+#include "cfq/experiment/comparison.hpp"
+#include "cfq/experiment/outputs.hpp"
+#include "commands.hpp"
+#include "experiment_options.hpp"
+#include "plots.hpp"
+
+namespace cfq::cli {
+
+namespace {
+
+struct CompareOptions {
+  std::vector<std::string> files;
+  std::string out = "results/slippery";
+  ExperimentOptions experiment;
+};
+
+int run(const CompareOptions& options) {
+  std::vector<experiment::GroundResult> grounds;
+  std::vector<std::string> plot_arguments{"--compare", options.out};
+  bool plots = true;
+  for (const std::string& file : options.files) {
+    // Each scenario's outputs go to OUT/NAME, the comparison's table and figure to OUT.
+    const std::optional<FileRun> run = run_file(file, options.out, options.experiment, true);
+    if (!run) return 130;
+    std::cout << run->name << ":\n" << experiment::summary_table(run->result) << "\n";
+    grounds.push_back({run->name, run->out, run->result});
+    plot_arguments.push_back(run->out.string());
+    plots = plots && run->plots;
+  }
+  experiment::write_comparison(grounds, options.out);
+  std::cout << "wrote " << options.out << "/compare.csv, compare.md\n";
+  std::cout.flush();
+  if (plots) draw_plots(plot_arguments, options.experiment.quiet);
+  return 0;
+}
+
+}  // namespace
+
+Subcommand add_compare(CLI::App& app) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* command =
+      app.add_subcommand("compare", "Run several scenarios (grounds) and compare their learners and the planner");
+  command->add_option("files", options->files, "scenario YAML files, one per ground")->required()->expected(2, -1);
+  command->add_option("--out", options->out, "output directory: the table and figure, each scenario in OUT/NAME");
+  add_experiment_options(*command, options->experiment);
+  return {command, [options] { return run(*options); }};
+}
+
+}  // namespace cfq::cli

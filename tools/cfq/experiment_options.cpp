@@ -1,0 +1,103 @@
+#include "experiment_options.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "cfq/experiment/outputs.hpp"
+#include "cfq/scenario/loader.hpp"
+
+namespace cfq::cli {
+
+namespace {
+
+// Set by SIGINT or SIGTERM: a signal handler may only touch a lock-free atomic, so this one flag is global.
+std::atomic<bool> stop_requested{false};
+
+extern "C" void request_stop(int) { stop_requested = true; }
+
+std::string clock_text(double seconds) {
+  const long long s = static_cast<long long>(seconds);
+  char text[32];
+  std::snprintf(text, sizeof text, "%lld:%02lld:%02lld", s / 3600, (s / 60) % 60, s % 60);
+  return text;
+}
+
+// A bar redrawn in place on a terminal; plain lines every 10 seconds otherwise.
+std::function<void(const experiment::Progress&)> progress_reporter() {
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto last_line = start;
+  return [terminal, start, last_line](const experiment::Progress& p) mutable {
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const double fraction = p.episodes_total > 0 ? static_cast<double>(p.episodes_done) / p.episodes_total : 1.0;
+    const double rate = elapsed > 0.0 ? p.episodes_done / elapsed : 0.0;
+    const double left = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+    char text[160];
+    std::snprintf(text, sizeof text, "%3.0f%%  runs %d/%d  %.0f episodes/s  %s left", 100.0 * fraction, p.runs_done,
+                  p.runs_total, rate, clock_text(left).c_str());
+    const bool done = p.episodes_done >= p.episodes_total;
+    if (terminal) {
+      const int width = 30;
+      const int filled = static_cast<int>(fraction * width);
+      std::fprintf(stderr, "\r[%s%s] %s  %s", std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                   text, done ? "\n" : "");
+    } else if (now - last_line >= std::chrono::seconds(10) || done) {
+      last_line = now;
+      std::fprintf(stderr, "cfq run: %s\n", text);
+    }
+  };
+}
+
+}  // namespace
+
+void add_experiment_options(CLI::App& command, ExperimentOptions& options) {
+  command.add_option("--set", options.overrides, "override a scenario key: KEY.PATH=VALUE (repeatable)");
+  command.add_option("--runs", options.runs, "runs per variant (experiment.runs)")->check(CLI::PositiveNumber);
+  command.add_option("--episodes", options.episodes, "episodes per run (experiment.episodes)")
+      ->check(CLI::PositiveNumber);
+  command.add_option("--threads", options.threads, "threads (0: experiment.threads; there 0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
+  command.add_flag("--resume", options.resume, "keep the completed runs already in the output directory");
+  command.add_flag("--no-plots", options.no_plots, "do not draw the figures");
+  command.add_flag("--quiet", options.quiet, "no progress on stderr");
+}
+
+std::optional<FileRun> run_file(const std::string& file, const std::filesystem::path& out,
+                                const ExperimentOptions& options, bool below_out) {
+  std::vector<std::string> overrides = options.overrides;
+  if (options.runs > 0) overrides.push_back("experiment.runs=" + std::to_string(options.runs));
+  if (options.episodes > 0) overrides.push_back("experiment.episodes=" + std::to_string(options.episodes));
+  if (options.no_plots) overrides.push_back("output.plots=false");
+  const std::vector<scenario::Scenario> variants = scenario::load_scenarios(file, overrides);
+
+  FileRun run;
+  run.name = variants.front().name;
+  run.out = out.empty() ? std::filesystem::path(variants.front().output.dir) : out;
+  if (below_out) run.out /= run.name;
+  run.plots = variants.front().output.plots;
+  experiment::RunnerOptions runner;
+  runner.out = run.out;
+  runner.threads = options.threads;
+  runner.resume = options.resume;
+  runner.stop = &stop_requested;
+  if (!options.quiet) runner.on_progress = progress_reporter();
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  run.result = experiment::run_experiment(variants, runner);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (!run.result.complete) {
+    std::cerr << "cfq: stopped; every completed run is kept in " << (run.out / "runs").string()
+              << "; continue with --resume\n";
+    return std::nullopt;
+  }
+  experiment::write_outputs(run.result, run.out);
+  return run;
+}
+
+}  // namespace cfq::cli
