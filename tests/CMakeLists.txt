@@ -12,6 +12,7 @@ add_executable(cfq_tests
   discretisation/macro_states_test.cpp
   learning/compulsory_flow_test.cpp
   learning/macro_learners_test.cpp
+  learning/planner_test.cpp
   learning/q_learning_test.cpp
   learning/q_table_test.cpp
   learning/value_iteration_test.cpp

@@ -1,8 +1,8 @@
 #include "cfq/core/atomic_file.hpp"
 
+#include <unistd.h>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 
 namespace cfq::core {
 
@@ -27,7 +27,9 @@ void AtomicFile::commit() {
   out_.close();
   std::error_code ec;
   std::filesystem::rename(temporary_, target_, ec);
-  if (ec) throw std::runtime_error("cannot rename '" + temporary_.string() + "' to '" + target_.string() + "': " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot rename '" + temporary_.string() + "' to '" + target_.string() +
+                             "': " + ec.message());
   committed_ = true;
 }
 

@@ -21,7 +21,8 @@ std::string cell_name(const Lattice& lattice, int cell) {
 }
 
 std::string macro_name(int m) {
-  std::string name(1, 'm');  // built in two steps: GCC 12 warns falsely (-Wrestrict) on "m" + std::to_string(m)
+  std::string name(1,
+                   'm');  // built in two steps: GCC 12 warns falsely (-Wrestrict) on "m" + std::to_string(m)
   name += std::to_string(m);
   return name;
 }
@@ -31,8 +32,9 @@ double angle_between(const Vec2& a, const Vec2& b) {
   return std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
 }
 
-// Each neighbour needs an action of its own (the paper: for every neighbour s' some action makes s' the most likely
-// successor), so the neighbours and their admissible actions must admit a matching that covers every neighbour.
+// Each neighbour needs an action of its own (the paper: for every neighbour s' some action makes s' the most
+// likely successor), so the neighbours and their admissible actions must admit a matching that covers every
+// neighbour.
 bool has_complete_matching(const std::vector<std::vector<int>>& admissible, int num_actions) {
   std::vector<int> owner(num_actions, -1);
   const auto augment = [&](auto&& self, int neighbour, std::vector<char>& seen) -> bool {
@@ -70,7 +72,8 @@ LevelReport check_cells(const Lattice& lattice, const FreeSpace& free_space) {
                               std::string(lattice.action_name(a)) + " does not point to it");
       }
       const int target = free_space.move_target(cell, a);
-      if (target >= 0 && target != n) offend(report.c2, cell_name(lattice, cell) + " moves to a non-neighbour");
+      if (target >= 0 && target != n)
+        offend(report.c2, cell_name(lattice, cell) + " moves to a non-neighbour");
     }
   }
   report.c1.summary = std::string("every cell is a convex ") +
@@ -81,7 +84,8 @@ LevelReport check_cells(const Lattice& lattice, const FreeSpace& free_space) {
     offend(report.c3, "a cell has " + std::to_string(report.max_neighbours) + " neighbours for " +
                           std::to_string(lattice.num_actions()) + " actions");
   }
-  report.c3.summary = "|A| = " + std::to_string(lattice.num_actions()) + " >= " + std::to_string(report.max_neighbours) +
+  report.c3.summary = "|A| = " + std::to_string(lattice.num_actions()) +
+                      " >= " + std::to_string(report.max_neighbours) +
                       " neighbours, each neighbour along its own action";
   return report;
 }
@@ -98,8 +102,8 @@ bool is_compact(const Lattice& lattice, const std::vector<int>& cells, std::stri
     }
     const long long box = static_cast<long long>(cmax - cmin + 1) * (rmax - rmin + 1);
     if (box == static_cast<long long>(cells.size())) return true;
-    why = "its " + std::to_string(cells.size()) + " cells are not a rectangle (bounding box of " + std::to_string(box) +
-          " cells)";
+    why = "its " + std::to_string(cells.size()) + " cells are not a rectangle (bounding box of " +
+          std::to_string(box) + " cells)";
     return false;
   }
   std::vector<Vec2> vertices;
@@ -107,7 +111,8 @@ bool is_compact(const Lattice& lattice, const std::vector<int>& cells, std::stri
     const Polygon p = lattice.polygon(c);
     vertices.insert(vertices.end(), p.vertices.begin(), p.vertices.end());
   }
-  const double ratio = static_cast<double>(cells.size()) * lattice.cell_area() / scenario::convex_hull_area(vertices);
+  const double ratio =
+      static_cast<double>(cells.size()) * lattice.cell_area() / scenario::convex_hull_area(vertices);
   if (ratio >= hex_compactness_tolerance) return true;
   std::ostringstream out;
   out << "convex-hull area ratio " << ratio << " < " << hex_compactness_tolerance;
@@ -116,7 +121,8 @@ bool is_compact(const Lattice& lattice, const std::vector<int>& cells, std::stri
 }
 
 // C1, second half: the free cells of the macro-state are connected by moves that stay inside it.
-int count_components(const FreeSpace& free_space, const MacroStates& macro, int m, const std::vector<int>& cells) {
+int count_components(const FreeSpace& free_space, const MacroStates& macro, int m,
+                     const std::vector<int>& cells) {
   std::set<int> unvisited;
   for (const int c : cells) {
     if (free_space.is_free(c)) unvisited.insert(c);
@@ -139,7 +145,8 @@ int count_components(const FreeSpace& free_space, const MacroStates& macro, int 
   return components;
 }
 
-LevelReport check_macro_states(const Lattice& lattice, const FreeSpace& free_space, const MacroStates& macro) {
+LevelReport check_macro_states(const Lattice& lattice, const FreeSpace& free_space,
+                               const MacroStates& macro) {
   LevelReport report;
   report.level = "M";
   report.states = macro.count();
@@ -169,7 +176,8 @@ LevelReport check_macro_states(const Lattice& lattice, const FreeSpace& free_spa
     if (!is_compact(lattice, cells[m], why)) offend(report.c1, macro_name(m) + ": " + why);
     const int components = count_components(free_space, macro, m, cells[m]);
     if (components > 1) {
-      offend(report.c1, macro_name(m) + ": its free cells are split into " + std::to_string(components) + " parts");
+      offend(report.c1,
+             macro_name(m) + ": its free cells are split into " + std::to_string(components) + " parts");
     }
 
     const int k = static_cast<int>(border[m].size());
@@ -180,9 +188,10 @@ LevelReport check_macro_states(const Lattice& lattice, const FreeSpace& free_spa
                             std::to_string(lattice.num_actions()) + " actions");
       continue;
     }
-    // The actions that can lead into the neighbour: those less than one action spacing from the direction from m's
-    // centroid to the neighbour's border, i.e. the two actions that bracket that direction. (The nearest action
-    // alone is too strict for macro-states: a doorway near a corner of m is reached by a diagonal as well.)
+    // The actions that can lead into the neighbour: those less than one action spacing from the direction
+    // from m's centroid to the neighbour's border, i.e. the two actions that bracket that direction. (The
+    // nearest action alone is too strict for macro-states: a doorway near a corner of m is reached by a
+    // diagonal as well.)
     std::vector<std::vector<int>> admissible;
     for (const auto& [neighbour, border_cells] : border[m]) {
       Vec2 target = Vec2::Zero();
@@ -190,25 +199,30 @@ LevelReport check_macro_states(const Lattice& lattice, const FreeSpace& free_spa
       target /= static_cast<double>(border_cells.size());
       std::vector<int> actions;
       for (int a = 0; a < lattice.num_actions(); ++a) {
-        if (angle_between(target - centroid[m], lattice.action_direction(a)) < 2.0 * lattice.half_action_spacing()) {
+        if (angle_between(target - centroid[m], lattice.action_direction(a)) <
+            2.0 * lattice.half_action_spacing()) {
           actions.push_back(a);
         }
       }
       admissible.push_back(std::move(actions));
     }
     if (!has_complete_matching(admissible, lattice.num_actions())) {
-      offend(report.c3, macro_name(m) + ": its " + std::to_string(k) + " neighbours cannot each have an action of their own");
+      offend(report.c3, macro_name(m) + ": its " + std::to_string(k) +
+                            " neighbours cannot each have an action of their own");
     }
   }
   report.c1.summary = lattice.kind() == LatticeKind::hex6
                           ? "each macro-state has a convex-hull area ratio >= 0.8 and connected free cells"
                           : "each macro-state is a rectangle of cells with connected free cells";
-  report.c2.summary = std::to_string(pairs / 2) +
-                      " neighbouring pairs; an S move crosses only into a neighbouring macro-state (structural)";
-  report.c3.summary = "|A| = " + std::to_string(lattice.num_actions()) + " >= " + std::to_string(report.max_neighbours) +
-                      " neighbours, each neighbour with its own action less than " +
-                      std::to_string(static_cast<int>(std::lround(2.0 * lattice.half_action_spacing() * 180.0 / std::numbers::pi))) +
-                      " degrees";
+  report.c2.summary =
+      std::to_string(pairs / 2) +
+      " neighbouring pairs; an S move crosses only into a neighbouring macro-state (structural)";
+  report.c3.summary =
+      "|A| = " + std::to_string(lattice.num_actions()) + " >= " + std::to_string(report.max_neighbours) +
+      " neighbours, each neighbour with its own action less than " +
+      std::to_string(
+          static_cast<int>(std::lround(2.0 * lattice.half_action_spacing() * 180.0 / std::numbers::pi))) +
+      " degrees";
   return report;
 }
 
@@ -218,8 +232,8 @@ void print_check(std::ostringstream& out, const char* name, const ConstraintChec
 }
 
 void print_level(std::ostringstream& out, const LevelReport& level) {
-  out << level.level << ": " << level.states << " states, " << level.free_states << " with free cells, at most "
-      << level.max_neighbours << " neighbours\n";
+  out << level.level << ": " << level.states << " states, " << level.free_states
+      << " with free cells, at most " << level.max_neighbours << " neighbours\n";
   print_check(out, "C1 compactness", level.c1);
   print_check(out, "C2 neighbour-only transitions", level.c2);
   print_check(out, "C3 an action for every neighbour", level.c3);
@@ -227,7 +241,8 @@ void print_level(std::ostringstream& out, const LevelReport& level) {
 
 }  // namespace
 
-ConstraintReport check_constraints(const Lattice& lattice, const FreeSpace& free_space, const MacroStates& macro_states) {
+ConstraintReport check_constraints(const Lattice& lattice, const FreeSpace& free_space,
+                                   const MacroStates& macro_states) {
   ConstraintReport report;
   report.num_actions = lattice.num_actions();
   report.s = check_cells(lattice, free_space);

@@ -7,12 +7,14 @@ namespace cfq::discretisation {
 
 FreeSpace::FreeSpace(const Lattice& lattice, const scenario::WorldConfig& world) {
   free_.resize(lattice.num_cells());
-  for (int cell = 0; cell < lattice.num_cells(); ++cell) free_[cell] = world.occupied(lattice.centre(cell)) ? 0 : 1;
+  for (int cell = 0; cell < lattice.num_cells(); ++cell)
+    free_[cell] = world.occupied(lattice.centre(cell)) ? 0 : 1;
   build_moves(lattice);
 }
 
 FreeSpace::FreeSpace(const Lattice& lattice, std::vector<std::uint8_t> free) : free_(std::move(free)) {
-  if (static_cast<int>(free_.size()) != lattice.num_cells()) throw std::invalid_argument("free mask size mismatch");
+  if (static_cast<int>(free_.size()) != lattice.num_cells())
+    throw std::invalid_argument("free mask size mismatch");
   build_moves(lattice);
 }
 

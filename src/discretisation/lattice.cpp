@@ -15,7 +15,8 @@ struct Offset {
   int dr;
 };
 
-constexpr std::array<Offset, 8> square8_offsets{{{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}}};
+constexpr std::array<Offset, 8> square8_offsets{
+    {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}}};
 constexpr std::array<Offset, 4> square4_offsets{{{1, 0}, {0, 1}, {-1, 0}, {0, -1}}};
 // Odd-r offset coordinates: the column offset of a diagonal neighbour depends on the row's parity.
 constexpr std::array<Offset, 6> hex_even_row{{{1, 0}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}}};
@@ -30,9 +31,12 @@ constexpr double hex_row_height = std::numbers::sqrt3 / 2.0;
 
 int actions_of(LatticeKind kind) {
   switch (kind) {
-    case LatticeKind::square8: return 8;
-    case LatticeKind::square4: return 4;
-    case LatticeKind::hex6: return 6;
+    case LatticeKind::square8:
+      return 8;
+    case LatticeKind::square4:
+      return 4;
+    case LatticeKind::hex6:
+      return 6;
   }
   return 0;
 }
@@ -41,18 +45,24 @@ int actions_of(LatticeKind kind) {
 
 std::string_view lattice_name(LatticeKind kind) {
   switch (kind) {
-    case LatticeKind::square8: return "square8";
-    case LatticeKind::square4: return "square4";
-    case LatticeKind::hex6: return "hex6";
+    case LatticeKind::square8:
+      return "square8";
+    case LatticeKind::square4:
+      return "square4";
+    case LatticeKind::hex6:
+      return "hex6";
   }
   return "?";
 }
 
 Lattice::Lattice(LatticeKind kind, const Rect& bounds, int cols, int rows)
     : kind_(kind), bounds_(bounds), cols_(cols), rows_(rows), num_actions_(actions_of(kind)) {
-  if (cols <= 0 || rows <= 0) throw std::invalid_argument("lattice cells must be positive in both directions");
-  if (!(bounds.width() > 0.0) || !(bounds.height() > 0.0)) throw std::invalid_argument("lattice bounds are empty");
-  if (static_cast<long long>(cols) * rows > 50'000'000) throw std::invalid_argument("lattice has too many cells");
+  if (cols <= 0 || rows <= 0)
+    throw std::invalid_argument("lattice cells must be positive in both directions");
+  if (!(bounds.width() > 0.0) || !(bounds.height() > 0.0))
+    throw std::invalid_argument("lattice bounds are empty");
+  if (static_cast<long long>(cols) * rows > 50'000'000)
+    throw std::invalid_argument("lattice has too many cells");
   // A hex row is half a pitch wider than its cells because odd rows are shifted east.
   pitch_x_ = kind == LatticeKind::hex6 ? bounds.width() / (cols + 0.5) : bounds.width() / cols;
   pitch_y_ = bounds.height() / rows;
@@ -60,14 +70,16 @@ Lattice::Lattice(LatticeKind kind, const Rect& bounds, int cols, int rows)
   neighbours_.resize(static_cast<std::size_t>(num_cells()) * num_actions_);
   for (int row = 0; row < rows_; ++row) {
     for (int col = 0; col < cols_; ++col) {
-      for (int a = 0; a < num_actions_; ++a) neighbours_[index(col, row) * num_actions_ + a] = compute_neighbour(col, row, a);
+      for (int a = 0; a < num_actions_; ++a)
+        neighbours_[index(col, row) * num_actions_ + a] = compute_neighbour(col, row, a);
     }
   }
   for (int a = 0; a < num_actions_; ++a) {
     Vec2 offset;
     if (kind_ == LatticeKind::hex6) {
       const double angle = a * std::numbers::pi / 3.0;
-      // Regular-lattice unit vector mapped to world coordinates (exact 60 degrees when the hexagons are regular).
+      // Regular-lattice unit vector mapped to world coordinates (exact 60 degrees when the hexagons are
+      // regular).
       const Vec2 u(std::cos(angle), std::sin(angle));
       offset = Vec2(u.x() * pitch_x_, u.y() / hex_row_height * pitch_y_);
     } else {
@@ -86,9 +98,15 @@ Lattice Lattice::from(const scenario::Scenario& scenario) {
 int Lattice::compute_neighbour(int col, int row, int action) const {
   Offset o{};
   switch (kind_) {
-    case LatticeKind::square8: o = square8_offsets[action]; break;
-    case LatticeKind::square4: o = square4_offsets[action]; break;
-    case LatticeKind::hex6: o = (row % 2 == 0) ? hex_even_row[action] : hex_odd_row[action]; break;
+    case LatticeKind::square8:
+      o = square8_offsets[action];
+      break;
+    case LatticeKind::square4:
+      o = square4_offsets[action];
+      break;
+    case LatticeKind::hex6:
+      o = (row % 2 == 0) ? hex_even_row[action] : hex_odd_row[action];
+      break;
   }
   const int c = col + o.dc;
   const int r = row + o.dr;
@@ -168,16 +186,23 @@ std::vector<int> Lattice::neighbours(int cell) const {
 
 std::string_view Lattice::action_name(int action) const {
   switch (kind_) {
-    case LatticeKind::square8: return square8_names[action];
-    case LatticeKind::square4: return square4_names[action];
-    case LatticeKind::hex6: return hex_names[action];
+    case LatticeKind::square8:
+      return square8_names[action];
+    case LatticeKind::square4:
+      return square4_names[action];
+    case LatticeKind::hex6:
+      return hex_names[action];
   }
   return "?";
 }
 
-double Lattice::half_action_spacing() const { return std::numbers::pi / num_actions_; }
+double Lattice::half_action_spacing() const {
+  return std::numbers::pi / num_actions_;
+}
 
-double Lattice::step_length() const { return pitch_x_; }
+double Lattice::step_length() const {
+  return pitch_x_;
+}
 
 double Lattice::cell_area() const {
   // A regular hexagon of unit pitch has area sqrt(3)/2, and the map to world coordinates scales areas by

@@ -11,7 +11,8 @@ namespace {
 std::string describe_cell(const Lattice& lattice, int cell) {
   std::ostringstream out;
   const Vec2 c = lattice.centre(cell);
-  out << "cell (" << lattice.col_of(cell) << ", " << lattice.row_of(cell) << ") at (" << c.x() << ", " << c.y() << ")";
+  out << "cell (" << lattice.col_of(cell) << ", " << lattice.row_of(cell) << ") at (" << c.x() << ", "
+      << c.y() << ")";
   return out.str();
 }
 
@@ -35,15 +36,16 @@ std::vector<int> uniform_table(const Lattice& lattice, int blocks_x, int blocks_
   return table;
 }
 
-std::vector<int> rect_table(const Lattice& lattice, const FreeSpace& free_space, const std::vector<scenario::Rect>& rects) {
+std::vector<int> rect_table(const Lattice& lattice, const FreeSpace& free_space,
+                            const std::vector<scenario::Rect>& rects) {
   std::vector<int> table(lattice.num_cells(), -1);
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {
     const Vec2 c = lattice.centre(cell);
     for (int r = 0; r < static_cast<int>(rects.size()); ++r) {
       if (!rects[r].contains(c)) continue;
       if (table[cell] >= 0) {
-        throw PartitionError(describe_cell(lattice, cell) + " is covered twice, by rects " + std::to_string(table[cell]) +
-                             " and " + std::to_string(r));
+        throw PartitionError(describe_cell(lattice, cell) + " is covered twice, by rects " +
+                             std::to_string(table[cell]) + " and " + std::to_string(r));
       }
       table[cell] = r;
     }
@@ -66,9 +68,11 @@ std::vector<int> label_table(const Lattice& lattice, const scenario::LabelImage&
   std::array<bool, 256> used{};
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {
     const Vec2 c = lattice.centre(cell);
-    const int col = std::clamp(static_cast<int>((c.x() - b.xmin) / b.width() * image.width), 0, image.width - 1);
+    const int col =
+        std::clamp(static_cast<int>((c.x() - b.xmin) / b.width() * image.width), 0, image.width - 1);
     // Image rows run top to bottom while y runs up.
-    const int row = std::clamp(static_cast<int>((b.ymax - c.y()) / b.height() * image.height), 0, image.height - 1);
+    const int row =
+        std::clamp(static_cast<int>((b.ymax - c.y()) / b.height() * image.height), 0, image.height - 1);
     levels[cell] = image.levels[static_cast<std::size_t>(row) * image.width + col];
     used[levels[cell]] = true;
   }
@@ -88,9 +92,12 @@ MacroStates::MacroStates(std::vector<int> table) : table_(std::move(table)) {
 MacroStates MacroStates::build(const Lattice& lattice, const FreeSpace& free_space,
                                const scenario::MacroStatesConfig& config) {
   switch (config.kind) {
-    case scenario::MacroKind::uniform: return MacroStates(uniform_table(lattice, config.blocks_x, config.blocks_y));
-    case scenario::MacroKind::rects: return MacroStates(rect_table(lattice, free_space, config.rects));
-    case scenario::MacroKind::labels: return MacroStates(label_table(lattice, config.labels));
+    case scenario::MacroKind::uniform:
+      return MacroStates(uniform_table(lattice, config.blocks_x, config.blocks_y));
+    case scenario::MacroKind::rects:
+      return MacroStates(rect_table(lattice, free_space, config.rects));
+    case scenario::MacroKind::labels:
+      return MacroStates(label_table(lattice, config.labels));
   }
   throw PartitionError("unknown macro-state kind");
 }

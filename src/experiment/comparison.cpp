@@ -54,9 +54,9 @@ void write_comparison(const std::vector<GroundResult>& grounds, const std::files
           << number(time.error) << ',' << number(collisions.mean) << ',' << number(collisions.error) << ','
           << number(steps.mean) << ',' << number(steps.error) << '\n';
       char row[256];
-      std::snprintf(row, sizeof row, "| %s | %s | %s | %.1f +- %.1f | %.2f +- %.2f | %.0f +- %.0f |\n", g.ground.c_str(),
-                    v.scenario.variant.c_str(), algorithm, time.mean, time.error, collisions.mean, collisions.error,
-                    steps.mean, steps.error);
+      std::snprintf(row, sizeof row, "| %s | %s | %s | %.1f +- %.1f | %.2f +- %.2f | %.0f +- %.0f |\n",
+                    g.ground.c_str(), v.scenario.variant.c_str(), algorithm, time.mean, time.error,
+                    collisions.mean, collisions.error, steps.mean, steps.error);
       md << row;
     }
   }

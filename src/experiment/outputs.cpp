@@ -45,8 +45,10 @@ nlohmann::json means_json(const std::vector<RunRecord>& runs, const EpisodeMeans
     return std::make_pair(m.mean, m.stderr_);
   };
   nlohmann::json j;
-  for (const auto& [key, member] : {std::pair{"mean_steps", &EpisodeMeans::steps}, std::pair{"mean_time_s", &EpisodeMeans::time},
-                                    std::pair{"mean_return", &EpisodeMeans::reward}, std::pair{"collisions", &EpisodeMeans::collisions}}) {
+  for (const auto& [key, member] :
+       {std::pair{"mean_steps", &EpisodeMeans::steps}, std::pair{"mean_time_s", &EpisodeMeans::time},
+        std::pair{"mean_return", &EpisodeMeans::reward},
+        std::pair{"collisions", &EpisodeMeans::collisions}}) {
     const auto [mean, error] = field(member);
     j[key] = mean;
     j[std::string(key) + "_stderr"] = error;
@@ -66,15 +68,21 @@ nlohmann::json curve_json(const VariantResult& v) {
     const MeanError reward = block(&EpisodeMeans::reward);
     const MeanError collisions = block(&EpisodeMeans::collisions);
     curve.push_back({{"block_end_episode", v.runs.front().blocks[b].end_episode},
-                     {"mean_steps", steps.mean}, {"mean_steps_stderr", steps.stderr_},
-                     {"mean_time_s", time.mean}, {"mean_time_s_stderr", time.stderr_},
-                     {"mean_return", reward.mean}, {"mean_return_stderr", reward.stderr_},
-                     {"collisions", collisions.mean}, {"collisions_stderr", collisions.stderr_}});
+                     {"mean_steps", steps.mean},
+                     {"mean_steps_stderr", steps.stderr_},
+                     {"mean_time_s", time.mean},
+                     {"mean_time_s_stderr", time.stderr_},
+                     {"mean_return", reward.mean},
+                     {"mean_return_stderr", reward.stderr_},
+                     {"collisions", collisions.mean},
+                     {"collisions_stderr", collisions.stderr_}});
   }
   return curve;
 }
 
-std::string algorithm_of(const scenario::Scenario& s) { return algorithm_names[static_cast<int>(s.learning.algorithm)]; }
+std::string algorithm_of(const scenario::Scenario& s) {
+  return algorithm_names[static_cast<int>(s.learning.algorithm)];
+}
 
 }  // namespace
 
@@ -88,11 +96,12 @@ void write_cell_map(const world::Layout& layout, const discretisation::MacroStat
     const int m = macro_states.of(cell);
     const int row_index = on_cells ? cell : m;
     int greedy = -1;
-    if (row_index >= 0 && q.row(row_index).maxCoeff() > q.row(row_index).minCoeff()) q.row(row_index).maxCoeff(&greedy);
+    if (row_index >= 0 && q.row(row_index).maxCoeff() > q.row(row_index).minCoeff())
+      q.row(row_index).maxCoeff(&greedy);
     const auto centre = lattice.centre(cell);
-    csv << lattice.col_of(cell) << ',' << lattice.row_of(cell) << ',' << centre.x() << ',' << centre.y() << ','
-        << (layout.free_space().is_free(cell) ? 1 : 0) << ',' << (layout.is_goal_cell(cell) ? 1 : 0) << ','
-        << layout.patch_of_cell(cell) << ',' << m << ',' << greedy << '\n';
+    csv << lattice.col_of(cell) << ',' << lattice.row_of(cell) << ',' << centre.x() << ',' << centre.y()
+        << ',' << (layout.free_space().is_free(cell) ? 1 : 0) << ',' << (layout.is_goal_cell(cell) ? 1 : 0)
+        << ',' << layout.patch_of_cell(cell) << ',' << m << ',' << greedy << '\n';
   }
   core::write_file_atomically(file, csv.str());
 }
@@ -107,8 +116,9 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
     scenarios.push_back(v.scenario);
     for (std::size_t r = 0; r < v.runs.size(); ++r) {
       for (const BlockMeans& b : v.runs[r].blocks) {
-        curves << v.scenario.variant << ',' << r << ',' << b.end_episode << ',' << format(b.means.steps) << ','
-               << format(b.means.time) << ',' << format(b.means.reward) << ',' << format(b.means.collisions) << '\n';
+        curves << v.scenario.variant << ',' << r << ',' << b.end_episode << ',' << format(b.means.steps)
+               << ',' << format(b.means.time) << ',' << format(b.means.reward) << ','
+               << format(b.means.collisions) << '\n';
       }
     }
     const auto& e = v.scenario.experiment;
@@ -136,35 +146,40 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
     }
     j["reference"] = reference;
     // Timing is the only part that differs between two runs of the same configuration.
-    j["timing"] = {{"thread_seconds", v.seconds},
-                   {"decisions", v.decisions},
-                   {"decisions_per_second", v.seconds > 0.0 ? static_cast<double>(v.decisions) / v.seconds : 0.0}};
+    j["timing"] = {
+        {"thread_seconds", v.seconds},
+        {"decisions", v.decisions},
+        {"decisions_per_second", v.seconds > 0.0 ? static_cast<double>(v.decisions) / v.seconds : 0.0}};
     summary["variants"].push_back(j);
   }
-  summary["timing"] = {{"wall_seconds", result.wall_seconds}, {"threads", result.threads},
+  summary["timing"] = {{"wall_seconds", result.wall_seconds},
+                       {"threads", result.threads},
                        {"runs_resumed", result.runs_resumed}};
   core::write_file_atomically(out / "curves.csv", curves.str());
   core::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
-  core::write_file_atomically(out / "config.yaml",
-                              "# The effective scenario of this output, every default filled (cfq run can run it).\n" +
-                                  scenario::to_yaml(scenarios));
+  core::write_file_atomically(
+      out / "config.yaml",
+      "# The effective scenario of this output, every default filled (cfq run can run it).\n" +
+          scenario::to_yaml(scenarios));
 }
 
 std::string summary_table(const ExperimentResult& result) {
   std::ostringstream out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-24s %-10s %6s %6s %16s %14s %12s\n", "variant", "algorithm", "|S|", "|M|",
-                "final steps", "collisions", "reference");
+  std::snprintf(line, sizeof line, "%-24s %-10s %6s %6s %16s %14s %12s\n", "variant", "algorithm", "|S|",
+                "|M|", "final steps", "collisions", "reference");
   out << line;
   for (const VariantResult& v : result.variants) {
     const MeanError steps = over_runs(v.runs, [](const RunRecord& r) { return r.final_window.steps; });
-    const MeanError collisions = over_runs(v.runs, [](const RunRecord& r) { return r.final_window.collisions; });
+    const MeanError collisions =
+        over_runs(v.runs, [](const RunRecord& r) { return r.final_window.collisions; });
     std::string reference = "-";
     if (v.optimal_mean_steps) reference = "opt " + format(std::round(*v.optimal_mean_steps * 10.0) / 10.0);
     char steps_text[48];
     char collisions_text[48];
     std::snprintf(steps_text, sizeof steps_text, "%.1f +- %.1f", steps.mean, steps.stderr_);
-    std::snprintf(collisions_text, sizeof collisions_text, "%.2f +- %.2f", collisions.mean, collisions.stderr_);
+    std::snprintf(collisions_text, sizeof collisions_text, "%.2f +- %.2f", collisions.mean,
+                  collisions.stderr_);
     // Q-learning learns on S: its macro-states are not used.
     const bool on_cells = v.scenario.learning.algorithm == scenario::Algorithm::q ||
                           v.scenario.learning.algorithm == scenario::Algorithm::planner;

@@ -36,9 +36,10 @@ void RecordingEnvironment::write_csv(const std::filesystem::path& file,
   csv << "episode,t,x,y,vx,vy,cell,macro_state,patch,action,collided,reward\n";
   for (const TraceRow& r : rows_) {
     const world::Observation& o = r.before;
-    csv << r.episode << ',' << o.time << ',' << o.position.x() << ',' << o.position.y() << ',' << o.velocity.x() << ','
-        << o.velocity.y() << ',' << o.cell << ',' << (o.cell >= 0 ? macro_states.of(o.cell) : -1) << ',' << o.patch
-        << ',' << r.action << ',' << (r.collided ? 1 : 0) << ',' << r.reward << '\n';
+    csv << r.episode << ',' << o.time << ',' << o.position.x() << ',' << o.position.y() << ','
+        << o.velocity.x() << ',' << o.velocity.y() << ',' << o.cell << ','
+        << (o.cell >= 0 ? macro_states.of(o.cell) : -1) << ',' << o.patch << ',' << r.action << ','
+        << (r.collided ? 1 : 0) << ',' << r.reward << '\n';
   }
   core::write_file_atomically(file, csv.str());
 }

@@ -76,14 +76,16 @@ std::optional<RunRecord> load_record(std::uint64_t fingerprint, const std::files
   std::size_t blocks = 0;
   RunRecord record;
   in >> magic >> version >> saved >> record.decisions >> blocks;
-  if (magic != "cfq-run" || version != 1) throw std::runtime_error("'" + file.string() + "' is not a cfq run record");
+  if (magic != "cfq-run" || version != 1)
+    throw std::runtime_error("'" + file.string() + "' is not a cfq run record");
   if (saved != fingerprint) {
     throw std::runtime_error("'" + file.string() +
                              "' was written with another configuration; run without --resume to start over");
   }
   record.blocks.resize(blocks);
   for (BlockMeans& b : record.blocks) {
-    if (!(in >> b.end_episode) || !read_means(in, b.means)) throw std::runtime_error("'" + file.string() + "' is truncated");
+    if (!(in >> b.end_episode) || !read_means(in, b.means))
+      throw std::runtime_error("'" + file.string() + "' is truncated");
   }
   std::string word;
   if (!(in >> word) || word != "final" || !read_means(in, record.final_window)) {

@@ -47,13 +47,13 @@ std::string hex(std::uint64_t key) {
 }
 
 struct Job {
-  int variant;   // for a Best-Q job: the first variant of its reference
+  int variant;  // for a Best-Q job: the first variant of its reference
   int run;
   int reference;  // -1 for a learning run, else the index of the Best-Q reference
 };
 
-// The "Best Q-learning" runs of one environment, shared by every variant (and, through output.cache, every output)
-// with the same environment, learning parameters and Best-Q settings.
+// The "Best Q-learning" runs of one environment, shared by every variant (and, through output.cache, every
+// output) with the same environment, learning parameters and Best-Q settings.
 struct Reference {
   std::uint64_t key = 0;
   std::filesystem::path dir;
@@ -67,7 +67,8 @@ Shared prepare(const scenario::Scenario& variant, const std::filesystem::path& o
   shared.macro_states = learning::make_macro_states(*shared.layout);
   if (variant.learning.algorithm == scenario::Algorithm::cfq) {
     core::Random random(core::derive_seed(variant.seed, variant.variant + "/flow", 0));
-    shared.flow = std::make_shared<const learning::CompulsoryFlow>(learning::make_flow(shared.layout, random));
+    shared.flow =
+        std::make_shared<const learning::CompulsoryFlow>(learning::make_flow(shared.layout, random));
     write_flow_maps(*shared.flow, *shared.layout, out / "flow" / file_name(variant.variant));
   }
   shared.fingerprint = fingerprint(variant);
@@ -81,7 +82,8 @@ Shared prepare(const scenario::Scenario& variant, const std::filesystem::path& o
 
 void save_best_q(double mean_steps, std::uint64_t fingerprint, const std::filesystem::path& file) {
   char text[96];
-  std::snprintf(text, sizeof text, "cfq-best-q 1 %llu %.17g\n", static_cast<unsigned long long>(fingerprint), mean_steps);
+  std::snprintf(text, sizeof text, "cfq-best-q 1 %llu %.17g\n", static_cast<unsigned long long>(fingerprint),
+                mean_steps);
   core::write_file_atomically(file, text);
 }
 
@@ -94,24 +96,28 @@ std::optional<double> load_best_q(std::uint64_t fingerprint, const std::filesyst
   std::fclose(f);
   if (read != 2) throw std::runtime_error("'" + file.string() + "' is not a cfq Best-Q record");
   if (saved != fingerprint) {
-    throw std::runtime_error("'" + file.string() + "' was written with another configuration; run without --resume");
+    throw std::runtime_error("'" + file.string() +
+                             "' was written with another configuration; run without --resume");
   }
   return value;
 }
 
 // The files save_first_run writes for a variant, from one output (or cache) directory to another.
-void copy_first_run(const std::filesystem::path& from, const std::filesystem::path& to, const std::string& name) {
-  const auto options = std::filesystem::copy_options::overwrite_existing | std::filesystem::copy_options::recursive;
-  for (const std::filesystem::path& part : {std::filesystem::path("tables") / name, std::filesystem::path("maps") / (name + ".csv"),
-                                           std::filesystem::path("traces") / (name + ".csv")}) {
+void copy_first_run(const std::filesystem::path& from, const std::filesystem::path& to,
+                    const std::string& name) {
+  const auto options =
+      std::filesystem::copy_options::overwrite_existing | std::filesystem::copy_options::recursive;
+  for (const std::filesystem::path& part :
+       {std::filesystem::path("tables") / name, std::filesystem::path("maps") / (name + ".csv"),
+        std::filesystem::path("traces") / (name + ".csv")}) {
     if (!std::filesystem::exists(from / part)) continue;
     std::filesystem::create_directories((to / part).parent_path());
     std::filesystem::copy(from / part, to / part, options);
   }
 }
 
-// What the figures show of a variant's first run: its learnt tables (with the scenario to replay them against),
-// the map of its cells and greedy actions, and a few greedy episodes as a trace.
+// What the figures show of a variant's first run: its learnt tables (with the scenario to replay them
+// against), the map of its cells and greedy actions, and a few greedy episodes as a trace.
 void save_first_run(learning::Agent& agent, const scenario::Scenario& variant, const Shared& shared,
                     const std::filesystem::path& out) {
   const std::string name = file_name(variant.variant);
@@ -122,8 +128,9 @@ void save_first_run(learning::Agent& agent, const scenario::Scenario& variant, c
   const bool on_cells = variant.learning.algorithm == scenario::Algorithm::q ||
                         variant.learning.algorithm == scenario::Algorithm::planner;
   const auto& lattice = shared.layout->lattice();
-  const learning::QTable q = learning::load_table("q", on_cells ? lattice.num_cells() : shared.macro_states->count(),
-                                                  lattice.num_actions(), dir / "q.txt");
+  const learning::QTable q =
+      learning::load_table("q", on_cells ? lattice.num_cells() : shared.macro_states->count(),
+                           lattice.num_actions(), dir / "q.txt");
   write_cell_map(*shared.layout, *shared.macro_states, q, on_cells, out / "maps" / (name + ".csv"));
   RecordingEnvironment recording(world::make_environment(shared.layout));
   core::Random random(core::derive_seed(variant.seed, variant.variant + "/trace", 0));
@@ -139,8 +146,8 @@ std::uint64_t run_seed(const scenario::Scenario& variant, int run) {
 }
 
 std::uint64_t best_q_key(const scenario::Scenario& variant) {
-  // Best-Q runs depend on the environment, the learning parameters and the Best-Q settings, not on the variant's
-  // algorithm, macro-states, name or experiment length.
+  // Best-Q runs depend on the environment, the learning parameters and the Best-Q settings, not on the
+  // variant's algorithm, macro-states, name or experiment length.
   scenario::Scenario key = variant;
   key.name.clear();
   key.variant.clear();
@@ -156,8 +163,8 @@ std::uint64_t best_q_key(const scenario::Scenario& variant) {
 }
 
 std::uint64_t fingerprint(const scenario::Scenario& variant) {
-  // The variant's name seeds its runs (run_seed); the scenario's name does not, so two files with the same variant
-  // share their records through output.cache.
+  // The variant's name seeds its runs (run_seed); the scenario's name does not, so two files with the same
+  // variant share their records through output.cache.
   scenario::Scenario key = variant;
   key.name.clear();
   key.experiment.runs = 0;
@@ -169,17 +176,19 @@ std::uint64_t fingerprint(const scenario::Scenario& variant) {
 std::string file_name(const std::string& variant) {
   std::string name;
   for (const char c : variant) {
-    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
-                      c == '_' || c == '.';
+    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '-' || c == '_' || c == '.';
     name += safe ? c : '_';
   }
   return name.empty() || name[0] == '.' ? "_" + name : name;
 }
 
-ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants, const RunnerOptions& options) {
+ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
+                                const RunnerOptions& options) {
   const auto started = Clock::now();
   ExperimentResult result;
-  int threads = options.threads > 0 ? options.threads : (variants.empty() ? 0 : variants.front().experiment.threads);
+  int threads =
+      options.threads > 0 ? options.threads : (variants.empty() ? 0 : variants.front().experiment.threads);
   if (threads <= 0) threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   result.threads = threads;
 
@@ -209,7 +218,8 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
         // Another output with the same configuration of this variant computed it already.
         record = load_record(s.fingerprint, s.cache_dir / numbered("run", r));
         if (record) save_record(*record, s.fingerprint, s.runs_dir / numbered("run", r));
-        if (record && r == 0) copy_first_run(s.cache_dir / "first-run", options.out, file_name(variant.variant));
+        if (record && r == 0)
+          copy_first_run(s.cache_dir / "first-run", options.out, file_name(variant.variant));
       }
       if (record) {
         vr.runs[r] = std::move(*record);
@@ -222,11 +232,14 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
     }
     if (const auto& best_q = variant.experiment.reference.best_q) {
       const std::uint64_t key = best_q_key(variant);
-      auto it = std::find_if(references.begin(), references.end(), [&](const Reference& r) { return r.key == key; });
+      auto it = std::find_if(references.begin(), references.end(),
+                             [&](const Reference& r) { return r.key == key; });
       if (it == references.end()) {
         Reference reference;
         reference.key = key;
-        const std::filesystem::path root = variant.output.cache.empty() ? options.out / "best-q" : std::filesystem::path(variant.output.cache);
+        const std::filesystem::path root = variant.output.cache.empty()
+                                               ? options.out / "best-q"
+                                               : std::filesystem::path(variant.output.cache);
         reference.dir = root / hex(key);
         std::filesystem::create_directories(reference.dir);
         reference.runs.resize(variant.experiment.runs);
@@ -261,7 +274,8 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
     std::unique_lock<std::mutex> lock(report, std::try_to_lock);
     if (!lock.owns_lock() || Clock::now() - last_report < std::chrono::milliseconds(200)) return;
     last_report = Clock::now();
-    options.on_progress({episodes_done.load(), progress.episodes_total, runs_done.load(), progress.runs_total});
+    options.on_progress(
+        {episodes_done.load(), progress.episodes_total, runs_done.load(), progress.runs_total});
   };
   std::vector<double> job_seconds(jobs.size(), 0.0);
   std::vector<long long> job_decisions(jobs.size(), 0);
@@ -291,7 +305,8 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
         const auto agent = learning::make_agent({s.layout, s.macro_states, s.flow});
         const auto environment = world::make_environment(s.layout);
         core::Random random(run_seed(variant, job.run));
-        RunRecorder recorder(variant.experiment.episodes, variant.experiment.block, variant.experiment.final_window);
+        RunRecorder recorder(variant.experiment.episodes, variant.experiment.block,
+                             variant.experiment.final_window);
         bool finished = true;
         for (long long e = 0; e < variant.experiment.episodes; ++e) {
           if (stopped()) {
@@ -334,7 +349,8 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
   }
   result.complete = !incomplete.load();
   if (options.on_progress) {
-    options.on_progress({episodes_done.load(), progress.episodes_total, runs_done.load(), progress.runs_total});
+    options.on_progress(
+        {episodes_done.load(), progress.episodes_total, runs_done.load(), progress.runs_total});
   }
   result.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
   return result;

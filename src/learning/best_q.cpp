@@ -18,8 +18,8 @@ BestQRun best_q_run(std::shared_ptr<const world::Layout> layout, const scenario:
   long long reached = 0;
   for (long long e = 0; e < config.eval_episodes; ++e) {
     // Reading B1 (docs/algorithms.md): the "best policy" is applied as the agent left it, learning on at the
-    // schedules' values (epsilon ~ 0 by then). Frozen, its never-tried actions keep Q = 0 > every tried one, and
-    // the greedy policy repeats them: it loops until the step cap.
+    // schedules' values (epsilon ~ 0 by then). Frozen, its never-tried actions keep Q = 0 > every tried one,
+    // and the greedy policy repeats them: it loops until the step cap.
     const EpisodeStats stats = agent.learn_episode(*environment, random, config.episodes + e);
     steps += static_cast<double>(stats.steps);
     reached += stats.reached_goal ? 1 : 0;

@@ -48,8 +48,9 @@ CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macr
                          Schedule epsilon)
     : CfqLearning(std::move(macro_states), std::move(flow), nullptr, std::move(parameters), alpha, epsilon) {}
 
-CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states, CompulsoryFlow initial_flow,
-                         CfqParameters parameters, Schedule alpha, Schedule epsilon)
+CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states,
+                         CompulsoryFlow initial_flow, CfqParameters parameters, Schedule alpha,
+                         Schedule epsilon)
     : CfqLearning(std::move(macro_states), std::make_shared<CompulsoryFlow>(std::move(initial_flow)),
                   std::move(parameters), alpha, epsilon, OnlineTag{}) {}
 
@@ -68,8 +69,8 @@ int CfqLearning::control(int s, int a_macro, int a_previous, core::Random& rando
 }
 
 template <class Env>
-EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alpha, double epsilon, bool learn,
-                              long long episode) {
+EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alpha, double epsilon,
+                              bool learn, long long episode) {
   EpisodeStats stats;
   int s = environment.reset(random()).cell;
   int m = macro_states_->of(s);
@@ -89,11 +90,12 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
     if (own_flow_ && learn) {
       std::uint32_t& n = flow_visits_[static_cast<std::size_t>(s) * flow_->num_actions() + action];
       ++n;
-      const double flow_alpha = parameters_.flow_alpha
-                                    ? parameters_.flow_alpha->initial *
-                                          std::pow(parameters_.flow_alpha->decay, static_cast<double>(episode))
-                                    : 1.0 / n;
-      own_flow_->update(s, action, step.collided || step.restarted, s_next, flow_alpha, parameters_.flow_gamma);
+      const double flow_alpha =
+          parameters_.flow_alpha ? parameters_.flow_alpha->initial *
+                                       std::pow(parameters_.flow_alpha->decay, static_cast<double>(episode))
+                                 : 1.0 / n;
+      own_flow_->update(s, action, step.collided || step.restarted, s_next, flow_alpha,
+                        parameters_.flow_gamma);
     }
     if (step.terminated) {
       if (learn) update_macro(q_, macro, -1, alpha);
@@ -131,9 +133,11 @@ void CfqLearning::load_tables(const std::filesystem::path& dir) {
   if (own_flow_) own_flow_->load_values(dir / "flow.txt");
 }
 
-EpisodeStats CfqLearning::learn_episode(world::Environment& environment, core::Random& random, long long episode) {
-  return dispatch(environment,
-                  [&](auto& env) { return run(env, random, alpha_.at(episode), epsilon_.at(episode), true, episode); });
+EpisodeStats CfqLearning::learn_episode(world::Environment& environment, core::Random& random,
+                                        long long episode) {
+  return dispatch(environment, [&](auto& env) {
+    return run(env, random, alpha_.at(episode), epsilon_.at(episode), true, episode);
+  });
 }
 
 EpisodeStats CfqLearning::greedy_episode(world::Environment& environment, core::Random& random) {

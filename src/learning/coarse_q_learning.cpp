@@ -6,17 +6,19 @@
 
 namespace cfq::learning {
 
-CoarseQLearning::CoarseQLearning(std::shared_ptr<const discretisation::MacroStates> macro_states, int num_actions,
-                                 Schedule alpha, Schedule epsilon)
+CoarseQLearning::CoarseQLearning(std::shared_ptr<const discretisation::MacroStates> macro_states,
+                                 int num_actions, Schedule alpha, Schedule epsilon)
     : macro_states_(std::move(macro_states)),
       q_(QTable::Zero(macro_states_->count(), num_actions)),
       alpha_(alpha),
       epsilon_(epsilon) {
-  if (macro_states_->count() < 1 || num_actions < 1) throw std::invalid_argument("coarse Q-learning needs states and actions");
+  if (macro_states_->count() < 1 || num_actions < 1)
+    throw std::invalid_argument("coarse Q-learning needs states and actions");
 }
 
 template <class Env>
-EpisodeStats CoarseQLearning::run(Env& environment, core::Random& random, double alpha, double epsilon, bool learn) {
+EpisodeStats CoarseQLearning::run(Env& environment, core::Random& random, double alpha, double epsilon,
+                                  bool learn) {
   const int num_actions = static_cast<int>(q_.cols());
   EpisodeStats stats;
   int m = macro_states_->of(environment.reset(random()).cell);
@@ -48,8 +50,11 @@ EpisodeStats CoarseQLearning::run(Env& environment, core::Random& random, double
   }
 }
 
-EpisodeStats CoarseQLearning::learn_episode(world::Environment& environment, core::Random& random, long long episode) {
-  return dispatch(environment, [&](auto& env) { return run(env, random, alpha_.at(episode), epsilon_.at(episode), true); });
+EpisodeStats CoarseQLearning::learn_episode(world::Environment& environment, core::Random& random,
+                                            long long episode) {
+  return dispatch(environment, [&](auto& env) {
+    return run(env, random, alpha_.at(episode), epsilon_.at(episode), true);
+  });
 }
 
 EpisodeStats CoarseQLearning::greedy_episode(world::Environment& environment, core::Random& random) {

@@ -33,7 +33,8 @@ CompulsoryFlow::CompulsoryFlow(const discretisation::Lattice& lattice, double n_
   for (int a = 0; a < a_count; ++a) {
     for (int b = 0; b < a_count; ++b) {
       // <a, b> >= 0 with a tolerance for the exact right angles of square8 and square4.
-      compatible_[a * a_count + b] = lattice.action_direction(a).dot(lattice.action_direction(b)) >= -1e-9 ? 1 : 0;
+      compatible_[a * a_count + b] =
+          lattice.action_direction(a).dot(lattice.action_direction(b)) >= -1e-9 ? 1 : 0;
     }
   }
 }
@@ -103,10 +104,11 @@ void CompulsoryFlow::load_values(const std::filesystem::path& file) {
   CompulsoryFlow& flow = *this;
   std::ostringstream tag;
   tag << kind << ' ' << cols << ' ' << rows << ' ' << actions;
-  if (magic != "cfq-flow" || version != 1) throw std::runtime_error("'" + file.string() + "' is not a cfq flow file");
+  if (magic != "cfq-flow" || version != 1)
+    throw std::runtime_error("'" + file.string() + "' is not a cfq flow file");
   if (tag.str() != flow.lattice_tag_) {
-    throw std::runtime_error("flow file '" + file.string() + "' is for a " + tag.str() + " lattice, the scenario has " +
-                             flow.lattice_tag_);
+    throw std::runtime_error("flow file '" + file.string() + "' is for a " + tag.str() +
+                             " lattice, the scenario has " + flow.lattice_tag_);
   }
   for (int s = 0; s < flow.num_states(); ++s) {
     for (int a = 0; a < flow.num_actions(); ++a) {

@@ -1,5 +1,5 @@
-// Calls `body` with the environment as its concrete backend type, so that episode loops written as templates call
-// the final backends' step() directly (inlined, devirtualised) in the hot loop.
+// Calls `body` with the environment as its concrete backend type, so that episode loops written as templates
+// call the final backends' step() directly (inlined, devirtualised) in the hot loop.
 #pragma once
 
 #include "cfq/world/box2d_world.hpp"

@@ -30,14 +30,18 @@ CompulsoryFlow learn_flow(world::Environment& environment, const scenario::FlowC
   int state = -1;
   for (long long i = 0; i < steps; ++i) {
     if (state < 0) {
-      state = environment.reset_at(lattice.centre(starts[random.below(static_cast<std::uint32_t>(starts.size()))])).cell;
+      state = environment
+                  .reset_at(lattice.centre(starts[random.below(static_cast<std::uint32_t>(starts.size()))]))
+                  .cell;
     }
     const int action = static_cast<int>(random.below(static_cast<std::uint32_t>(flow.num_actions())));
     const world::StepResult step = environment.step(action);
     const std::uint32_t n = ++visits[static_cast<std::size_t>(state) * flow.num_actions() + action];
-    const double alpha = config.alpha ? config.alpha->initial * std::pow(config.alpha->decay, static_cast<double>(walks))
-                                      : 1.0 / n;
-    // A cliff (a reset_to_start patch) is an undesirable region like a wall (Section 3): r = 0, the walk ends.
+    const double alpha =
+        config.alpha ? config.alpha->initial * std::pow(config.alpha->decay, static_cast<double>(walks))
+                     : 1.0 / n;
+    // A cliff (a reset_to_start patch) is an undesirable region like a wall (Section 3): r = 0, the walk
+    // ends.
     const bool obstacle = step.collided || step.restarted;
     flow.update(state, action, obstacle, step.observation.cell, alpha, config.gamma);
     if (obstacle) {
@@ -50,20 +54,22 @@ CompulsoryFlow learn_flow(world::Environment& environment, const scenario::FlowC
   return flow;
 }
 
-CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfig& config, scenario::PiTfRule rule) {
+CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfig& config,
+                          scenario::PiTfRule rule) {
   const auto& s = layout.scenario();
   const auto& free_space = layout.free_space();
   const int n = free_space.num_cells();
   const int a_count = free_space.num_actions();
   const double gamma = config.gamma;
 
-  // Averaged over the uniformly random action, each executed direction is equally likely whatever the slip, so
+  // Averaged over the uniformly random action, each executed direction is equally likely whatever the slip,
+  // so
   //   V(s) = (1/|A|) sum_e [free(s, e)] (1 + gamma V(s_e)),  i.e.  (|A| I - gamma M) V = d
   // with M the (symmetric) matrix of free moves and d(s) the number of free moves from s.
   // A cliff's cells (a reset_to_start patch) are left out like walls: a move into one ends the walk like a
   // collision, and the moves between the remaining cells stay symmetric.
-  // On Box2D the robot's centre never reaches a cell whose centre is nearer a wall than the robot's radius: those
-  // cells are obstacles of the model too (reading F2).
+  // On Box2D the robot's centre never reaches a cell whose centre is nearer a wall than the robot's radius:
+  // those cells are obstacles of the model too (reading F2).
   const bool disc = s.physics.backend == scenario::Backend::box2d;
   std::vector<std::uint8_t> blocked(n, 0);
   for (int cell = 0; cell < n; ++cell) {
@@ -129,7 +135,8 @@ CompulsoryFlow make_flow(std::shared_ptr<const world::Layout> layout, core::Rand
   const auto& learning = layout->scenario().learning;
   const auto& config = learning.flow;
   switch (config.source) {
-    case scenario::FlowSource::exact: return exact_flow(*layout, config, learning.cfq.pi_tf);
+    case scenario::FlowSource::exact:
+      return exact_flow(*layout, config, learning.cfq.pi_tf);
     case scenario::FlowSource::file:
       return CompulsoryFlow::load(config.file, layout->lattice(), config.n_min, learning.cfq.pi_tf);
     case scenario::FlowSource::learn: {

@@ -37,18 +37,21 @@ std::unique_ptr<Agent> make_agent(const AgentContext& context) {
       CfqParameters parameters;
       parameters.check_entry = learning.cfq.check_entry;
       parameters.flow_only_in_rtf = learning.cfq.flow_only_in_rtf;
-      parameters.macro_timeout = learning.cfq.macro_timeout
-                                     ? std::vector<long long>(context.macro_states->count(), *learning.cfq.macro_timeout)
-                                     : automatic_macro_timeouts(layout.lattice(), *context.macro_states);
+      parameters.macro_timeout =
+          learning.cfq.macro_timeout
+              ? std::vector<long long>(context.macro_states->count(), *learning.cfq.macro_timeout)
+              : automatic_macro_timeouts(layout.lattice(), *context.macro_states);
       parameters.flow_gamma = learning.flow.gamma;
       parameters.flow_alpha = learning.flow.alpha;
       if (learning.algorithm == scenario::Algorithm::cfq_online) {
-        return std::make_unique<CfqLearning>(context.macro_states, make_online_flow(layout), parameters, alpha, epsilon);
+        return std::make_unique<CfqLearning>(context.macro_states, make_online_flow(layout), parameters,
+                                             alpha, epsilon);
       }
       if (!context.flow) throw std::invalid_argument("off-line CFQ needs a flow");
       return std::make_unique<CfqLearning>(context.macro_states, context.flow, parameters, alpha, epsilon);
     }
-    case scenario::Algorithm::planner: return std::make_unique<Planner>(context.layout);
+    case scenario::Algorithm::planner:
+      return std::make_unique<Planner>(context.layout);
   }
   throw std::logic_error("unknown algorithm");
 }

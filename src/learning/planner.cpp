@@ -16,8 +16,11 @@ Planner::Planner(std::shared_ptr<const world::Layout> layout, int lookahead)
   const bool disc = s.physics.backend == scenario::Backend::box2d;
   std::vector<char> usable(n, 0);
   for (int cell = 0; cell < n; ++cell) {
+    // On Box2D, room for the disc with a margin of half a cell: the robot's centre strays that far from a
+    // cell's.
+    const double room = s.robot.radius + 0.5 * lattice.step_length();
     usable[cell] = free_space.is_free(cell) &&
-                   (!disc || layout_->is_goal_cell(cell) || s.world.clearance(lattice.centre(cell)) >= s.robot.radius);
+                   (!disc || layout_->is_goal_cell(cell) || s.world.clearance(lattice.centre(cell)) >= room);
   }
   // Dijkstra from the goal cells over usable cells; moves are symmetric, so this is the distance to the goal.
   distance_.assign(n, -1.0);
@@ -65,12 +68,18 @@ int Planner::action_at(const world::Observation& observation) const {
     target = next;
   }
   if (target < 0) return 0;
+  // The action best aligned with the target among those whose move from the current cell lands on a planned
+  // cell (a blocked move would repeat for ever on the grid world, and heads into a wall on Box2D).
   const world::Vec2 heading = lattice.centre(target) - observation.position;
-  int best = 0;
-  for (int a = 1; a < lattice.num_actions(); ++a) {
-    if (lattice.action_direction(a).dot(heading) > lattice.action_direction(best).dot(heading)) best = a;
+  const auto& free_space = layout_->free_space();
+  int best = -1;
+  for (int a = 0; a < lattice.num_actions(); ++a) {
+    const int next = free_space.move_target(cell, a);
+    if (next < 0 || distance_[next] < 0.0) continue;
+    if (best < 0 || lattice.action_direction(a).dot(heading) > lattice.action_direction(best).dot(heading))
+      best = a;
   }
-  return best;
+  return best < 0 ? 0 : best;
 }
 
 EpisodeStats Planner::greedy_episode(world::Environment& environment, core::Random& random) {
@@ -89,7 +98,8 @@ EpisodeStats Planner::learn_episode(world::Environment& environment, core::Rando
 }
 
 void Planner::save_tables(const std::filesystem::path& dir) const {
-  // The policy as a table over S (1 for the planned action), so that the figures can draw it like a Q table's.
+  // The policy as a table over S (1 for the planned action), so that the figures can draw it like a Q
+  // table's.
   const auto& lattice = layout_->lattice();
   QTable q = QTable::Zero(lattice.num_cells(), lattice.num_actions());
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {

@@ -10,7 +10,8 @@ namespace cfq::learning {
 
 QLearning::QLearning(int num_states, int num_actions, Schedule alpha, Schedule epsilon)
     : q_(QTable::Zero(num_states, num_actions)), alpha_(alpha), epsilon_(epsilon) {
-  if (num_states < 1 || num_actions < 1) throw std::invalid_argument("Q-learning needs at least one state and action");
+  if (num_states < 1 || num_actions < 1)
+    throw std::invalid_argument("Q-learning needs at least one state and action");
 }
 
 void QLearning::update(int state, int action, const world::StepResult& step, double alpha) {
@@ -19,7 +20,8 @@ void QLearning::update(int state, int action, const world::StepResult& step, dou
 }
 
 template <class Env>
-EpisodeStats QLearning::run(Env& environment, core::Random& random, double alpha, double epsilon, bool learn) {
+EpisodeStats QLearning::run(Env& environment, core::Random& random, double alpha, double epsilon,
+                            bool learn) {
   EpisodeStats stats;
   int state = environment.reset(random()).cell;
   while (true) {
@@ -32,8 +34,11 @@ EpisodeStats QLearning::run(Env& environment, core::Random& random, double alpha
   }
 }
 
-EpisodeStats QLearning::learn_episode(world::Environment& environment, core::Random& random, long long episode) {
-  return dispatch(environment, [&](auto& env) { return run(env, random, alpha_.at(episode), epsilon_.at(episode), true); });
+EpisodeStats QLearning::learn_episode(world::Environment& environment, core::Random& random,
+                                      long long episode) {
+  return dispatch(environment, [&](auto& env) {
+    return run(env, random, alpha_.at(episode), epsilon_.at(episode), true);
+  });
 }
 
 EpisodeStats QLearning::greedy_episode(world::Environment& environment, core::Random& random) {

@@ -30,7 +30,8 @@ int greedy_action(const QTable& q, int state, core::Random& random) {
 }
 
 int epsilon_greedy(const QTable& q, int state, double epsilon, core::Random& random) {
-  if (epsilon > 0.0 && random.bernoulli(epsilon)) return static_cast<int>(random.below(static_cast<std::uint32_t>(q.cols())));
+  if (epsilon > 0.0 && random.bernoulli(epsilon))
+    return static_cast<int>(random.below(static_cast<std::uint32_t>(q.cols())));
   return greedy_action(q, state, random);
 }
 
@@ -46,7 +47,8 @@ void save_table(const QTable& table, std::string_view kind, const std::filesyste
   out.commit();
 }
 
-QTable load_table(std::string_view kind, Eigen::Index rows, Eigen::Index cols, const std::filesystem::path& file) {
+QTable load_table(std::string_view kind, Eigen::Index rows, Eigen::Index cols,
+                  const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read table '" + file.string() + "'");
   std::string magic;
@@ -60,8 +62,8 @@ QTable load_table(std::string_view kind, Eigen::Index rows, Eigen::Index cols, c
   }
   if (saved_rows != rows || saved_cols != cols) {
     throw std::runtime_error("table '" + file.string() + "' is " + std::to_string(saved_rows) + " x " +
-                             std::to_string(saved_cols) + ", the scenario needs " + std::to_string(rows) + " x " +
-                             std::to_string(cols));
+                             std::to_string(saved_cols) + ", the scenario needs " + std::to_string(rows) +
+                             " x " + std::to_string(cols));
   }
   QTable table(rows, cols);
   for (Eigen::Index r = 0; r < rows; ++r) {

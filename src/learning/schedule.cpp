@@ -6,7 +6,8 @@ namespace cfq::learning {
 
 Schedule::Schedule(std::string what, double initial, double decay, bool initial_may_be_zero)
     : initial_(initial), decay_(decay) {
-  const bool initial_ok = initial_may_be_zero ? (initial >= 0.0 && initial <= 1.0) : (initial > 0.0 && initial <= 1.0);
+  const bool initial_ok =
+      initial_may_be_zero ? (initial >= 0.0 && initial <= 1.0) : (initial > 0.0 && initial <= 1.0);
   if (!initial_ok) {
     throw std::invalid_argument(what + ".initial must be in " + (initial_may_be_zero ? "[0, 1]" : "(0, 1]") +
                                 ", got " + std::to_string(initial));

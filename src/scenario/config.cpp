@@ -18,15 +18,18 @@ bool WorldConfig::occupied(const Vec2& p) const {
 }
 
 double WorldConfig::clearance(const Vec2& p) const {
-  double best = std::min({p.x() - bounds.xmin, bounds.xmax - p.x(), p.y() - bounds.ymin, bounds.ymax - p.y()});
+  double best =
+      std::min({p.x() - bounds.xmin, bounds.xmax - p.x(), p.y() - bounds.ymin, bounds.ymax - p.y()});
   for (const Polygon& wall : walls) best = std::min(best, wall.distance(p));
   if (raster) {
     // Only raster cells within `best` can be nearer: scan that window.
     const double res = raster->resolution;
     const int c0 = std::max(0, static_cast<int>(std::floor((p.x() - best - raster->origin.x()) / res)));
-    const int c1 = std::min(raster->width - 1, static_cast<int>(std::floor((p.x() + best - raster->origin.x()) / res)));
+    const int c1 =
+        std::min(raster->width - 1, static_cast<int>(std::floor((p.x() + best - raster->origin.x()) / res)));
     const int r0 = std::max(0, static_cast<int>(std::floor((p.y() - best - raster->origin.y()) / res)));
-    const int r1 = std::min(raster->height - 1, static_cast<int>(std::floor((p.y() + best - raster->origin.y()) / res)));
+    const int r1 =
+        std::min(raster->height - 1, static_cast<int>(std::floor((p.y() + best - raster->origin.y()) / res)));
     for (int row = r0; row <= r1; ++row) {
       for (int col = c0; col <= c1; ++col) {
         if (raster->occupied[static_cast<std::size_t>(row) * raster->width + col] == 0) continue;

@@ -48,7 +48,8 @@ Node convert(const YAML::Node& yaml, const std::string& file, const std::string&
   return node;
 }
 
-std::string read_text(const std::filesystem::path& file, const Location& referenced_from, const std::string& key) {
+std::string read_text(const std::filesystem::path& file, const Location& referenced_from,
+                      const std::string& key) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ScenarioError(referenced_from, key, "cannot read file '" + file.string() + "'");
   std::ostringstream text;
@@ -56,8 +57,8 @@ std::string read_text(const std::filesystem::path& file, const Location& referen
   return text.str();
 }
 
-Node load_recursive(const std::filesystem::path& file, const Location& referenced_from, const std::string& key,
-                    std::vector<std::filesystem::path>& chain) {
+Node load_recursive(const std::filesystem::path& file, const Location& referenced_from,
+                    const std::string& key, std::vector<std::filesystem::path>& chain) {
   std::error_code ec;
   const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
   const std::filesystem::path identity = ec ? file : canonical;
@@ -85,7 +86,8 @@ Node load_recursive(const std::filesystem::path& file, const Location& reference
 }  // namespace
 
 const Node* Node::find(std::string_view key) const {
-  const auto it = std::find_if(entries.begin(), entries.end(), [key](const Entry& e) { return e.key == key; });
+  const auto it =
+      std::find_if(entries.begin(), entries.end(), [key](const Entry& e) { return e.key == key; });
   return it == entries.end() ? nullptr : &it->value;
 }
 
@@ -149,7 +151,8 @@ void apply_override(Node& document, std::string_view assignment) {
     if (key.empty()) throw ScenarioError(where, path, "empty key in the path");
     if (!node->is_map()) {
       if (!node->is_null()) {
-        throw ScenarioError(where, path.substr(0, start == 0 ? 0 : start - 1), "is not a map, cannot set a key in it");
+        throw ScenarioError(where, path.substr(0, start == 0 ? 0 : start - 1),
+                            "is not a map, cannot set a key in it");
       }
       node->kind = Node::Kind::map;
     }

@@ -38,14 +38,20 @@ std::string list(const std::vector<std::string>& items) {
   return out;
 }
 
-std::string point(const Vec2& p) { return list({number(p.x()), number(p.y())}); }
-std::string rect(const Rect& r) { return list({number(r.xmin), number(r.ymin), number(r.xmax), number(r.ymax)}); }
+std::string point(const Vec2& p) {
+  return list({number(p.x()), number(p.y())});
+}
+std::string rect(const Rect& r) {
+  return list({number(r.xmin), number(r.ymin), number(r.xmax), number(r.ymax)});
+}
 std::string polygon(const Polygon& p) {
   std::vector<std::string> vertices;
   for (const Vec2& v : p.vertices) vertices.push_back(point(v));
   return list(vertices);
 }
-std::string boolean(bool b) { return b ? "true" : "false"; }
+std::string boolean(bool b) {
+  return b ? "true" : "false";
+}
 std::string schedule(const ScheduleConfig& s) {
   return "{initial: " + number(s.initial) + ", decay: " + number(s.decay) + "}";
 }
@@ -73,24 +79,27 @@ void world(std::ostringstream& out, const WorldConfig& w) {
     out << "  map: " << quoted(w.map_file) << "\n";
   } else if (w.raster) {
     const Raster& r = *w.raster;
-    out << "  ascii:\n    cell: " << number(r.resolution) << "\n    origin: " << point(r.origin) << "\n    rows: |\n";
+    out << "  ascii:\n    cell: " << number(r.resolution) << "\n    origin: " << point(r.origin)
+        << "\n    rows: |\n";
     for (int row = r.height - 1; row >= 0; --row) {
       out << "      ";
-      for (int col = 0; col < r.width; ++col) out << (r.occupied[static_cast<std::size_t>(row) * r.width + col] ? '#' : '.');
+      for (int col = 0; col < r.width; ++col)
+        out << (r.occupied[static_cast<std::size_t>(row) * r.width + col] ? '#' : '.');
       out << "\n";
     }
   }
   out << "  walls:" << (w.walls.empty() ? " []\n" : "\n");
   for (const Polygon& p : w.walls) out << "    - polygon: " << polygon(p) << "\n";
-  out << "  ground:\n    friction: " << number(w.ground.friction) << "\n    patches:"
-      << (w.ground.patches.empty() ? " []\n" : "\n");
+  out << "  ground:\n    friction: " << number(w.ground.friction)
+      << "\n    patches:" << (w.ground.patches.empty() ? " []\n" : "\n");
   for (const Patch& p : w.ground.patches) {
     out << "      - name: " << quoted(p.name) << "\n";
     region(out, p.region, "        ");
-    out << "        friction: " << number(p.friction) << "\n        cost_rate: " << number(p.cost_rate) << "\n";
-    if (p.slip) out << "        slip: " << number(*p.slip) << "\n";
-    out << "        entry_cost: " << number(p.entry_cost) << "\n        reset_to_start: " << boolean(p.reset_to_start)
+    out << "        friction: " << number(p.friction) << "\n        cost_rate: " << number(p.cost_rate)
         << "\n";
+    if (p.slip) out << "        slip: " << number(*p.slip) << "\n";
+    out << "        entry_cost: " << number(p.entry_cost)
+        << "\n        reset_to_start: " << boolean(p.reset_to_start) << "\n";
   }
 }
 
@@ -113,49 +122,58 @@ void body(std::ostringstream& out, const Scenario& s) {
     for (const Vec2& p : s.start.points) out << "    - " << point(p) << "\n";
   }
   const RobotConfig& r = s.robot;
-  out << "robot: {radius: " << number(r.radius) << ", mass: " << number(r.mass) << ", speed: " << number(r.speed)
-      << ", direction_noise: " << number(r.direction_noise) << "}\n";
+  out << "robot: {radius: " << number(r.radius) << ", mass: " << number(r.mass)
+      << ", speed: " << number(r.speed) << ", direction_noise: " << number(r.direction_noise) << "}\n";
   const PhysicsConfig& p = s.physics;
   out << "physics:\n  backend: " << backend_names[static_cast<int>(p.backend)] << "\n  dt: " << number(p.dt)
-      << "\n  velocity_iterations: " << p.velocity_iterations << "\n  position_iterations: " << p.position_iterations
-      << "\n  slip: " << number(p.slip) << "\n  gravity: " << number(p.gravity) << "\n";
+      << "\n  velocity_iterations: " << p.velocity_iterations
+      << "\n  position_iterations: " << p.position_iterations << "\n  slip: " << number(p.slip)
+      << "\n  gravity: " << number(p.gravity) << "\n";
   const DiscretisationConfig& d = s.discretisation;
-  out << "discretisation:\n  lattice: " << lattice_names[static_cast<int>(d.lattice)] << "\n  cells: [" << d.cols
-      << ", " << d.rows << "]\n  hold: " << hold_names[static_cast<int>(d.hold)] << "\n  interval: "
-      << number(d.interval) << "\n  max_interval: " << number(d.max_interval) << "\n";
+  out << "discretisation:\n  lattice: " << lattice_names[static_cast<int>(d.lattice)] << "\n  cells: ["
+      << d.cols << ", " << d.rows << "]\n  hold: " << hold_names[static_cast<int>(d.hold)]
+      << "\n  interval: " << number(d.interval) << "\n  max_interval: " << number(d.max_interval) << "\n";
   const MacroStatesConfig& m = s.macro_states;
   out << "macro_states:\n";
   switch (m.kind) {
-    case MacroKind::uniform: out << "  uniform: [" << m.blocks_x << ", " << m.blocks_y << "]\n"; break;
+    case MacroKind::uniform:
+      out << "  uniform: [" << m.blocks_x << ", " << m.blocks_y << "]\n";
+      break;
     case MacroKind::rects:
       out << "  rects:\n";
       for (const Rect& x : m.rects) out << "    - " << rect(x) << "\n";
       break;
-    case MacroKind::labels: out << "  labels: " << quoted(m.labels_file) << "\n"; break;
+    case MacroKind::labels:
+      out << "  labels: " << quoted(m.labels_file) << "\n";
+      break;
   }
   const RewardConfig& w = s.reward;
   out << "reward: {time_cost: " << number(w.time_cost) << ", collision_cost: " << number(w.collision_cost)
       << ", goal_reward: " << number(w.goal_reward) << "}\n";
   const LearningConfig& l = s.learning;
-  out << "learning:\n  algorithm: " << algorithm_names[static_cast<int>(l.algorithm)] << "\n  gamma: "
-      << number(l.gamma) << "\n  time_unit: " << (l.time_unit ? number(*l.time_unit) : std::string("auto"))
+  out << "learning:\n  algorithm: " << algorithm_names[static_cast<int>(l.algorithm)]
+      << "\n  gamma: " << number(l.gamma)
+      << "\n  time_unit: " << (l.time_unit ? number(*l.time_unit) : std::string("auto"))
       << "\n  alpha: " << schedule(l.alpha) << "\n  epsilon: " << schedule(l.epsilon) << "\n";
   const FlowConfig& f = l.flow;
-  out << "  flow:\n    n_min: " << number(f.n_min) << "\n    source: " << source_names[static_cast<int>(f.source)]
-      << "\n    learn_steps: " << f.learn_steps << "\n    file: " << (f.file.empty() ? "null" : quoted(f.file))
-      << "\n    gamma: " << number(f.gamma) << "\n    alpha: " << (f.alpha ? schedule(*f.alpha) : std::string("visits"))
+  out << "  flow:\n    n_min: " << number(f.n_min)
+      << "\n    source: " << source_names[static_cast<int>(f.source)]
+      << "\n    learn_steps: " << f.learn_steps
+      << "\n    file: " << (f.file.empty() ? "null" : quoted(f.file)) << "\n    gamma: " << number(f.gamma)
+      << "\n    alpha: " << (f.alpha ? schedule(*f.alpha) : std::string("visits"))
       << "\n    online_epsilon: " << number(f.online_epsilon) << "\n";
-  out << "  cfq:\n    pi_tf: " << rule_names[static_cast<int>(l.cfq.pi_tf)] << "\n    check_entry: "
-      << boolean(l.cfq.check_entry) << "\n    flow_only_in_rtf: " << boolean(l.cfq.flow_only_in_rtf)
-      << "\n    macro_timeout: " << (l.cfq.macro_timeout ? std::to_string(*l.cfq.macro_timeout) : std::string("auto"))
-      << "\n";
+  out << "  cfq:\n    pi_tf: " << rule_names[static_cast<int>(l.cfq.pi_tf)]
+      << "\n    check_entry: " << boolean(l.cfq.check_entry)
+      << "\n    flow_only_in_rtf: " << boolean(l.cfq.flow_only_in_rtf) << "\n    macro_timeout: "
+      << (l.cfq.macro_timeout ? std::to_string(*l.cfq.macro_timeout) : std::string("auto")) << "\n";
   const ExperimentConfig& e = s.experiment;
   out << "experiment:\n  runs: " << e.runs << "\n  episodes: " << e.episodes << "\n  block: " << e.block
-      << "\n  max_steps: " << e.max_steps << "\n  final_window: " << e.final_window << "\n  threads: " << e.threads
-      << "\n  reference:\n    optimal: " << boolean(e.reference.optimal) << "\n    best_q: ";
+      << "\n  max_steps: " << e.max_steps << "\n  final_window: " << e.final_window
+      << "\n  threads: " << e.threads << "\n  reference:\n    optimal: " << boolean(e.reference.optimal)
+      << "\n    best_q: ";
   if (e.reference.best_q) {
-    out << "{episodes: " << e.reference.best_q->episodes << ", eval_episodes: " << e.reference.best_q->eval_episodes
-        << "}\n";
+    out << "{episodes: " << e.reference.best_q->episodes
+        << ", eval_episodes: " << e.reference.best_q->eval_episodes << "}\n";
   } else {
     out << "false\n";
   }

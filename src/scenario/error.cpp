@@ -6,7 +6,8 @@ namespace cfq::scenario {
 
 namespace {
 std::string format(const Location& where, const std::string& key_path, const std::string& message) {
-  std::string line = where.file + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) + ": ";
+  std::string line =
+      where.file + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) + ": ";
   if (!key_path.empty()) line += key_path + ": ";
   return line + message;
 }

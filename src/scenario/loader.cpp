@@ -17,7 +17,8 @@ namespace cfq::scenario {
 namespace {
 
 Polygon as_polygon(const Node& node, const std::string& path) {
-  if (!node.is_sequence() || node.items.size() < 3) fail(node, path, "expected a list of at least 3 [x, y] points");
+  if (!node.is_sequence() || node.items.size() < 3)
+    fail(node, path, "expected a list of at least 3 [x, y] points");
   Polygon polygon;
   for (std::size_t i = 0; i < node.items.size(); ++i) {
     polygon.vertices.push_back(as_point(node.items[i], path + "[" + std::to_string(i) + "]"));
@@ -38,7 +39,8 @@ Circle as_circle(const Node& node, const std::string& path) {
 // A region: the union of any of rect, rects, polygon, polygons, circle and circles in `reader`'s map.
 std::optional<Region> read_region(MapReader& reader) {
   Region region;
-  if (const Node* rect = reader.optional("rect")) region.rects.push_back(as_rect(*rect, reader.child_path("rect")));
+  if (const Node* rect = reader.optional("rect"))
+    region.rects.push_back(as_rect(*rect, reader.child_path("rect")));
   if (const Node* polygon = reader.optional("polygon")) {
     region.polygons.push_back(as_polygon(*polygon, reader.child_path("polygon")));
   }
@@ -50,7 +52,8 @@ std::optional<Region> read_region(MapReader& reader) {
     if (list == nullptr) return;
     const std::string path = reader.child_path(key);
     if (!list->is_sequence()) fail(*list, path, "expected a list");
-    for (std::size_t i = 0; i < list->items.size(); ++i) read(list->items[i], path + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < list->items.size(); ++i)
+      read(list->items[i], path + "[" + std::to_string(i) + "]");
   };
   each("rects", [&](const Node& n, const std::string& p) { region.rects.push_back(as_rect(n, p)); });
   each("polygons", [&](const Node& n, const std::string& p) { region.polygons.push_back(as_polygon(n, p)); });
@@ -79,7 +82,8 @@ Polygon read_wall(const Node& node, const std::string& path) {
   if (polygon != nullptr) {
     Polygon shape = as_polygon(*polygon, path + ".polygon");
     if (!shape.is_convex() || shape.vertices.size() > 8) {
-      fail(*polygon, path + ".polygon", "a wall polygon must be convex with at most 8 vertices (split it into several)");
+      fail(*polygon, path + ".polygon",
+           "a wall polygon must be convex with at most 8 vertices (split it into several)");
     }
     return shape;
   }
@@ -89,7 +93,8 @@ Polygon read_wall(const Node& node, const std::string& path) {
   const Vec2 a = as_point(segment->items[0], path + ".segment[0]");
   const Vec2 b = as_point(segment->items[1], path + ".segment[1]");
   if ((b - a).norm() <= 0.0) fail(*segment, path + ".segment", "the segment has zero length");
-  const double thickness = thickness_node == nullptr ? 0.1 : as_number(*thickness_node, path + ".thickness", positive);
+  const double thickness =
+      thickness_node == nullptr ? 0.1 : as_number(*thickness_node, path + ".thickness", positive);
   return thick_segment(a, b, thickness);
 }
 
@@ -106,12 +111,14 @@ std::vector<Patch> read_patches(const Node& node, const std::string& path, doubl
       fail(name, reader.child_path("name"), "'" + patch.name + "' is reserved");
     }
     for (const Patch& other : patches) {
-      if (other.name == patch.name) fail(name, reader.child_path("name"), "duplicate patch name '" + patch.name + "'");
+      if (other.name == patch.name)
+        fail(name, reader.child_path("name"), "duplicate patch name '" + patch.name + "'");
     }
     if (std::optional<Region> region = read_region(reader)) patch.region = std::move(*region);
     patch.friction = reader.number("friction", floor_friction, non_negative);
     patch.cost_rate = reader.number("cost_rate", 0.0, non_negative);
-    if (const Node* slip = reader.optional("slip")) patch.slip = as_number(*slip, reader.child_path("slip"), unit_interval);
+    if (const Node* slip = reader.optional("slip"))
+      patch.slip = as_number(*slip, reader.child_path("slip"), unit_interval);
     patch.entry_cost = reader.number("entry_cost", 0.0, non_negative);
     patch.reset_to_start = reader.boolean("reset_to_start", false);
     reader.finish();
@@ -141,10 +148,14 @@ WorldParse read_world(const Node& node) {
 
   const Node* map = reader.optional("map");
   const Node* ascii = reader.optional("ascii");
-  if (map != nullptr && ascii != nullptr) fail(*ascii, "world.ascii", "give either world.map or world.ascii, not both");
+  if (map != nullptr && ascii != nullptr)
+    fail(*ascii, "world.ascii", "give either world.map or world.ascii, not both");
   if (map != nullptr) {
     world.raster = load_ros_map(*map, "world.map");
-    world.map_file = std::filesystem::absolute(std::filesystem::path(map->where.file).parent_path() / map->scalar).lexically_normal().string();
+    world.map_file =
+        std::filesystem::absolute(std::filesystem::path(map->where.file).parent_path() / map->scalar)
+            .lexically_normal()
+            .string();
   }
   if (ascii != nullptr) {
     std::vector<std::string> names;
@@ -160,7 +171,7 @@ WorldParse read_world(const Node& node) {
   }
   for (std::size_t i = 0; i < world.ground.patches.size(); ++i) {
     if (world.ground.patches[i].region.empty()) {
- fail(node.find("ground")->find("patches")->items[i], "world.ground.patches[" + std::to_string(i) + "]",
+      fail(node.find("ground")->find("patches")->items[i], "world.ground.patches[" + std::to_string(i) + "]",
            "the patch has no rect, polygon or circle, and no ascii map cell names it");
     }
   }
@@ -204,7 +215,8 @@ DiscretisationConfig read_discretisation(const Node* node, const PhysicsConfig& 
   return d;
 }
 
-ScheduleConfig read_schedule(const Node* node, const std::string& path, ScheduleConfig fallback, Range initial_range) {
+ScheduleConfig read_schedule(const Node* node, const std::string& path, ScheduleConfig fallback,
+                             Range initial_range) {
   if (node == nullptr) return fallback;
   MapReader reader(*node, path);
   ScheduleConfig s;
@@ -218,9 +230,11 @@ LearningConfig read_learning(const Node* node) {
   LearningConfig l;
   if (node == nullptr) return l;
   MapReader reader(*node, "learning");
-  l.algorithm = static_cast<Algorithm>(reader.choice("algorithm", 2, {"q", "coarse-q", "cfq", "cfq-online", "planner"}));
+  l.algorithm = static_cast<Algorithm>(
+      reader.choice("algorithm", 2, {"q", "coarse-q", "cfq", "cfq-online", "planner"}));
   l.gamma = reader.number("gamma", 0.99, half_open_unit);
-  if (const Node* unit = reader.optional("time_unit"); unit != nullptr && !(unit->is_scalar() && unit->scalar == "auto")) {
+  if (const Node* unit = reader.optional("time_unit");
+      unit != nullptr && !(unit->is_scalar() && unit->scalar == "auto")) {
     l.time_unit = as_number(*unit, "learning.time_unit", positive);
   }
   l.alpha = read_schedule(reader.optional("alpha"), "learning.alpha", l.alpha, half_open_unit);
@@ -233,7 +247,8 @@ LearningConfig read_learning(const Node* node) {
     l.flow.file = f.string("file", "");
     if (const Node* file = flow->find("file"); file != nullptr && file->is_scalar() && !l.flow.file.empty()) {
       const std::filesystem::path path(l.flow.file);
-      if (path.is_relative()) l.flow.file = (std::filesystem::path(file->where.file).parent_path() / path).string();
+      if (path.is_relative())
+        l.flow.file = (std::filesystem::path(file->where.file).parent_path() / path).string();
     }
     l.flow.gamma = f.number("gamma", l.flow.gamma, half_open_unit);
     if (const Node* alpha = f.optional("alpha")) {
@@ -254,7 +269,8 @@ LearningConfig read_learning(const Node* node) {
     l.cfq.pi_tf = static_cast<PiTfRule>(c.choice("pi_tf", 0, {"safe", "literal"}));
     l.cfq.check_entry = c.boolean("check_entry", true);
     l.cfq.flow_only_in_rtf = c.boolean("flow_only_in_rtf", true);
-    if (const Node* timeout = c.optional("macro_timeout"); timeout != nullptr && !(timeout->is_scalar() && timeout->scalar == "auto")) {
+    if (const Node* timeout = c.optional("macro_timeout");
+        timeout != nullptr && !(timeout->is_scalar() && timeout->scalar == "auto")) {
       l.cfq.macro_timeout = as_integer(*timeout, "learning.cfq.macro_timeout", Range{0, 1e12});
     }
     c.finish();
@@ -277,7 +293,8 @@ ExperimentConfig read_experiment(const Node* node) {
   if (const Node* reference = reader.optional("reference")) {
     MapReader r(*reference, "experiment.reference");
     e.reference.optimal = r.boolean("optimal", false);
-    if (const Node* best_q = r.optional("best_q"); best_q != nullptr && !(best_q->is_scalar() && best_q->scalar == "false")) {
+    if (const Node* best_q = r.optional("best_q");
+        best_q != nullptr && !(best_q->is_scalar() && best_q->scalar == "false")) {
       MapReader b(*best_q, "experiment.reference.best_q");
       BestQConfig config;
       config.episodes = b.integer("episodes", config.episodes, count);
@@ -308,9 +325,11 @@ void check_against_lattice(Scenario& s, const Node& document, const std::optiona
   }
   if (goal_cells.empty()) {
     bool any_cell = false;
-    for (int cell = 0; cell < lattice.num_cells() && !any_cell; ++cell) any_cell = s.goal.contains(lattice.centre(cell));
-    fail(goal_where, "goal", any_cell ? "the goal lies inside walls: it holds no free cell centre"
-                                      : "the goal holds no cell centre: it lies outside the world bounds or between centres");
+    for (int cell = 0; cell < lattice.num_cells() && !any_cell; ++cell)
+      any_cell = s.goal.contains(lattice.centre(cell));
+    fail(goal_where, "goal",
+         any_cell ? "the goal lies inside walls: it holds no free cell centre"
+                  : "the goal holds no cell centre: it lies outside the world bounds or between centres");
   }
   const std::vector<int> distance = free_space.distances_to(goal_cells);
 
@@ -318,15 +337,16 @@ void check_against_lattice(Scenario& s, const Node& document, const std::optiona
     bool any = false;
     for (int cell = 0; cell < lattice.num_cells() && !any; ++cell) any = distance[cell] > 0 && !in_goal[cell];
     const Node* start = document.find("start");
-    if (!any) fail(start != nullptr ? *start : document, "start", "no free cell outside the goal reaches the goal");
+    if (!any)
+      fail(start != nullptr ? *start : document, "start", "no free cell outside the goal reaches the goal");
   } else {
     const Node* points = document.find("start") ? document.find("start")->find("points") : nullptr;
     for (std::size_t i = 0; i < s.start.points.size(); ++i) {
       // Points from an ascii map's S cells are reported at the map.
       const Node* ascii_node = ascii ? document.find("world")->find("ascii") : nullptr;
       const Node& where = points != nullptr && i < points->items.size() ? points->items[i]
-                          : ascii_node != nullptr                        ? *ascii_node
-                                                                         : document;
+                          : ascii_node != nullptr                       ? *ascii_node
+                                                                        : document;
       const std::string path = "start.points[" + std::to_string(i) + "]";
       const int cell = lattice.cell_of(s.start.points[i]);
       if (cell < 0) fail(where, path, "the start point is outside the world bounds");
@@ -340,8 +360,8 @@ void check_against_lattice(Scenario& s, const Node& document, const std::optiona
   try {
     (void)discretisation::MacroStates::build(lattice, free_space, s.macro_states);
   } catch (const discretisation::PartitionError& e) {
-    const Node& where = macro_node != nullptr && !macro_node->entries.empty() ? macro_node->entries.front().value
-                                                                               : document;
+    const Node& where =
+        macro_node != nullptr && !macro_node->entries.empty() ? macro_node->entries.front().value : document;
     const std::string key = macro_node != nullptr && !macro_node->entries.empty()
                                 ? "macro_states." + macro_node->entries.front().key
                                 : "macro_states";
@@ -361,14 +381,16 @@ MacroStatesConfig read_macro_states(const Node* node, const std::string& base_fi
     fail(*node, "macro_states", "give exactly one of uniform, rects and labels");
   }
   if (uniform != nullptr) {
-    if (!uniform->is_sequence() || uniform->items.size() != 2) fail(*uniform, "macro_states.uniform", "expected [columns, rows]");
+    if (!uniform->is_sequence() || uniform->items.size() != 2)
+      fail(*uniform, "macro_states.uniform", "expected [columns, rows]");
     m.blocks_x = static_cast<int>(as_integer(uniform->items[0], "macro_states.uniform[0]", Range{1, 1e6}));
     m.blocks_y = static_cast<int>(as_integer(uniform->items[1], "macro_states.uniform[1]", Range{1, 1e6}));
     return m;
   }
   if (rects != nullptr) {
     m.kind = MacroKind::rects;
-    if (!rects->is_sequence() || rects->items.empty()) fail(*rects, "macro_states.rects", "expected a list of rects");
+    if (!rects->is_sequence() || rects->items.empty())
+      fail(*rects, "macro_states.rects", "expected a list of rects");
     for (std::size_t i = 0; i < rects->items.size(); ++i) {
       m.rects.push_back(as_rect(rects->items[i], "macro_states.rects[" + std::to_string(i) + "]"));
     }
@@ -377,7 +399,9 @@ MacroStatesConfig read_macro_states(const Node* node, const std::string& base_fi
   m.kind = MacroKind::labels;
   const std::string name = as_string(*labels, "macro_states.labels");
   std::filesystem::path path(name);
-  if (path.is_relative()) path = std::filesystem::path(labels->where.file.empty() ? base_file : labels->where.file).parent_path() / path;
+  if (path.is_relative())
+    path = std::filesystem::path(labels->where.file.empty() ? base_file : labels->where.file).parent_path() /
+           path;
   m.labels_file = std::filesystem::absolute(path).lexically_normal().string();
   GreyImage image;
   try {
@@ -443,10 +467,12 @@ Scenario parse_scenario(const Node& document) {
     const Node* random = st.optional("random");
     const Node* points = st.optional("points");
     st.finish();
-    if (random != nullptr && points != nullptr) fail(*start, "start", "give either random or points, not both");
+    if (random != nullptr && points != nullptr)
+      fail(*start, "start", "give either random or points, not both");
     if (random != nullptr) (void)as_choice(*random, "start.random", {"free"});
     if (points != nullptr) {
-      if (!points->is_sequence() || points->items.empty()) fail(*points, "start.points", "expected a list of [x, y] points");
+      if (!points->is_sequence() || points->items.empty())
+        fail(*points, "start.points", "expected a list of [x, y] points");
       s.start.random_free = false;
       for (std::size_t i = 0; i < points->items.size(); ++i) {
         s.start.points.push_back(as_point(points->items[i], "start.points[" + std::to_string(i) + "]"));
@@ -482,7 +508,8 @@ Scenario parse_scenario(const Node& document) {
   return s;
 }
 
-std::vector<Node> variant_documents(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+std::vector<Node> variant_documents(const std::filesystem::path& file,
+                                    const std::vector<std::string>& overrides) {
   Node base = load_document(file);
   const Node* variants_node = base.find("variants");
   std::vector<Node> documents;
@@ -502,14 +529,17 @@ std::vector<Node> variant_documents(const std::filesystem::path& file, const std
       const Node* name = variant.find("name");
       if (name == nullptr) fail(variant, path + ".name", "required key is missing");
       const std::string variant_name = as_string(*name, path + ".name");
-      if (!names.insert(variant_name).second) fail(*name, path + ".name", "duplicate variant name '" + variant_name + "'");
+      if (!names.insert(variant_name).second)
+        fail(*name, path + ".name", "duplicate variant name '" + variant_name + "'");
       Node document = base;
       Node over = variant;
       over.erase("name");
       if (const Node* include = variant.find("include")) {
-        // A variant may include a file too (relative to the file holding the variant): the variant's own keys win.
+        // A variant may include a file too (relative to the file holding the variant): the variant's own keys
+        // win.
         if (!include->is_scalar()) fail(*include, path + ".include", "expected a file name");
-        const std::filesystem::path included = std::filesystem::path(include->where.file).parent_path() / include->scalar;
+        const std::filesystem::path included =
+            std::filesystem::path(include->where.file).parent_path() / include->scalar;
         if (!std::filesystem::is_regular_file(included)) {
           fail(*include, path + ".include", "cannot read file '" + included.string() + "'");
         }
@@ -531,9 +561,11 @@ std::vector<Node> variant_documents(const std::filesystem::path& file, const std
   return documents;
 }
 
-std::vector<Scenario> load_scenarios(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+std::vector<Scenario> load_scenarios(const std::filesystem::path& file,
+                                     const std::vector<std::string>& overrides) {
   std::vector<Scenario> scenarios;
-  for (const Node& document : variant_documents(file, overrides)) scenarios.push_back(parse_scenario(document));
+  for (const Node& document : variant_documents(file, overrides))
+    scenarios.push_back(parse_scenario(document));
   return scenarios;
 }
 

@@ -36,7 +36,8 @@ std::vector<std::string> split_lines(const std::string& text) {
 Raster load_ros_map(const Node& node, const std::string& key_path) {
   const std::string name = as_string(node, key_path);
   const std::filesystem::path file = relative_to(node, name);
-  if (!std::filesystem::is_regular_file(file)) fail(node, key_path, "cannot read map file '" + file.string() + "'");
+  if (!std::filesystem::is_regular_file(file))
+    fail(node, key_path, "cannot read map file '" + file.string() + "'");
   const Node map_document = load_document(file);
   MapReader reader(map_document, "");
   const Node& image_node = reader.required("image");
@@ -77,7 +78,8 @@ Raster load_ros_map(const Node& node, const std::string& key_path) {
   return raster;
 }
 
-AsciiMap parse_ascii_map(const Node& node, const std::string& key_path, const std::vector<std::string>& patch_names) {
+AsciiMap parse_ascii_map(const Node& node, const std::string& key_path,
+                         const std::vector<std::string>& patch_names) {
   MapReader reader(node, key_path);
   const double cell = as_number(reader.required("cell"), reader.child_path("cell"), positive);
   const Node& rows_node = reader.required("rows");
@@ -92,11 +94,13 @@ AsciiMap parse_ascii_map(const Node& node, const std::string& key_path, const st
     MapReader legend_reader(*legend_node, legend_path);
     for (const Node::Entry& entry : legend_node->entries) {
       const std::string path = legend_path + "." + entry.key;
-      if (entry.key.size() != 1) throw ScenarioError(entry.key_where, path, "a legend key must be one character");
+      if (entry.key.size() != 1)
+        throw ScenarioError(entry.key_where, path, "a legend key must be one character");
       const std::string meaning = as_string(entry.value, path);
       const bool builtin = meaning == "wall" || meaning == "free" || meaning == "goal" || meaning == "start";
       if (!builtin && std::find(patch_names.begin(), patch_names.end(), meaning) == patch_names.end()) {
-        fail(entry.value, path, "'" + meaning + "' is neither wall, free, goal, start nor a ground patch's name");
+        fail(entry.value, path,
+             "'" + meaning + "' is neither wall, free, goal, start nor a ground patch's name");
       }
       legend[entry.key[0]] = meaning;
     }
@@ -125,7 +129,8 @@ AsciiMap parse_ascii_map(const Node& node, const std::string& key_path, const st
     for (int col = 0; col < map.raster.width; ++col) {
       const auto it = legend.find(lines[i][col]);
       if (it == legend.end()) {
-        throw ScenarioError(row_where, row_path, std::string("character '") + lines[i][col] + "' is not in the legend");
+        throw ScenarioError(row_where, row_path,
+                            std::string("character '") + lines[i][col] + "' is not in the legend");
       }
       const Rect rect{origin.x() + col * cell, origin.y() + row * cell, origin.x() + (col + 1) * cell,
                       origin.y() + (row + 1) * cell};

@@ -11,10 +11,14 @@ namespace {
 
 std::string kind_name(const Node& node) {
   switch (node.kind) {
-    case Node::Kind::null: return "nothing";
-    case Node::Kind::scalar: return "'" + node.scalar + "'";
-    case Node::Kind::sequence: return "a list";
-    case Node::Kind::map: return "a map";
+    case Node::Kind::null:
+      return "nothing";
+    case Node::Kind::scalar:
+      return "'" + node.scalar + "'";
+    case Node::Kind::sequence:
+      return "a list";
+    case Node::Kind::map:
+      return "a map";
   }
   return "?";
 }
@@ -86,7 +90,8 @@ long long as_integer(const Node& node, const std::string& path, Range range) {
   if (ec != std::errc() || end != text.data() + text.size()) {
     fail(node, path, "expected an integer, got " + kind_name(node));
   }
-  if (!range.contains(static_cast<double>(value))) fail(node, path, "must be " + range.describe() + ", got " + text);
+  if (!range.contains(static_cast<double>(value)))
+    fail(node, path, "must be " + range.describe() + ", got " + text);
   return value;
 }
 
@@ -128,7 +133,8 @@ Rect as_rect(const Node& node, const std::string& path) {
   return rect;
 }
 
-std::size_t as_choice(const Node& node, const std::string& path, const std::vector<std::string_view>& choices) {
+std::size_t as_choice(const Node& node, const std::string& path,
+                      const std::vector<std::string_view>& choices) {
   std::string options;
   for (std::string_view c : choices) options += (options.empty() ? "" : " | ") + std::string(c);
   if (!node.is_scalar()) fail(node, path, "expected one of " + options + ", got " + kind_name(node));
@@ -154,7 +160,9 @@ MapReader::MapReader(const Node& node, std::string path) : node_(node), path_(st
   if (!node.is_map() && !node.is_null()) fail(node, path_, "expected a map, got " + kind_name(node));
 }
 
-std::string MapReader::child_path(std::string_view key) const { return join(path_, key); }
+std::string MapReader::child_path(std::string_view key) const {
+  return join(path_, key);
+}
 
 const Node* MapReader::optional(std::string_view key) {
   known_.emplace_back(key);
@@ -198,8 +206,9 @@ void MapReader::finish() const {
   for (const Node::Entry& entry : node_.entries) {
     if (std::find(known_.begin(), known_.end(), entry.key) != known_.end()) continue;
     const std::string suggestion = nearest(entry.key, known_);
-    throw ScenarioError(entry.key_where, join(path_, entry.key),
-                        "unknown key" + (suggestion.empty() ? std::string() : "; did you mean '" + suggestion + "'?"));
+    throw ScenarioError(
+        entry.key_where, join(path_, entry.key),
+        "unknown key" + (suggestion.empty() ? std::string() : "; did you mean '" + suggestion + "'?"));
   }
 }
 

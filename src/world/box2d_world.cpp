@@ -8,8 +8,12 @@ namespace cfq::world {
 
 namespace {
 
-b2Vec2 to_b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
-Vec2 from_b2(const b2Vec2& v) { return {v.x, v.y}; }
+b2Vec2 to_b2(const Vec2& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y())};
+}
+Vec2 from_b2(const b2Vec2& v) {
+  return {v.x, v.y};
+}
 
 // Occupied raster cells merged into rectangles: runs along each row, then runs of equal rows stacked.
 std::vector<scenario::Rect> merge_raster(const scenario::Raster& raster) {
@@ -26,7 +30,8 @@ std::vector<scenario::Rect> merge_raster(const scenario::Raster& raster) {
         continue;
       }
       const int start = col;
-      while (col < raster.width && raster.occupied[static_cast<std::size_t>(row) * raster.width + col] != 0) ++col;
+      while (col < raster.width && raster.occupied[static_cast<std::size_t>(row) * raster.width + col] != 0)
+        ++col;
       runs.push_back({start, col, row, row + 1});
     }
     std::vector<Run> next;
@@ -55,8 +60,9 @@ std::vector<scenario::Rect> merge_raster(const scenario::Raster& raster) {
 
 void add_box(b2Body* body, const scenario::Rect& r) {
   b2PolygonShape shape;
-  shape.SetAsBox(static_cast<float>(0.5 * r.width()), static_cast<float>(0.5 * r.height()),
-                 b2Vec2(static_cast<float>(0.5 * (r.xmin + r.xmax)), static_cast<float>(0.5 * (r.ymin + r.ymax))), 0.0F);
+  shape.SetAsBox(
+      static_cast<float>(0.5 * r.width()), static_cast<float>(0.5 * r.height()),
+      b2Vec2(static_cast<float>(0.5 * (r.xmin + r.xmax)), static_cast<float>(0.5 * (r.ymin + r.ymax))), 0.0F);
   body->CreateFixture(&shape, 0.0F);
 }
 
@@ -142,7 +148,9 @@ void Box2DWorld::build_walls() {
   add_box(walls, {b.xmax, b.ymin, b.xmax + 1.0, b.ymax});
 }
 
-Vec2 Box2DWorld::position() const { return from_b2(robot_->GetPosition()); }
+Vec2 Box2DWorld::position() const {
+  return from_b2(robot_->GetPosition());
+}
 
 bool Box2DWorld::touching_wall() const {
   for (const b2ContactEdge* edge = robot_->GetContactList(); edge != nullptr; edge = edge->next) {
@@ -221,8 +229,8 @@ StepResult Box2DWorld::do_step(int action, core::Random& random) {
       result.contacts += contacts_->began;
       result.reward -= discount * s.reward.collision_cost * contacts_->began;
     }
-    // Collided: touching a wall at any substep. Pushing on along a wall begins no new contact, but it is a collision
-    // for the learners (Coarse Q-learning's random action, the flow's r = 0).
+    // Collided: touching a wall at any substep. Pushing on along a wall begins no new contact, but it is a
+    // collision for the learners (Coarse Q-learning's random action, the flow's r = 0).
     result.collided = result.collided || contacts_->began > 0 || touching_wall();
 
     const Vec2 p = position();

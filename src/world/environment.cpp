@@ -28,7 +28,8 @@ Observation Environment::reset_at(const Vec2& position) {
 
 void Environment::check_action(int action) const {
   if (action < 0 || action >= num_actions()) {
-    throw std::out_of_range("action " + std::to_string(action) + " is not in [0, " + std::to_string(num_actions()) + ")");
+    throw std::out_of_range("action " + std::to_string(action) + " is not in [0, " +
+                            std::to_string(num_actions()) + ")");
   }
 }
 

@@ -23,7 +23,8 @@ GridWorld::GridWorld(std::shared_ptr<const Layout> layout, long long max_steps)
 
 void GridWorld::place(const Vec2& position) {
   cell_ = lattice_.cell_of(position);
-  if (cell_ < 0 || !free_space_.is_free(cell_)) throw std::logic_error("grid world: start outside the free space");
+  if (cell_ < 0 || !free_space_.is_free(cell_))
+    throw std::logic_error("grid world: start outside the free space");
 }
 
 Observation GridWorld::observe() const {

@@ -32,8 +32,9 @@ Layout::Layout(scenario::Scenario scenario)
     start_cells_.push_back(cell);
   }
   if (scenario_.start.random_free && start_cells_.empty()) {
-    throw std::invalid_argument("no cell can start an episode: none is free, outside the goal, reaches the goal" +
-                                std::string(grid ? "" : " and has room for the robot"));
+    throw std::invalid_argument(
+        "no cell can start an episode: none is free, outside the goal, reaches the goal" +
+        std::string(grid ? "" : " and has room for the robot"));
   }
 }
 

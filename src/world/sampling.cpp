@@ -16,15 +16,17 @@ TransitionSample sample_transitions(Environment& environment, long long decision
     const int from = observation.cell;
     const int to = step.observation.cell;
     bool neighbour = false;
-    for (int a = 0; a < lattice.num_actions() && !neighbour; ++a) neighbour = lattice.neighbour(from, a) == to;
+    for (int a = 0; a < lattice.num_actions() && !neighbour; ++a)
+      neighbour = lattice.neighbour(from, a) == to;
     if (to == from) {
       ++sample.same_cell;
     } else if (!neighbour && !step.restarted) {  // a cliff's reset is no transition
       ++sample.violations;
       if (sample.examples.size() < 5) {
         std::ostringstream out;
-        out << "decision " << i << ": cell (" << lattice.col_of(from) << ", " << lattice.row_of(from) << ") -> ("
-            << lattice.col_of(to) << ", " << lattice.row_of(to) << ") with action " << lattice.action_name(action);
+        out << "decision " << i << ": cell (" << lattice.col_of(from) << ", " << lattice.row_of(from)
+            << ") -> (" << lattice.col_of(to) << ", " << lattice.row_of(to) << ") with action "
+            << lattice.action_name(action);
         sample.examples.push_back(out.str());
       }
     }

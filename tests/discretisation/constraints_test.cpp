@@ -76,7 +76,8 @@ TEST_CASE("a diagonal past a wall corner does not connect a macro-state", "[cons
 }
 
 TEST_CASE("a macro-state with more neighbours than actions violates C3", "[constraints]") {
-  // A 3 x 3 block in the middle of a 9 x 9 lattice surrounded by 1 x 1 macro-states: 16 neighbours for 8 actions.
+  // A 3 x 3 block in the middle of a 9 x 9 lattice surrounded by 1 x 1 macro-states: 16 neighbours for 8
+  // actions.
   const Lattice lattice(LatticeKind::square8, Rect{0, 0, 9, 9}, 9, 9);
   const FreeSpace free_space(lattice, std::vector<std::uint8_t>(81, 1));
   std::vector<int> table(81);
@@ -92,9 +93,9 @@ TEST_CASE("a macro-state with more neighbours than actions violates C3", "[const
 }
 
 TEST_CASE("six neighbours all to the east cannot each have an action of their own", "[constraints]") {
-  // m0 is the left half of a 6 x 6 lattice; the right half is six one-row macro-states. Seen from m0's centroid
-  // they lie between -51 and +51 degrees, where only S, SE, E, NE and N are less than 45 degrees away: five
-  // actions for six neighbours, though 6 <= |A| = 8.
+  // m0 is the left half of a 6 x 6 lattice; the right half is six one-row macro-states. Seen from m0's
+  // centroid they lie between -51 and +51 degrees, where only S, SE, E, NE and N are less than 45 degrees
+  // away: five actions for six neighbours, though 6 <= |A| = 8.
   const Lattice lattice(LatticeKind::square8, bounds, 6, 6);
   const FreeSpace free_space(lattice, std::vector<std::uint8_t>(36, 1));
   std::vector<int> table(36);
@@ -102,7 +103,8 @@ TEST_CASE("six neighbours all to the east cannot each have an action of their ow
   const ConstraintReport report = check_constraints(lattice, free_space, MacroStates(table));
   CHECK_FALSE(report.m.c3.holds);
   REQUIRE_FALSE(report.m.c3.offenders.empty());
-  CHECK_THAT(report.m.c3.offenders.front(), Catch::StartsWith("m0: its 6 neighbours cannot each have an action"));
+  CHECK_THAT(report.m.c3.offenders.front(),
+             Catch::StartsWith("m0: its 6 neighbours cannot each have an action"));
   // Three rows of two instead of six rows: three neighbours, enough actions.
   for (int c = 0; c < 36; ++c) table[c] = lattice.col_of(c) < 3 ? 0 : 1 + lattice.row_of(c) / 2;
   CHECK(check_constraints(lattice, free_space, MacroStates(table)).m.c3.holds);
@@ -121,7 +123,8 @@ TEST_CASE("hex macro-states: straight blocks are compact, an L is not", "[constr
 
 TEST_CASE("every shipped scenario loads and satisfies all constraints on S and M", "[constraints]") {
   int files = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(cfq::test::source_dir() / "scenarios")) {
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(cfq::test::source_dir() / "scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
     // Fragments meant for include (house/macro-*.yaml, maps) have no name of their own.
     std::ifstream in(entry.path());

@@ -27,11 +27,11 @@ TEST_CASE("moves: walls block, the border blocks, diagonals do not cut corners",
   free[lattice.index(1, 0)] = 0;
   const FreeSpace fs(lattice, free);
   const int corner = lattice.index(0, 0);
-  CHECK(fs.move_target(corner, 0) == -1);                     // E into the wall
-  CHECK(fs.move_target(corner, 1) == -1);                     // NE past the wall's corner
-  CHECK(fs.move_target(corner, 2) == lattice.index(0, 1));    // N
-  CHECK(fs.move_target(corner, 4) == -1);                     // W: the border
-  CHECK(fs.move_target(lattice.index(0, 1), 7) == -1);        // SE into the wall
+  CHECK(fs.move_target(corner, 0) == -1);                   // E into the wall
+  CHECK(fs.move_target(corner, 1) == -1);                   // NE past the wall's corner
+  CHECK(fs.move_target(corner, 2) == lattice.index(0, 1));  // N
+  CHECK(fs.move_target(corner, 4) == -1);                   // W: the border
+  CHECK(fs.move_target(lattice.index(0, 1), 7) == -1);      // SE into the wall
   CHECK(fs.move_target(lattice.index(0, 1), 0) == lattice.index(1, 1));
   const std::vector<int> d = fs.distances_to({lattice.index(2, 0)});
   CHECK(d[lattice.index(2, 0)] == 0);

@@ -86,10 +86,12 @@ TEST_CASE("hex geometry: regular hexagons 60 degrees apart, equal neighbour dist
   }
   const int c = hex.index(6, 7);
   for (const int n : hex.neighbours(c)) CHECK((hex.centre(n) - hex.centre(c)).norm() == Approx(pitch));
-  // The hexagon's vertices are at circumradius pitch / sqrt(3) from its centre, and it tiles: area = pitch x row gap.
+  // The hexagon's vertices are at circumradius pitch / sqrt(3) from its centre, and it tiles: area = pitch x
+  // row gap.
   const auto polygon = hex.polygon(c);
   REQUIRE(polygon.vertices.size() == 6);
-  for (const Vec2& v : polygon.vertices) CHECK((v - hex.centre(c)).norm() == Approx(pitch / std::numbers::sqrt3));
+  for (const Vec2& v : polygon.vertices)
+    CHECK((v - hex.centre(c)).norm() == Approx(pitch / std::numbers::sqrt3));
   CHECK(std::abs(polygon.signed_area()) == Approx(hex.cell_area()));
 }
 

@@ -15,9 +15,9 @@ using namespace cfq;
 namespace {
 
 std::vector<scenario::Scenario> small_experiment(const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> overrides{"physics.backend=grid", "experiment.runs=6", "experiment.episodes=120",
-                                     "experiment.block=25", "experiment.final_window=30",
-                                     "experiment.reference.optimal=true"};
+  std::vector<std::string> overrides{"physics.backend=grid",       "experiment.runs=6",
+                                     "experiment.episodes=120",    "experiment.block=25",
+                                     "experiment.final_window=30", "experiment.reference.optimal=true"};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   return scenario::load_scenarios(test::source_dir() / "scenarios/house.yaml", overrides);
 }
@@ -35,8 +35,9 @@ nlohmann::json untimed_summary(const std::filesystem::path& out) {
   return j;
 }
 
-experiment::ExperimentResult run(const std::vector<scenario::Scenario>& variants, const std::filesystem::path& out,
-                                 int threads, bool resume = false, const std::atomic<bool>* stop = nullptr) {
+experiment::ExperimentResult run(const std::vector<scenario::Scenario>& variants,
+                                 const std::filesystem::path& out, int threads, bool resume = false,
+                                 const std::atomic<bool>* stop = nullptr) {
   experiment::RunnerOptions options;
   options.out = out;
   options.threads = threads;
@@ -62,7 +63,8 @@ TEST_CASE("one and two threads give byte-identical outputs", "[experiment][runne
   CHECK(read(dir.path() / "one" / "tables/cfq-16/q.txt") == read(dir.path() / "two" / "tables/cfq-16/q.txt"));
 }
 
-TEST_CASE("an interrupted and resumed experiment ends byte-identical to an uninterrupted one", "[experiment][runner]") {
+TEST_CASE("an interrupted and resumed experiment ends byte-identical to an uninterrupted one",
+          "[experiment][runner]") {
   test::TempDir dir;
   const auto variants = small_experiment({"experiment.runs=12", "experiment.episodes=400"});
   (void)run(variants, dir.path() / "whole", 2);
@@ -93,7 +95,8 @@ TEST_CASE("an interrupted and resumed experiment ends byte-identical to an unint
   CHECK(untimed_summary(dir.path() / "parts") == untimed_summary(dir.path() / "whole"));
 }
 
-TEST_CASE("a stop before the start keeps nothing and reports the experiment incomplete", "[experiment][runner]") {
+TEST_CASE("a stop before the start keeps nothing and reports the experiment incomplete",
+          "[experiment][runner]") {
   test::TempDir dir;
   const std::atomic<bool> stop{true};
   const auto result = run(small_experiment(), dir.path(), 2, false, &stop);
@@ -114,8 +117,8 @@ TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
   const nlohmann::json j = nlohmann::json::parse(read(dir.path() / "summary.json"));
   REQUIRE(j["variants"].size() == 4);
   for (const auto& v : j["variants"]) {
-    for (const char* key : {"name", "algorithm", "states", "macro_states", "actions", "runs", "episodes", "block",
-                            "curve", "final", "reference", "timing"}) {
+    for (const char* key : {"name", "algorithm", "states", "macro_states", "actions", "runs", "episodes",
+                            "block", "curve", "final", "reference", "timing"}) {
       INFO(key);
       CHECK(v.contains(key));
     }
@@ -137,5 +140,6 @@ TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
   CHECK(j["variants"][2]["macro_states"] == 16);
   // The curve's points are means over runs of curves.csv's rows.
   const std::string curves = read(dir.path() / "curves.csv");
-  CHECK(curves.rfind("variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions\n", 0) == 0);
+  CHECK(curves.rfind("variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions\n", 0) ==
+        0);
 }

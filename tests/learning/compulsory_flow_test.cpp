@@ -29,7 +29,8 @@ TEST_CASE("R_TF and the release test follow Definition 1 and Table 1", "[learnin
   for (int a = 0; a < 8; ++a) flow.set(0, a, 10.0 + a);  // mean 13.5
   CHECK(flow.mean(0) == Approx(13.5));
   CHECK(flow.in_rtf(0));
-  // min(17, 13.5) = 13.5: a_macro 4 (N = 14) may go on after a_previous 3 (45 degrees apart), not after 0 (180).
+  // min(17, 13.5) = 13.5: a_macro 4 (N = 14) may go on after a_previous 3 (45 degrees apart), not after 0
+  // (180).
   CHECK(flow.keeps(0, 4, 3));
   CHECK_FALSE(flow.keeps(0, 4, 0));
   CHECK_FALSE(flow.keeps(0, 3, 3));  // N = 13 <= 13.5
@@ -39,7 +40,8 @@ TEST_CASE("R_TF and the release test follow Definition 1 and Table 1", "[learnin
 }
 
 TEST_CASE("pi_TF never turns by more than 90 degrees", "[learning][flow]") {
-  for (const auto kind : {scenario::LatticeKind::square8, scenario::LatticeKind::square4, scenario::LatticeKind::hex6}) {
+  for (const auto kind :
+       {scenario::LatticeKind::square8, scenario::LatticeKind::square4, scenario::LatticeKind::hex6}) {
     const discretisation::Lattice lattice(kind, scenario::Rect{0, 0, 1, 1}, 4, 4);
     for (const PiTfRule rule : {PiTfRule::literal, PiTfRule::safe}) {
       CompulsoryFlow flow(lattice, 17.0, rule);
@@ -47,7 +49,8 @@ TEST_CASE("pi_TF never turns by more than 90 degrees", "[learning][flow]") {
       for (int trial = 0; trial < 2000; ++trial) {
         const int s = static_cast<int>(random.below(16));
         for (int a = 0; a < lattice.num_actions(); ++a) flow.set(s, a, std::floor(random.uniform() * 40.0));
-        const int previous = static_cast<int>(random.below(static_cast<std::uint32_t>(lattice.num_actions())));
+        const int previous =
+            static_cast<int>(random.below(static_cast<std::uint32_t>(lattice.num_actions())));
         const int chosen = flow.pi_tf(s, previous, random);
         REQUIRE(lattice.action_direction(chosen).dot(lattice.action_direction(previous)) >= -1e-9);
       }
@@ -56,7 +59,8 @@ TEST_CASE("pi_TF never turns by more than 90 degrees", "[learning][flow]") {
 }
 
 TEST_CASE("pi_TF literal can choose the wall, the safe rule does not", "[learning][flow]") {
-  // NOTES trap 1: beside a thin wall the colliding action (N = 0) is at distance exactly n_min, the others far above.
+  // NOTES trap 1: beside a thin wall the colliding action (N = 0) is at distance exactly n_min, the others
+  // far above.
   const discretisation::Lattice lattice(scenario::LatticeKind::square8, scenario::Rect{0, 0, 1, 1}, 1, 1);
   CompulsoryFlow literal(lattice, 17.0, PiTfRule::literal);
   CompulsoryFlow safe(lattice, 17.0, PiTfRule::safe);
@@ -75,9 +79,9 @@ TEST_CASE("the exact flow matches a Monte Carlo estimate of the random walk", "[
   const auto layout = test::layout_from(small_room);
   const CompulsoryFlow exact = exact_flow(*layout, layout->scenario().learning.flow, PiTfRule::safe);
   const auto& lattice = layout->lattice();
-  // Monte Carlo of sum_t gamma^t over the steps before the first collision, from the centre cell (4, 4) with a
-  // first action 0 (east). 200,000 walks; the values are below 1 / (1 - 0.9) = 10, so the standard error is below
-  // 10 / sqrt(200,000) = 0.022 and 0.1 is more than 4 of them.
+  // Monte Carlo of sum_t gamma^t over the steps before the first collision, from the centre cell (4, 4) with
+  // a first action 0 (east). 200,000 walks; the values are below 1 / (1 - 0.9) = 10, so the standard error is
+  // below 10 / sqrt(200,000) = 0.022 and 0.1 is more than 4 of them.
   core::Random random(6);
   const int start = lattice.index(4, 4);
   double total = 0.0;
@@ -102,10 +106,10 @@ TEST_CASE("the exact flow matches a Monte Carlo estimate of the random walk", "[
 }
 
 TEST_CASE("the learnt flow (Eq. 5) converges to the exact one on a small map", "[learning][flow]") {
-  // 10 x 10 open cells, gamma 0.9, 3 million random steps (37,500 per state-action pair) at alpha 0.05. The grid's
-  // moves are deterministic and Eq. 5 backs up the mean over actions, so its target carries no sampling noise:
-  // Eq. 5 is then asynchronous dynamic programming and converges to the exact values. Measured: the largest error
-  // of mean_a N_TF is 4e-13; the bound 1e-6 leaves room for rounding only.
+  // 10 x 10 open cells, gamma 0.9, 3 million random steps (37,500 per state-action pair) at alpha 0.05. The
+  // grid's moves are deterministic and Eq. 5 backs up the mean over actions, so its target carries no
+  // sampling noise: Eq. 5 is then asynchronous dynamic programming and converges to the exact values.
+  // Measured: the largest error of mean_a N_TF is 4e-13; the bound 1e-6 leaves room for rounding only.
   const auto layout = test::layout_from(small_room, {"learning.flow.alpha={initial: 0.05, decay: 1.0}"});
   const auto& config = layout->scenario().learning.flow;
   const CompulsoryFlow exact = exact_flow(*layout, config, PiTfRule::safe);
@@ -113,7 +117,8 @@ TEST_CASE("the learnt flow (Eq. 5) converges to the exact one on a small map", "
   core::Random random(12);
   const CompulsoryFlow learned = learn_flow(*env, config, PiTfRule::safe, 3'000'000, random);
   double worst = 0.0;
-  for (int s = 0; s < layout->lattice().num_cells(); ++s) worst = std::max(worst, std::abs(exact.mean(s) - learned.mean(s)));
+  for (int s = 0; s < layout->lattice().num_cells(); ++s)
+    worst = std::max(worst, std::abs(exact.mean(s) - learned.mean(s)));
   INFO("largest error " << worst);
   CHECK(worst < 1e-6);
 }
@@ -123,7 +128,8 @@ TEST_CASE("a flow is saved, loaded and rejected for another lattice", "[learning
   const auto layout = test::layout_from(small_room);
   const CompulsoryFlow exact = exact_flow(*layout, layout->scenario().learning.flow, PiTfRule::safe);
   exact.save(dir.path() / "flow.txt");
-  const CompulsoryFlow loaded = CompulsoryFlow::load(dir.path() / "flow.txt", layout->lattice(), 17.0, PiTfRule::safe);
+  const CompulsoryFlow loaded =
+      CompulsoryFlow::load(dir.path() / "flow.txt", layout->lattice(), 17.0, PiTfRule::safe);
   CHECK(loaded.table() == exact.table());  // bit for bit through 17 significant digits
   const discretisation::Lattice other(scenario::LatticeKind::square8, scenario::Rect{0, 0, 1, 1}, 10, 11);
   CHECK_THROWS_WITH(CompulsoryFlow::load(dir.path() / "flow.txt", other, 17.0, PiTfRule::safe),

@@ -40,8 +40,12 @@ void expect_corridor_updates(Agent& agent, QTable& q, const world::Layout& layou
   CHECK(q.sum() == Approx(0.5));
 }
 
-Schedule alpha_half() { return Schedule("alpha", 0.5, 1.0, false); }
-Schedule no_exploration() { return Schedule("epsilon", 0.0, 1.0, true); }
+Schedule alpha_half() {
+  return Schedule("alpha", 0.5, 1.0, false);
+}
+Schedule no_exploration() {
+  return Schedule("epsilon", 0.0, 1.0, true);
+}
 
 }  // namespace
 
@@ -64,8 +68,8 @@ TEST_CASE("CFQ-Learning: exact arithmetic of Table 1 where the flow stays out", 
 }
 
 TEST_CASE("CFQ-Learning: a macro action that outlasts its timeout is updated in place", "[learning][cfq]") {
-  // The agent is pushed west into the border from cell 0 (Q(m0, W) = 1 is greedy): it never leaves m0, so after
-  // two steps the timeout ends the macro action: Q(m0, W) = 1 + 0.5 (R + discount * max Q(m0) - 1) with
+  // The agent is pushed west into the border from cell 0 (Q(m0, W) = 1 is greedy): it never leaves m0, so
+  // after two steps the timeout ends the macro action: Q(m0, W) = 1 + 0.5 (R + discount * max Q(m0) - 1) with
   // R = -1 + 0.5 (-1) = -1.5, discount 0.25 and max Q(m0) = 1.
   const auto layout = test::layout_from(corridor, {"experiment.max_steps=2"});
   const auto macro = make_macro_states(*layout);
@@ -100,10 +104,12 @@ TEST_CASE("after learning on the house, CFQ collides far less than Coarse Q, and
     }
     return collisions;
   };
-  CoarseQLearning coarse(macro, 8, Schedule("alpha", 0.3, 0.9999, false), Schedule("epsilon", 0.2, 0.99975, true));
+  CoarseQLearning coarse(macro, 8, Schedule("alpha", 0.3, 0.9999, false),
+                         Schedule("epsilon", 0.2, 0.99975, true));
   CfqParameters parameters;
   parameters.macro_timeout = automatic_macro_timeouts(layout->lattice(), *macro);
-  CfqLearning cfq(macro, flow, parameters, Schedule("alpha", 0.3, 0.9999, false), Schedule("epsilon", 0.2, 0.99975, true));
+  CfqLearning cfq(macro, flow, parameters, Schedule("alpha", 0.3, 0.9999, false),
+                  Schedule("epsilon", 0.2, 0.99975, true));
   const double coarse_collisions = collisions_after_learning(coarse);
   const double cfq_collisions = collisions_after_learning(cfq);
   INFO("coarse " << coarse_collisions << " cfq " << cfq_collisions);

@@ -20,8 +20,8 @@ world::StepResult step(int next_cell, double reward, double discount, bool termi
   return r;
 }
 
-// Sutton and Barto's cliff walking: 4 x 12, start bottom-left, goal bottom-right, the cliff between them costs 100
-// (here 1 for the step's time + 99 on entry) and sends the agent back to the start.
+// Sutton and Barto's cliff walking: 4 x 12, start bottom-left, goal bottom-right, the cliff between them
+// costs 100 (here 1 for the step's time + 99 on entry) and sends the agent back to the start.
 const char* const cliff_walking = R"(name: cliff-walking
 world:
   ascii:
@@ -70,10 +70,10 @@ TEST_CASE("Q-learning: invalid parameters are rejected naming them", "[learning]
 }
 
 TEST_CASE("Q-learning on cliff walking reproduces Sutton and Barto's Figure 6.4", "[learning][q][slow]") {
-  // Mean return over episodes 100-499, averaged over 50 runs: S&B show about -50 for Q-learning with epsilon 0.1
-  // (it walks along the cliff and falls in now and then). Over 50 x 400 episodes the standard error of the mean is
-  // below 1, so [-60, -40] leaves room for the figure's reading and none for a wrong algorithm (SARSA-like safe
-  // paths give about -25, a broken update far below -100).
+  // Mean return over episodes 100-499, averaged over 50 runs: S&B show about -50 for Q-learning with epsilon
+  // 0.1 (it walks along the cliff and falls in now and then). Over 50 x 400 episodes the standard error of
+  // the mean is below 1, so [-60, -40] leaves room for the figure's reading and none for a wrong algorithm
+  // (SARSA-like safe paths give about -25, a broken update far below -100).
   const auto layout = test::layout_from(cliff_walking);
   double total = 0.0;
   long long counted = 0;

@@ -7,8 +7,8 @@ using namespace cfq;
 using namespace cfq::learning;
 
 TEST_CASE("greedy ties are broken uniformly, never by the first index", "[learning][q_table][statistics]") {
-  // Three of five actions tie at the maximum. N = 60,000 draws: each tied action's frequency has standard deviation
-  // sqrt((1/3)(2/3) / N) = 0.0019; 5 standard deviations is 0.0096.
+  // Three of five actions tie at the maximum. N = 60,000 draws: each tied action's frequency has standard
+  // deviation sqrt((1/3)(2/3) / N) = 0.0019; 5 standard deviations is 0.0096.
   QTable q = QTable::Zero(1, 5);
   q(0, 0) = -1.0;
   q(0, 2) = -0.5;
@@ -21,7 +21,8 @@ TEST_CASE("greedy ties are broken uniformly, never by the first index", "[learni
   for (const int a : {1, 3, 4}) CHECK(std::abs(counts[a] / double(n) - 1.0 / 3.0) < 0.0096);
 }
 
-TEST_CASE("greedy picks the unique maximum; epsilon-greedy explores with probability epsilon", "[learning][q_table]") {
+TEST_CASE("greedy picks the unique maximum; epsilon-greedy explores with probability epsilon",
+          "[learning][q_table]") {
   QTable q = QTable::Zero(2, 4);
   q(1, 3) = 2.0;
   core::Random random(1);

@@ -5,7 +5,8 @@
 
 using namespace cfq;
 
-TEST_CASE("value iteration agrees with breadth-first search on a deterministic grid", "[learning][value_iteration]") {
+TEST_CASE("value iteration agrees with breadth-first search on a deterministic grid",
+          "[learning][value_iteration]") {
   const auto layout = test::house_layout({"physics.backend=grid"});
   const learning::OptimalSteps optimum = learning::optimal_steps(*layout);
   const std::vector<int> bfs = layout->free_space().distances_to(layout->goal_cells());
@@ -23,8 +24,8 @@ TEST_CASE("value iteration agrees with breadth-first search on a deterministic g
 }
 
 TEST_CASE("value iteration with slip: a corridor's closed form", "[learning][value_iteration]") {
-  // A 1 x 3 corridor on square4, goal at the east end, start at the west end, slip 0.3 (each other direction 0.1).
-  // Going east, from the west end: E (0.7) moves on, N, S, W (0.3) are blocked and stay:
+  // A 1 x 3 corridor on square4, goal at the east end, start at the west end, slip 0.3 (each other direction
+  // 0.1). Going east, from the west end: E (0.7) moves on, N, S, W (0.3) are blocked and stay:
   //   T0 = 1 + 0.7 T1 + 0.3 T0, so T0 = (1 + 0.7 T1) / 0.7.
   // From the middle: E (0.7) reaches the goal, W (0.1) goes back, N and S (0.2) stay:
   //   T1 = 1 + 0.1 T0 + 0.2 T1; with T0 above, T1 (0.8 - 0.1) = 1 + 0.1 / 0.7.

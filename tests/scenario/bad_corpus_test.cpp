@@ -13,12 +13,12 @@
 namespace {
 
 struct Expected {
-  const char* file;       // below tests/data/bad/
-  const char* error_file; // the file the error points into (below tests/data/bad/), when not `file`
+  const char* file;        // below tests/data/bad/
+  const char* error_file;  // the file the error points into (below tests/data/bad/), when not `file`
   int line;
   int column;
   const char* key_path;
-  const char* message;    // a part of the message
+  const char* message;  // a part of the message
 };
 
 const Expected corpus[] = {
@@ -50,7 +50,8 @@ const Expected corpus[] = {
     {"ascii_unknown_char.yaml", nullptr, 8, 11, "world.ascii.rows[2]", "'x' is not in the legend"},
     {"map_missing.yaml", nullptr, 3, 8, "world.map", "cannot read map file"},
     {"map_image_missing.yaml", "support/map_without_image.yaml", 1, 8, "image", "cannot open"},
-    {"map_bad_threshold.yaml", "support/map_bad_threshold.yaml", 4, 18, "occupied_thresh", "must be in [0, 1]"},
+    {"map_bad_threshold.yaml", "support/map_bad_threshold.yaml", 4, 18, "occupied_thresh",
+     "must be in [0, 1]"},
     {"include_cycle.yaml", "support/cycle_b.yaml", 1, 10, "include", "include cycle"},
     {"backend_unknown.yaml", nullptr, 4, 20, "physics.backend", "expected one of box2d | grid"},
     {"bounds_inverted.yaml", nullptr, 3, 11, "world.bounds", "xmax > xmin"},
@@ -77,7 +78,8 @@ TEST_CASE("every malformed scenario reports its file, line, column and key path"
     } catch (const cfq::scenario::ScenarioError& error) {
       INFO(error.what());
       const std::filesystem::path where = dir / (e.error_file != nullptr ? e.error_file : e.file);
-      CHECK(std::filesystem::weakly_canonical(error.where().file) == std::filesystem::weakly_canonical(where));
+      CHECK(std::filesystem::weakly_canonical(error.where().file) ==
+            std::filesystem::weakly_canonical(where));
       CHECK(error.where().line == e.line);
       CHECK(error.where().column == e.column);
       CHECK(error.key_path() == e.key_path);
@@ -99,8 +101,10 @@ TEST_CASE("the corpus lists every file under tests/data/bad", "[scenario][bad]")
   CHECK(listed.size() >= 25);
 }
 
-TEST_CASE("no input crashes the loader: truncations of a valid scenario fail cleanly or load", "[scenario][bad]") {
-  // Every prefix of the shipped house file is either a valid scenario or a ScenarioError; nothing else escapes.
+TEST_CASE("no input crashes the loader: truncations of a valid scenario fail cleanly or load",
+          "[scenario][bad]") {
+  // Every prefix of the shipped house file is either a valid scenario or a ScenarioError; nothing else
+  // escapes.
   cfq::test::TempDir dir;
   const std::filesystem::path base = cfq::test::source_dir() / "scenarios/house/base.yaml";
   std::ifstream in(base);

@@ -8,10 +8,11 @@ using namespace cfq::scenario;
 
 TEST_CASE("the effective scenario reads back as the same scenario", "[scenario][emit]") {
   cfq::test::TempDir dir;
-  const std::vector<Scenario> original = load_scenarios(cfq::test::source_dir() / "scenarios/house/base.yaml",
-                                                        {"world.ground.patches=[{name: oil, rect: [1, 1, 2, 2], "
-                                                         "friction: 0.05, slip: 0.2}]",
-                                                         "learning.cfq.macro_timeout=40"});
+  const std::vector<Scenario> original =
+      load_scenarios(cfq::test::source_dir() / "scenarios/house/base.yaml",
+                     {"world.ground.patches=[{name: oil, rect: [1, 1, 2, 2], "
+                      "friction: 0.05, slip: 0.2}]",
+                      "learning.cfq.macro_timeout=40"});
   const std::string text = to_yaml(original);
   const std::vector<Scenario> again = load_scenarios(dir.write("config.yaml", text));
   REQUIRE(again.size() == 1);

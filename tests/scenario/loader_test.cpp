@@ -4,6 +4,7 @@
 #include "cfq/scenario/loader.hpp"
 #include "support/temp_dir.hpp"
 
+using Catch::Matchers::WithinAbs;
 using cfq::scenario::Algorithm;
 using cfq::scenario::Backend;
 using cfq::scenario::FlowSource;
@@ -14,7 +15,6 @@ using cfq::scenario::MacroKind;
 using cfq::scenario::Scenario;
 using cfq::scenario::ScenarioError;
 using cfq::scenario::Vec2;
-using Catch::Matchers::WithinAbs;
 
 namespace {
 
@@ -239,7 +239,8 @@ output: {dir: out/full, plots: false}
   CHECK_FALSE(s.output.plots);
 }
 
-TEST_CASE("include deep-merges the file over its base, relative to the including file", "[scenario][loader]") {
+TEST_CASE("include deep-merges the file over its base, relative to the including file",
+          "[scenario][loader]") {
   cfq::test::TempDir dir;
   dir.write("shared/base.yaml", R"(name: base
 world: {bounds: [0, 0, 10, 10], ground: {friction: 0.5}}
@@ -257,7 +258,8 @@ robot: {mass: 7.0}
   CHECK(s.world.ground.friction == 0.5);
 }
 
-TEST_CASE("variants are merged over the rest of the file, and set overrides win over both", "[scenario][loader]") {
+TEST_CASE("variants are merged over the rest of the file, and set overrides win over both",
+          "[scenario][loader]") {
   cfq::test::TempDir dir;
   const auto file = dir.write("v.yaml", std::string(minimal) + R"(learning: {algorithm: cfq, gamma: 0.9}
 variants:
@@ -274,8 +276,8 @@ variants:
   CHECK(all[1].learning.algorithm == Algorithm::cfq);
   CHECK(all[1].macro_states.blocks_x == 5);
 
-  const std::vector<Scenario> set = load_scenarios(file, {"learning.algorithm=coarse-q", "seed=9",
-                                                          "macro_states.uniform=[2, 2]"});
+  const std::vector<Scenario> set =
+      load_scenarios(file, {"learning.algorithm=coarse-q", "seed=9", "macro_states.uniform=[2, 2]"});
   for (const Scenario& s : set) {
     CHECK(s.learning.algorithm == Algorithm::coarse_q);
     CHECK(s.seed == 9);
@@ -339,8 +341,8 @@ macro_states: {uniform: [1, 1]}
 
 TEST_CASE("a ROS map: relative image, origin, row flip, negate and thresholds", "[scenario][loader][ros]") {
   cfq::test::TempDir dir;
-  // 4 x 3 pixels. Top row: black, grey 100, grey 200, white. Rows below are white but for one black pixel at the
-  // bottom right.
+  // 4 x 3 pixels. Top row: black, grey 100, grey 200, white. Rows below are white but for one black pixel at
+  // the bottom right.
   dir.write("maps/img/room.pgm", "P2\n4 3\n255\n0 100 200 255\n255 255 255 255\n255 255 255 0\n");
   const std::string map_yaml = "image: img/room.pgm\nresolution: 0.5\norigin: [1.0, 2.0, 0.0]\n";
   dir.write("maps/room.yaml", map_yaml + "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
@@ -390,8 +392,9 @@ TEST_CASE("P5 maps read like P2 maps", "[scenario][loader][ros]") {
   p5 += std::string{'\x00', '\xff', '\xff', '\xff'};
   dir.write("m.pgm", p5);
   dir.write("m.yaml", "image: m.pgm\nresolution: 1.0\norigin: [0.0, 0.0, 0.0]\n");
-  const auto file = dir.write("s.yaml", "name: p5\nworld: {map: m.yaml}\ngoal: {rect: [1, 0, 2, 1]}\n"
-                                        "discretisation: {cells: [2, 2]}\nmacro_states: {uniform: [1, 1]}\n");
+  const auto file = dir.write("s.yaml",
+                              "name: p5\nworld: {map: m.yaml}\ngoal: {rect: [1, 0, 2, 1]}\n"
+                              "discretisation: {cells: [2, 2]}\nmacro_states: {uniform: [1, 1]}\n");
   const Scenario s = load_one(file);
   CHECK(s.world.occupied(Vec2(0.5, 1.5)));
   CHECK_FALSE(s.world.occupied(Vec2(0.5, 0.5)));

@@ -11,7 +11,8 @@
 
 namespace cfq::test {
 
-inline scenario::Scenario scenario_from(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+inline scenario::Scenario scenario_from(const std::string& yaml,
+                                        const std::vector<std::string>& overrides = {}) {
   TempDir dir;
   return scenario::load_scenarios(dir.write("scenario.yaml", yaml), overrides).front();
 }

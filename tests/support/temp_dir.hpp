@@ -1,11 +1,11 @@
 // A temporary directory for a test, removed with everything in it when the test ends.
 #pragma once
 
+#include <unistd.h>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace cfq::test {
 
@@ -39,6 +39,8 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-inline std::filesystem::path source_dir() { return CFQ_SOURCE_DIR; }
+inline std::filesystem::path source_dir() {
+  return CFQ_SOURCE_DIR;
+}
 
 }  // namespace cfq::test

@@ -6,16 +6,17 @@
 #include "support/layouts.hpp"
 
 using namespace cfq;
-using cfq::scenario::Vec2;
 using Catch::Matchers::WithinRel;
+using cfq::scenario::Vec2;
 
 namespace {
 
-// A 20 m x 4 m hall, no walls inside, one substep per decision (hold: fixed, interval = dt) so that each step()
-// shows one physics step.
+// A 20 m x 4 m hall, no walls inside, one substep per decision (hold: fixed, interval = dt) so that each
+// step() shows one physics step.
 std::string hall(double friction, double dt) {
   return "name: hall\nworld: {bounds: [0, 0, 20, 4], ground: {friction: " + std::to_string(friction) +
-         "}}\ngoal: {rect: [19.5, 3.5, 20, 4]}\nstart: {points: [[1.0, 2.0]]}\nphysics: {dt: " + std::to_string(dt) +
+         "}}\ngoal: {rect: [19.5, 3.5, 20, 4]}\nstart: {points: [[1.0, 2.0]]}\nphysics: {dt: " +
+         std::to_string(dt) +
          "}\ndiscretisation: {cells: [200, 40], hold: fixed, interval: " + std::to_string(dt) +
          "}\nmacro_states: {uniform: [1, 1]}\n";
 }
@@ -34,7 +35,8 @@ double time_to_speed(double friction, double fraction) {
 
 }  // namespace
 
-TEST_CASE("traction: on mu 0.8 the robot reaches 95% of its command when mu g predicts", "[world][box2d][physics]") {
+TEST_CASE("traction: on mu 0.8 the robot reaches 95% of its command when mu g predicts",
+          "[world][box2d][physics]") {
   // Constant acceleration mu g until the command is matched: t = 0.95 v / (mu g).
   const double predicted = 0.95 * 1.0 / (0.8 * 9.81);
   const double measured = time_to_speed(0.8, 0.95);
@@ -57,7 +59,8 @@ TEST_CASE("traction: a 90-degree turn overshoots on oil", "[world][box2d][physic
     for (int k = 0; k < 2500; ++k) (void)env.step(0);  // 5 s east: at speed on every surface
     const double x_turn = env.observation().position.x();
     double x_max = x_turn;
-    for (int k = 0; k < 2000; ++k) x_max = std::max(x_max, env.step(2).observation.position.x());  // 4 s north
+    for (int k = 0; k < 2000; ++k)
+      x_max = std::max(x_max, env.step(2).observation.position.x());  // 4 s north
     return x_max - x_turn;
   };
   const double floor = overshoot(0.8);
@@ -73,8 +76,9 @@ TEST_CASE("an oil patch across a straight run changes the trajectory", "[world][
   // At constant speed traction is not needed, so oil shows where the robot turns: the run turns north-east
   // at x = 4.5, inside the patch.
   const std::string base = "name: run\nworld:\n  bounds: [0, 0, 10, 4]\n";
-  const std::string rest = "goal: {rect: [9.5, 3.5, 10, 4]}\nstart: {points: [[0.5, 0.5]]}\n"
-                           "discretisation: {cells: [100, 40]}\nmacro_states: {uniform: [1, 1]}\n";
+  const std::string rest =
+      "goal: {rect: [9.5, 3.5, 10, 4]}\nstart: {points: [[0.5, 0.5]]}\n"
+      "discretisation: {cells: [100, 40]}\nmacro_states: {uniform: [1, 1]}\n";
   const auto run = [](const std::string& yaml) {
     world::Box2DWorld env(test::layout_from(yaml), 1'000'000);
     env.reset(1);
@@ -84,7 +88,8 @@ TEST_CASE("an oil patch across a straight run changes the trajectory", "[world][
     return env.observation().position;
   };
   const Vec2 dry = run(base + rest);
-  const Vec2 oily = run(base + "  ground:\n    patches:\n      - {name: oil, rect: [3.5, 0, 6, 4], friction: 0.05}\n" + rest);
+  const Vec2 oily = run(
+      base + "  ground:\n    patches:\n      - {name: oil, rect: [3.5, 0, 6, 4], friction: 0.05}\n" + rest);
   CHECK((dry - oily).norm() > 0.3);
 }
 
@@ -112,7 +117,8 @@ TEST_CASE("a million random decisions at full speed never end inside a wall or o
   CHECK(worst_clearance > radius - 0.02);
 }
 
-TEST_CASE("the reward integral equals its closed form for a constant cost and a known tau", "[world][box2d]") {
+TEST_CASE("the reward integral equals its closed form for a constant cost and a known tau",
+          "[world][box2d]") {
   // hold fixed 0.5 s at dt 0.01: K = 50 substeps; gamma 0.9 per time unit of 0.1 s.
   const auto layout = test::layout_from(R"(name: integral
 world: {bounds: [0, 0, 10, 10]}
@@ -134,7 +140,8 @@ learning: {gamma: 0.9, time_unit: 0.1}
   CHECK_THAT(r.discount, WithinRel(std::pow(0.9, 5.0), 1e-12));
 }
 
-TEST_CASE("until_transition holds a command until the cell changes or max_interval passes", "[world][box2d]") {
+TEST_CASE("until_transition holds a command until the cell changes or max_interval passes",
+          "[world][box2d]") {
   const auto layout = test::layout_from(R"(name: hold
 world: {bounds: [0, 0, 10, 10]}
 goal: {rect: [9, 9, 10, 10]}
@@ -157,7 +164,8 @@ physics: {dt: 0.01}
 discretisation: {cells: [100, 100], hold: until_transition, max_interval: 0.3}
 macro_states: {uniform: [1, 1]}
 reward: {collision_cost: 5.0}
-)"), 100);
+)"),
+                          100);
   stuck.reset(1);
   const auto w = stuck.step(4);  // west, into the wall
   CHECK_THAT(w.tau, WithinRel(0.3, 1e-9));

@@ -22,9 +22,11 @@ Trajectory random_walk(world::Environment& env, std::uint64_t seed, int episodes
   for (int e = 0; e < episodes; ++e) {
     world::Observation o = env.reset(seed + static_cast<std::uint64_t>(e));
     while (true) {
-      const world::StepResult r = env.step(static_cast<int>(policy.below(static_cast<std::uint32_t>(env.num_actions()))));
-      for (const double v : {r.observation.position.x(), r.observation.position.y(), r.observation.velocity.x(),
-                             r.observation.velocity.y(), r.reward, r.discount, r.tau, r.observation.time}) {
+      const world::StepResult r =
+          env.step(static_cast<int>(policy.below(static_cast<std::uint32_t>(env.num_actions()))));
+      for (const double v :
+           {r.observation.position.x(), r.observation.position.y(), r.observation.velocity.x(),
+            r.observation.velocity.y(), r.reward, r.discount, r.tau, r.observation.time}) {
         t.values.push_back(v);
       }
       o = r.observation;
@@ -36,14 +38,17 @@ Trajectory random_walk(world::Environment& env, std::uint64_t seed, int episodes
   return t;
 }
 
-std::string backend_name(int i) { return i == 0 ? "grid" : "box2d"; }
+std::string backend_name(int i) {
+  return i == 0 ? "grid" : "box2d";
+}
 
 }  // namespace
 
 TEST_CASE("conformance: the same seed gives the identical trajectory", "[world][conformance]") {
   for (int b = 0; b < 2; ++b) {
     INFO(backend_name(b));
-    const auto layout = test::house_layout({"physics.backend=" + backend_name(b), "experiment.max_steps=300"});
+    const auto layout =
+        test::house_layout({"physics.backend=" + backend_name(b), "experiment.max_steps=300"});
     const auto first = world::make_environment(layout);
     const auto second = world::make_environment(layout);
     const Trajectory a = random_walk(*first, 17, 3);
@@ -56,7 +61,8 @@ TEST_CASE("conformance: the same seed gives the identical trajectory", "[world][
   }
 }
 
-TEST_CASE("conformance: truncation exactly at the cap, never reported as termination", "[world][conformance]") {
+TEST_CASE("conformance: truncation exactly at the cap, never reported as termination",
+          "[world][conformance]") {
   for (int b = 0; b < 2; ++b) {
     INFO(backend_name(b));
     const auto layout = test::house_layout({"physics.backend=" + backend_name(b), "experiment.max_steps=37"});
@@ -76,8 +82,8 @@ TEST_CASE("conformance: terminated only in the goal, and no NaN or infinite valu
   for (int b = 0; b < 2; ++b) {
     INFO(backend_name(b));
     // A small room so that random walks reach the goal often.
-    const auto layout = test::layout_from(test::open_room, {"physics.backend=" + backend_name(b),
-                                                            "experiment.max_steps=6000"});
+    const auto layout = test::layout_from(
+        test::open_room, {"physics.backend=" + backend_name(b), "experiment.max_steps=6000"});
     const auto env = world::make_environment(layout);
     core::Random policy(3);
     long long terminations = 0;
@@ -85,8 +91,9 @@ TEST_CASE("conformance: terminated only in the goal, and no NaN or infinite valu
       env->reset(100 + static_cast<std::uint64_t>(e));
       while (true) {
         const auto r = env->step(static_cast<int>(policy.below(8)));
-        for (const double v : {r.observation.position.x(), r.observation.position.y(), r.observation.velocity.x(),
-                               r.observation.velocity.y(), r.reward, r.discount, r.tau}) {
+        for (const double v :
+             {r.observation.position.x(), r.observation.position.y(), r.observation.velocity.x(),
+              r.observation.velocity.y(), r.reward, r.discount, r.tau}) {
           REQUIRE(std::isfinite(v));
         }
         const bool in_goal = layout->scenario().goal.contains(r.observation.position);

@@ -13,7 +13,8 @@ namespace {
 std::string grid(const std::string& lattice, const std::string& extra = "") {
   return "name: g\nworld:\n  bounds: [0, 0, 9, 9]\n  walls:\n    - rect: [4, 6, 5, 7]\n" + extra +
          "goal: {rect: [0, 8, 1, 9]}\nstart: {points: [[4.5, 4.5]]}\nphysics: {backend: grid}\n"
-         "discretisation: {lattice: " + lattice + ", cells: [9, 9]}\nmacro_states: {uniform: [1, 1]}\n";
+         "discretisation: {lattice: " +
+         lattice + ", cells: [9, 9]}\nmacro_states: {uniform: [1, 1]}\n";
 }
 
 }  // namespace
@@ -36,7 +37,8 @@ TEST_CASE("grid world: moves go to the neighbour in the action's direction", "[w
 TEST_CASE("grid world: hex6 moves", "[world][grid][hex]") {
   const auto layout = test::layout_from(
       "name: h\nworld: {bounds: [0, 0, 10, 10]}\ngoal: {rect: [0, 9, 1, 10]}\nstart: {points: [[5.2, 5.0]]}\n"
-      "physics: {backend: grid}\ndiscretisation: {lattice: hex6, cells: [10, 12]}\nmacro_states: {uniform: [1, 1]}\n");
+      "physics: {backend: grid}\ndiscretisation: {lattice: hex6, cells: [10, 12]}\nmacro_states: {uniform: "
+      "[1, 1]}\n");
   world::GridWorld env(layout, 100);
   for (int a = 0; a < 6; ++a) {
     const auto o = env.reset(1);
@@ -48,8 +50,9 @@ TEST_CASE("grid world: hex6 moves", "[world][grid][hex]") {
   }
 }
 
-TEST_CASE("grid world: a wall blocks and counts as a collision, so does a diagonal past its corner", "[world][grid]") {
-  const auto layout = test::layout_from(grid("square8", "") , {"start.points=[[4.5, 5.5]]"});
+TEST_CASE("grid world: a wall blocks and counts as a collision, so does a diagonal past its corner",
+          "[world][grid]") {
+  const auto layout = test::layout_from(grid("square8", ""), {"start.points=[[4.5, 5.5]]"});
   world::GridWorld env(layout, 100);
   const auto o = env.reset(1);
   auto r = env.step(2);  // N into the wall cell (4, 6)
@@ -61,14 +64,15 @@ TEST_CASE("grid world: a wall blocks and counts as a collision, so does a diagon
   r = env.step(3);  // NW from (5, 5) to (4, 6) is the wall itself
   CHECK(r.collided);
   env.reset(1);
-  (void)env.step(0);  // (5, 5)
-  (void)env.step(2);  // N to (5, 6), beside the wall
+  (void)env.step(0);                // (5, 5)
+  (void)env.step(2);                // N to (5, 6), beside the wall
   const auto corner = env.step(3);  // NW to (4, 7): passes the wall's corner: (4, 6) is a wall
   CHECK(corner.collided);
   CHECK(corner.observation.cell == layout->lattice().index(5, 6));
 }
 
-TEST_CASE("grid world: slip replaces the direction by one of the others uniformly", "[world][grid][statistics]") {
+TEST_CASE("grid world: slip replaces the direction by one of the others uniformly",
+          "[world][grid][statistics]") {
   // slip 0.3 on square8: the intended move with probability 0.7, each of the 7 others with 0.3 / 7 = 0.0429.
   // N = 100,000 draws: the standard deviation of a frequency is sqrt(p (1 - p) / N) = 0.00145 for p = 0.7 and
   // 0.00064 for p = 0.0429; the bounds below are 5 standard deviations, so a correct sampler fails them with

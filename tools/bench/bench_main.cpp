@@ -1,6 +1,7 @@
-// cfq's benchmarks (docs/performance.md): decisions per second of the grid learners beside a minimal hand-written
-// Q-learning loop, the cost of a Box2D decision and substep beside a bare b2World::Step loop, and the scaling of the
-// experiment runner over threads. Run: ./build/cfq_bench (or tools/bench/run.sh for the whole table).
+// cfq's benchmarks (docs/performance.md): decisions per second of the grid learners beside a minimal
+// hand-written Q-learning loop, the cost of a Box2D decision and substep beside a bare b2World::Step loop,
+// and the scaling of the experiment runner over threads. Run: ./build/cfq_bench (or tools/bench/run.sh for
+// the whole table).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -9,8 +10,8 @@
 #include <thread>
 
 #include "cfq/experiment/runner.hpp"
-#include "cfq/learning/make_agent.hpp"
 #include "cfq/learning/flow_learning.hpp"
+#include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "cfq/world/box2d_world.hpp"
 #include "cfq/world/grid_world.hpp"
@@ -20,7 +21,8 @@ namespace {
 using namespace cfq;
 
 scenario::Scenario house(const std::vector<std::string>& overrides) {
-  return scenario::load_scenarios(std::filesystem::path(CFQ_SOURCE_DIR) / "scenarios/house/base.yaml", overrides)
+  return scenario::load_scenarios(std::filesystem::path(CFQ_SOURCE_DIR) / "scenarios/house/base.yaml",
+                                  overrides)
       .front();
 }
 
@@ -29,14 +31,16 @@ std::shared_ptr<const world::Layout> grid_house(const std::string& algorithm) {
       house({"physics.backend=grid", "learning.algorithm=" + algorithm, "experiment.max_steps=20000"}));
 }
 
-// A learner on the grid house: decisions per second over whole learning episodes (the paper's schedules), starting
-// from a table already trained for `warm` episodes so that the episodes measured have the length they have mid-run.
+// A learner on the grid house: decisions per second over whole learning episodes (the paper's schedules),
+// starting from a table already trained for `warm` episodes so that the episodes measured have the length
+// they have mid-run.
 void grid_learner(benchmark::State& state, const std::string& algorithm) {
   const auto layout = grid_house(algorithm);
   const auto macro = learning::make_macro_states(*layout);
   core::Random flow_random(1);
   std::shared_ptr<const learning::CompulsoryFlow> flow;
-  if (algorithm == "cfq") flow = std::make_shared<const learning::CompulsoryFlow>(learning::make_flow(layout, flow_random));
+  if (algorithm == "cfq")
+    flow = std::make_shared<const learning::CompulsoryFlow>(learning::make_flow(layout, flow_random));
   const auto agent = learning::make_agent({layout, macro, flow});
   const auto environment = world::make_environment(layout);
   core::Random random(2);
@@ -47,16 +51,25 @@ void grid_learner(benchmark::State& state, const std::string& algorithm) {
     const learning::EpisodeStats stats = agent->learn_episode(*environment, random, episode++);
     decisions += stats.steps;
   }
-  state.counters["decisions_per_s"] = benchmark::Counter(static_cast<double>(decisions), benchmark::Counter::kIsRate);
-  state.counters["steps_per_episode"] = static_cast<double>(decisions) / static_cast<double>(state.iterations());
+  state.counters["decisions_per_s"] =
+      benchmark::Counter(static_cast<double>(decisions), benchmark::Counter::kIsRate);
+  state.counters["steps_per_episode"] =
+      static_cast<double>(decisions) / static_cast<double>(state.iterations());
 }
 
-void BM_GridQLearning(benchmark::State& state) { grid_learner(state, "q"); }
-void BM_GridCoarseQ(benchmark::State& state) { grid_learner(state, "coarse-q"); }
-void BM_GridCfq(benchmark::State& state) { grid_learner(state, "cfq"); }
+void BM_GridQLearning(benchmark::State& state) {
+  grid_learner(state, "q");
+}
+void BM_GridCoarseQ(benchmark::State& state) {
+  grid_learner(state, "coarse-q");
+}
+void BM_GridCfq(benchmark::State& state) {
+  grid_learner(state, "cfq");
+}
 
-// The practical limit: tabular Q-learning written by hand over the same map and lattice (the free-space move table,
-// -1 per step, the same schedules and tie-breaking), with no environment interface, no episode statistics.
+// The practical limit: tabular Q-learning written by hand over the same map and lattice (the free-space move
+// table, -1 per step, the same schedules and tie-breaking), with no environment interface, no episode
+// statistics.
 void BM_MinimalQLoop(benchmark::State& state) {
   const auto layout = grid_house("q");
   const auto& moves = layout->free_space().move_table();
@@ -109,11 +122,14 @@ void BM_MinimalQLoop(benchmark::State& state) {
   for (int e = 0; e < 200; ++e) run_episode();
   decisions = 0;
   for (auto _ : state) run_episode();
-  state.counters["decisions_per_s"] = benchmark::Counter(static_cast<double>(decisions), benchmark::Counter::kIsRate);
-  state.counters["steps_per_episode"] = static_cast<double>(decisions) / static_cast<double>(state.iterations());
+  state.counters["decisions_per_s"] =
+      benchmark::Counter(static_cast<double>(decisions), benchmark::Counter::kIsRate);
+  state.counters["steps_per_episode"] =
+      static_cast<double>(decisions) / static_cast<double>(state.iterations());
 }
 
-// Box2D: one decision of the environment (a random action, until the cell changes), per decision and per substep.
+// Box2D: one decision of the environment (a random action, until the cell changes), per decision and per
+// substep.
 void BM_Box2DDecision(benchmark::State& state) {
   const auto layout = std::make_shared<const world::Layout>(house({"experiment.max_steps=1000000000"}));
   world::Box2DWorld environment(layout, 1'000'000'000);
@@ -129,8 +145,8 @@ void BM_Box2DDecision(benchmark::State& state) {
   state.counters["substeps_per_s"] = benchmark::Counter(substeps, benchmark::Counter::kIsRate);
 }
 
-// The bare physics: the same world (walls and robot), b2World::Step with the robot driven by a velocity set directly,
-// no traction, no reward, no cell lookups.
+// The bare physics: the same world (walls and robot), b2World::Step with the robot driven by a velocity set
+// directly, no traction, no reward, no cell lookups.
 void BM_Box2DBareStep(benchmark::State& state) {
   const auto layout = std::make_shared<const world::Layout>(house({"experiment.max_steps=1000000000"}));
   world::Box2DWorld environment(layout, 1'000'000'000);
@@ -144,20 +160,22 @@ void BM_Box2DBareStep(benchmark::State& state) {
   for (auto _ : state) {
     if (k++ % 6 == 0) {
       const double angle = random.uniform() * 2.0 * 3.141592653589793;
-      robot->SetLinearVelocity(b2Vec2(static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle))));
+      robot->SetLinearVelocity(
+          b2Vec2(static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle))));
     }
     physics.Step(dt, 8, 3);
   }
-  state.counters["substeps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["substeps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 // The experiment runner on the grid house with 1 and 2 threads: 8 runs of 300 episodes of CFQ and Coarse Q.
 void BM_RunnerThreads(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
-  const auto variants = scenario::load_scenarios(
-      std::filesystem::path(CFQ_SOURCE_DIR) / "scenarios/house.yaml",
-      {"physics.backend=grid", "experiment.runs=8", "experiment.episodes=300", "experiment.block=50",
-       "experiment.final_window=50"});
+  const auto variants =
+      scenario::load_scenarios(std::filesystem::path(CFQ_SOURCE_DIR) / "scenarios/house.yaml",
+                               {"physics.backend=grid", "experiment.runs=8", "experiment.episodes=300",
+                                "experiment.block=50", "experiment.final_window=50"});
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() / ("cfq-bench-threads-" + std::to_string(threads));
   for (auto _ : state) {

@@ -23,10 +23,12 @@ bool report_sample(const std::shared_ptr<const world::Layout>& layout, long long
   core::Random random(core::derive_seed(layout->scenario().seed, "check-sample", 0));
   const world::TransitionSample sample = world::sample_transitions(*environment, decisions, random);
   const bool holds = sample.violations == 0;
-  std::cout << "  C2 sampled (" << (layout->scenario().physics.backend == scenario::Backend::grid ? "grid" : "box2d")
-            << ", " << sample.decisions << " random decisions, " << sample.episodes << " episodes): "
-            << (holds ? "holds" : "violated") << " (" << sample.violations << " transitions to a non-neighbour, "
-            << sample.same_cell << " decisions ended in their own cell)\n";
+  std::cout << "  C2 sampled ("
+            << (layout->scenario().physics.backend == scenario::Backend::grid ? "grid" : "box2d") << ", "
+            << sample.decisions << " random decisions, " << sample.episodes
+            << " episodes): " << (holds ? "holds" : "violated") << " (" << sample.violations
+            << " transitions to a non-neighbour, " << sample.same_cell
+            << " decisions ended in their own cell)\n";
   for (const std::string& example : sample.examples) std::cout << "      " << example << "\n";
   return holds;
 }
@@ -37,11 +39,13 @@ int run(const CheckOptions& options) {
     const std::string title = s.name + (s.variant != s.name ? ", variant " + s.variant : std::string());
     const auto layout = std::make_shared<const world::Layout>(std::move(s));
     const auto& lattice = layout->lattice();
-    const auto macro = discretisation::MacroStates::build(lattice, layout->free_space(), layout->scenario().macro_states);
+    const auto macro =
+        discretisation::MacroStates::build(lattice, layout->free_space(), layout->scenario().macro_states);
     const auto report = discretisation::check_constraints(lattice, layout->free_space(), macro);
-    std::cout << "scenario " << title << ": " << discretisation::lattice_name(lattice.kind()) << " " << lattice.cols()
-              << " x " << lattice.rows() << "\n|S| = " << lattice.num_cells() << " (" << layout->free_space().free_count()
-              << " free), |M| = " << macro.count() << ", " << discretisation::to_text(report);
+    std::cout << "scenario " << title << ": " << discretisation::lattice_name(lattice.kind()) << " "
+              << lattice.cols() << " x " << lattice.rows() << "\n|S| = " << lattice.num_cells() << " ("
+              << layout->free_space().free_count() << " free), |M| = " << macro.count() << ", "
+              << discretisation::to_text(report);
     all_hold = all_hold && report.all_hold();
     if (options.sample > 0) all_hold = report_sample(layout, options.sample) && all_hold;
     std::cout << "\n";
@@ -53,9 +57,11 @@ int run(const CheckOptions& options) {
 
 Subcommand add_check(CLI::App& app) {
   auto options = std::make_shared<CheckOptions>();
-  CLI::App* command = app.add_subcommand("check", "Validate a scenario and report the discretisation constraints");
+  CLI::App* command =
+      app.add_subcommand("check", "Validate a scenario and report the discretisation constraints");
   add_scenario_options(*command, options->scenario);
-  command->add_option("--sample", options->sample, "also drive N random decisions and check C2 in the physics")
+  command
+      ->add_option("--sample", options->sample, "also drive N random decisions and check C2 in the physics")
       ->check(CLI::NonNegativeNumber);
   return {command, [options] { return run(*options); }};
 }

@@ -42,10 +42,13 @@ int run(const CompareOptions& options) {
 
 Subcommand add_compare(CLI::App& app) {
   auto options = std::make_shared<CompareOptions>();
-  CLI::App* command =
-      app.add_subcommand("compare", "Run several scenarios (grounds) and compare their learners and the planner");
-  command->add_option("files", options->files, "scenario YAML files, one per ground")->required()->expected(2, -1);
-  command->add_option("--out", options->out, "output directory: the table and figure, each scenario in OUT/NAME");
+  CLI::App* command = app.add_subcommand(
+      "compare", "Run several scenarios (grounds) and compare their learners and the planner");
+  command->add_option("files", options->files, "scenario YAML files, one per ground")
+      ->required()
+      ->expected(2, -1);
+  command->add_option("--out", options->out,
+                      "output directory: the table and figure, each scenario in OUT/NAME");
   add_experiment_options(*command, options->experiment);
   return {command, [options] { return run(*options); }};
 }

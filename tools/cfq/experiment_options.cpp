@@ -17,7 +17,9 @@ namespace {
 // Set by SIGINT or SIGTERM: a signal handler may only touch a lock-free atomic, so this one flag is global.
 std::atomic<bool> stop_requested{false};
 
-extern "C" void request_stop(int) { stop_requested = true; }
+extern "C" void request_stop(int) {
+  stop_requested = true;
+}
 
 std::string clock_text(double seconds) {
   const long long s = static_cast<long long>(seconds);
@@ -34,18 +36,19 @@ std::function<void(const experiment::Progress&)> progress_reporter() {
   return [terminal, start, last_line](const experiment::Progress& p) mutable {
     const auto now = std::chrono::steady_clock::now();
     const double elapsed = std::chrono::duration<double>(now - start).count();
-    const double fraction = p.episodes_total > 0 ? static_cast<double>(p.episodes_done) / p.episodes_total : 1.0;
+    const double fraction =
+        p.episodes_total > 0 ? static_cast<double>(p.episodes_done) / p.episodes_total : 1.0;
     const double rate = elapsed > 0.0 ? p.episodes_done / elapsed : 0.0;
     const double left = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
     char text[160];
-    std::snprintf(text, sizeof text, "%3.0f%%  runs %d/%d  %.0f episodes/s  %s left", 100.0 * fraction, p.runs_done,
-                  p.runs_total, rate, clock_text(left).c_str());
+    std::snprintf(text, sizeof text, "%3.0f%%  runs %d/%d  %.0f episodes/s  %s left", 100.0 * fraction,
+                  p.runs_done, p.runs_total, rate, clock_text(left).c_str());
     const bool done = p.episodes_done >= p.episodes_total;
     if (terminal) {
       const int width = 30;
       const int filled = static_cast<int>(fraction * width);
-      std::fprintf(stderr, "\r[%s%s] %s  %s", std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
-                   text, done ? "\n" : "");
+      std::fprintf(stderr, "\r[%s%s] %s  %s", std::string(filled, '#').c_str(),
+                   std::string(width - filled, '.').c_str(), text, done ? "\n" : "");
     } else if (now - last_line >= std::chrono::seconds(10) || done) {
       last_line = now;
       std::fprintf(stderr, "cfq run: %s\n", text);
@@ -57,7 +60,8 @@ std::function<void(const experiment::Progress&)> progress_reporter() {
 
 void add_experiment_options(CLI::App& command, ExperimentOptions& options) {
   command.add_option("--set", options.overrides, "override a scenario key: KEY.PATH=VALUE (repeatable)");
-  command.add_option("--runs", options.runs, "runs per variant (experiment.runs)")->check(CLI::PositiveNumber);
+  command.add_option("--runs", options.runs, "runs per variant (experiment.runs)")
+      ->check(CLI::PositiveNumber);
   command.add_option("--episodes", options.episodes, "episodes per run (experiment.episodes)")
       ->check(CLI::PositiveNumber);
   command.add_option("--threads", options.threads, "threads (0: experiment.threads; there 0 = all cores)")

@@ -1,4 +1,5 @@
-// What `cfq run` and `cfq compare` share: the experiment options and running one scenario file to its outputs.
+// What `cfq run` and `cfq compare` share: the experiment options and running one scenario file to its
+// outputs.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -32,8 +33,9 @@ struct FileRun {
   bool plots = true;
 };
 
-// Runs every variant of `file` into `out` (empty: the scenario's output.dir; with `below_out`, out/NAME for the
-// scenario's name) and writes its outputs; nothing when stopped by a signal (the completed runs stay on disk).
+// Runs every variant of `file` into `out` (empty: the scenario's output.dir; with `below_out`, out/NAME for
+// the scenario's name) and writes its outputs; nothing when stopped by a signal (the completed runs stay on
+// disk).
 [[nodiscard]] std::optional<FileRun> run_file(const std::string& file, const std::filesystem::path& out,
                                               const ExperimentOptions& options, bool below_out = false);
 

@@ -17,7 +17,8 @@ struct FlowOptions {
 };
 
 int run(const FlowOptions& options) {
-  std::vector<scenario::Scenario> scenarios = scenario::load_scenarios(options.scenario.file, options.scenario.overrides);
+  std::vector<scenario::Scenario> scenarios =
+      scenario::load_scenarios(options.scenario.file, options.scenario.overrides);
   const auto layout = std::make_shared<const world::Layout>(std::move(scenarios.front()));
   core::Random random(core::derive_seed(layout->scenario().seed, "flow", 0));
   const learning::CompulsoryFlow flow = learning::make_flow(layout, random);
@@ -35,7 +36,8 @@ int run(const FlowOptions& options) {
 
 Subcommand add_flow(CLI::App& app) {
   auto options = std::make_shared<FlowOptions>();
-  CLI::App* command = app.add_subcommand("flow", "Compute the compulsory flow N_TF and write it with its maps");
+  CLI::App* command =
+      app.add_subcommand("flow", "Compute the compulsory flow N_TF and write it with its maps");
   add_scenario_options(*command, options->scenario);
   command->add_option("--out", options->out, "output directory");
   return {command, [options] { return run(*options); }};

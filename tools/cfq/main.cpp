@@ -1,4 +1,5 @@
-// The cfq command line: a thin layer over the library. Exit codes: 0 success, 1 a check failed, 2 invalid input.
+// The cfq command line: a thin layer over the library. Exit codes: 0 success, 1 a check failed, 2 invalid
+// input.
 #include <exception>
 #include <iostream>
 
@@ -17,8 +18,9 @@ void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
 int main(int argc, char** argv) {
   CLI::App app{"cfq: Compulsory Flow Q-Learning for robot navigation"};
   app.require_subcommand(1);
-  const std::vector<cfq::cli::Subcommand> commands{cfq::cli::add_run(app), cfq::cli::add_compare(app), cfq::cli::add_check(app),
-                                                  cfq::cli::add_simulate(app), cfq::cli::add_flow(app)};
+  const std::vector<cfq::cli::Subcommand> commands{cfq::cli::add_run(app), cfq::cli::add_compare(app),
+                                                   cfq::cli::add_check(app), cfq::cli::add_simulate(app),
+                                                   cfq::cli::add_flow(app)};
 
   try {
     app.parse(argc, argv);

@@ -19,7 +19,8 @@ std::string shell_quoted(const std::string& text) {
 }
 
 std::filesystem::path plot_script() {
-  // The installed copy next to the program (PREFIX/bin/cfq -> PREFIX/share/cfq/plot.py), else the source tree's.
+  // The installed copy next to the program (PREFIX/bin/cfq -> PREFIX/share/cfq/plot.py), else the source
+  // tree's.
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
@@ -46,7 +47,8 @@ std::string python_with_matplotlib() {
 void draw_plots(const std::vector<std::string>& arguments, bool quiet) {
   const std::string python = python_with_matplotlib();
   if (python.empty()) {
-    std::cerr << "cfq run: no Python with matplotlib found (install python3-matplotlib, or set CFQ_PYTHON); no figures\n";
+    std::cerr << "cfq run: no Python with matplotlib found (install python3-matplotlib, or set CFQ_PYTHON); "
+                 "no figures\n";
     return;
   }
   std::string command = shell_quoted(python) + " " + shell_quoted(plot_script().string());

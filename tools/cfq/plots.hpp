@@ -6,9 +6,9 @@
 
 namespace cfq::cli {
 
-// Finds a Python that imports matplotlib ($CFQ_PYTHON, then Debian's /usr/bin/python3, then python3 on PATH) and
-// runs plot.py with `arguments` (an output directory; or --compare DIR OUT...), which prints the figures' paths.
-// Says so on stderr when no such Python is found.
+// Finds a Python that imports matplotlib ($CFQ_PYTHON, then Debian's /usr/bin/python3, then python3 on PATH)
+// and runs plot.py with `arguments` (an output directory; or --compare DIR OUT...), which prints the figures'
+// paths. Says so on stderr when no such Python is found.
 void draw_plots(const std::vector<std::string>& arguments, bool quiet);
 
 }  // namespace cfq::cli

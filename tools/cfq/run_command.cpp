@@ -1,4 +1,5 @@
-// cfq run FILE: the main job. Every variant x run of a scenario, the outputs of docs/reproduction.md, the figures.
+// cfq run FILE: the main job. Every variant x run of a scenario, the outputs of docs/reproduction.md, the
+// figures.
 #include <iostream>
 #include <memory>
 
@@ -20,8 +21,9 @@ struct RunOptions {
 int run(const RunOptions& options) {
   const std::optional<FileRun> run = run_file(options.file, options.out, options.experiment);
   if (!run) return 130;
-  std::cout << experiment::summary_table(run->result) << "\nwrote " << (run->out / "curves.csv").string() << ", "
-            << (run->out / "summary.json").string() << ", " << (run->out / "config.yaml").string() << "\n";
+  std::cout << experiment::summary_table(run->result) << "\nwrote " << (run->out / "curves.csv").string()
+            << ", " << (run->out / "summary.json").string() << ", " << (run->out / "config.yaml").string()
+            << "\n";
   std::cout.flush();  // before the plot script writes to the same stream
   if (run->plots) draw_plots({run->out.string()}, options.experiment.quiet);
   return 0;
@@ -31,7 +33,8 @@ int run(const RunOptions& options) {
 
 Subcommand add_run(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
-  CLI::App* command = app.add_subcommand("run", "Learn: every variant x run of a scenario, with curves and figures");
+  CLI::App* command =
+      app.add_subcommand("run", "Learn: every variant x run of a scenario, with curves and figures");
   command->add_option("file", options->file, "scenario YAML file")->required();
   command->add_option("--out", options->out, "output directory (output.dir)");
   add_experiment_options(*command, options->experiment);

@@ -22,7 +22,8 @@ struct SimulateOptions {
 };
 
 scenario::Scenario chosen_variant(const SimulateOptions& options) {
-  std::vector<scenario::Scenario> variants = scenario::load_scenarios(options.scenario.file, options.scenario.overrides);
+  std::vector<scenario::Scenario> variants =
+      scenario::load_scenarios(options.scenario.file, options.scenario.overrides);
   if (options.variant.empty()) return variants.front();
   for (scenario::Scenario& v : variants) {
     if (v.variant == options.variant) return v;
@@ -31,7 +32,8 @@ scenario::Scenario chosen_variant(const SimulateOptions& options) {
 }
 
 // Episodes of a fixed rule: random or constant:A.
-void run_rule(world::Environment& environment, const std::string& rule, long long episodes, core::Random& random) {
+void run_rule(world::Environment& environment, const std::string& rule, long long episodes,
+              core::Random& random) {
   int constant = -1;
   if (rule.rfind("constant:", 0) == 0) {
     constant = std::stoi(rule.substr(9));
@@ -46,7 +48,9 @@ void run_rule(world::Environment& environment, const std::string& rule, long lon
     environment.reset(random());
     while (true) {
       const int action =
-          constant >= 0 ? constant : static_cast<int>(random.below(static_cast<std::uint32_t>(environment.num_actions())));
+          constant >= 0
+              ? constant
+              : static_cast<int>(random.below(static_cast<std::uint32_t>(environment.num_actions())));
       const world::StepResult step = environment.step(action);
       if (step.terminated || step.truncated) break;
     }
@@ -60,8 +64,8 @@ void run_learnt(world::Environment& environment, const std::shared_ptr<const wor
   std::shared_ptr<const learning::CompulsoryFlow> flow;
   const auto& learning = layout->scenario().learning;
   if (learning.algorithm == scenario::Algorithm::cfq) {
-    flow = std::make_shared<const learning::CompulsoryFlow>(
-        learning::CompulsoryFlow::load(dir / "flow.txt", layout->lattice(), learning.flow.n_min, learning.cfq.pi_tf));
+    flow = std::make_shared<const learning::CompulsoryFlow>(learning::CompulsoryFlow::load(
+        dir / "flow.txt", layout->lattice(), learning.flow.n_min, learning.cfq.pi_tf));
   }
   const auto agent = learning::make_agent({layout, macro_states, flow});
   agent->load_tables(dir);
@@ -85,8 +89,9 @@ int run(const SimulateOptions& options) {
     collisions += row.collided ? 1 : 0;
     reached += row.terminated ? 1 : 0;
   }
-  std::cout << "wrote " << options.trace << ": " << environment.episodes() << " episodes, " << environment.rows().size()
-            << " decisions, " << reached << " reached the goal, " << collisions << " decisions with a collision\n";
+  std::cout << "wrote " << options.trace << ": " << environment.episodes() << " episodes, "
+            << environment.rows().size() << " decisions, " << reached << " reached the goal, " << collisions
+            << " decisions with a collision\n";
   return 0;
 }
 
@@ -94,11 +99,13 @@ int run(const SimulateOptions& options) {
 
 Subcommand add_simulate(CLI::App& app) {
   auto options = std::make_shared<SimulateOptions>();
-  CLI::App* command = app.add_subcommand("simulate", "Run a policy on a scenario and write a trajectory trace");
+  CLI::App* command =
+      app.add_subcommand("simulate", "Run a policy on a scenario and write a trajectory trace");
   add_scenario_options(*command, options->scenario);
   command->add_option("--variant", options->variant, "the variant to simulate (default: the first)");
-  command->add_option("--policy", options->policy,
-                      "random, constant:A (always action A), or a learnt policy's tables directory (OUT/tables/VARIANT)");
+  command->add_option(
+      "--policy", options->policy,
+      "random, constant:A (always action A), or a learnt policy's tables directory (OUT/tables/VARIANT)");
   command->add_option("--episodes", options->episodes, "number of episodes")->check(CLI::PositiveNumber);
   command->add_option("--trace", options->trace, "CSV file to write");
   return {command, [options] { return run(*options); }};

@@ -1,6 +1,6 @@
-// The one random engine of cfq: xoshiro256** seeded through SplitMix64, with distributions written out here so that
-// a seed gives the same numbers on every standard library (std:: distributions are implementation-defined).
-// Every draw of a run comes from an engine the run owns; there is no global engine.
+// The one random engine of cfq: xoshiro256** seeded through SplitMix64, with distributions written out here
+// so that a seed gives the same numbers on every standard library (std:: distributions are
+// implementation-defined). Every draw of a run comes from an engine the run owns; there is no global engine.
 #pragma once
 
 #include <cmath>
@@ -18,9 +18,10 @@ namespace cfq::core {
   return z ^ (z >> 31U);
 }
 
-// A seed derived from a root seed, a name and an index, so that (scenario seed, variant, run) gives every run its own
-// independent stream whatever order the runs are executed in.
-[[nodiscard]] constexpr std::uint64_t derive_seed(std::uint64_t root, std::string_view name, std::uint64_t index) {
+// A seed derived from a root seed, a name and an index, so that (scenario seed, variant, run) gives every run
+// its own independent stream whatever order the runs are executed in.
+[[nodiscard]] constexpr std::uint64_t derive_seed(std::uint64_t root, std::string_view name,
+                                                  std::uint64_t index) {
   std::uint64_t hash = 0xCBF29CE484222325ULL;  // FNV-1a of the name
   for (const char c : name) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001B3ULL;
   std::uint64_t state = root ^ (hash * 0x9E3779B97F4A7C15ULL);

@@ -3,7 +3,8 @@
 //   C1 compactness: every state's region is convex, and the free cells of a state are connected;
 //   C2 neighbour-only transitions: a transition reaches only a neighbouring state (the structural part: which
 //      states are neighbours; the sampled part runs the physics, `cfq check --sample N`);
-//   C3 an action for every neighbour: |A| >= the number of neighbours, and each neighbour has its own action whose
+//   C3 an action for every neighbour: |A| >= the number of neighbours, and each neighbour has its own action
+//   whose
 //      direction points to it within a tolerance.
 #pragma once
 
@@ -16,9 +17,9 @@
 
 namespace cfq::discretisation {
 
-// The convex-hull area ratio above which a hex macro-state counts as compact: the area of its cells over the area of
-// their convex hull. Straight blocks of the hex lattice score above 0.85 once they are 3 cells wide; an L-shape of
-// two equal arms scores about 0.75 at best.
+// The convex-hull area ratio above which a hex macro-state counts as compact: the area of its cells over the
+// area of their convex hull. Straight blocks of the hex lattice score above 0.85 once they are 3 cells wide;
+// an L-shape of two equal arms scores about 0.75 at best.
 inline constexpr double hex_compactness_tolerance = 0.8;
 
 struct ConstraintCheck {

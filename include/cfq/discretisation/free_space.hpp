@@ -1,5 +1,6 @@
-// Which S-cells are free, and the moves between free cells. A cell is a wall when its centre is occupied by a wall
-// shape or by an occupied cell of the map (so thin walls must be at least one cell thick to appear on the lattice).
+// Which S-cells are free, and the moves between free cells. A cell is a wall when its centre is occupied by a
+// wall shape or by an occupied cell of the map (so thin walls must be at least one cell thick to appear on
+// the lattice).
 #pragma once
 
 #include <cstdint>
@@ -22,9 +23,9 @@ class FreeSpace {
   [[nodiscard]] int num_actions() const { return num_actions_; }
   [[nodiscard]] const std::vector<std::uint8_t>& mask() const { return free_; }
 
-  // The cell a move in the action's direction reaches, or -1 when it is blocked: by a wall cell, by the border, or,
-  // for a diagonal square8 move, by a wall in either orthogonally adjacent cell (no cutting past a wall corner).
-  // Blocked moves are symmetric: a can reach b exactly when b can reach a.
+  // The cell a move in the action's direction reaches, or -1 when it is blocked: by a wall cell, by the
+  // border, or, for a diagonal square8 move, by a wall in either orthogonally adjacent cell (no cutting past
+  // a wall corner). Blocked moves are symmetric: a can reach b exactly when b can reach a.
   [[nodiscard]] int move_target(int cell, int action) const { return moves_[cell * num_actions_ + action]; }
   [[nodiscard]] const std::vector<int>& move_table() const { return moves_; }
 

@@ -1,5 +1,5 @@
-// The S level of the paper (Section 2.2): a high-resolution lattice over the world bounds, the map s(x): X -> S,
-// and the discrete actions, one per neighbour direction (constraint 3: |A| >= the number of neighbours).
+// The S level of the paper (Section 2.2): a high-resolution lattice over the world bounds, the map s(x): X ->
+// S, and the discrete actions, one per neighbour direction (constraint 3: |A| >= the number of neighbours).
 //
 // Cells are numbered row-major from the bottom row: cell = row * cols + col, y up.
 // Action order, counter-clockwise from east:
@@ -40,16 +40,20 @@ class Lattice {
   [[nodiscard]] int col_of(int cell) const { return cell % cols_; }
   [[nodiscard]] int row_of(int cell) const { return cell / cols_; }
 
-  // s(x): the cell containing p, or -1 outside the bounds. Square cells are half-open, closed on the far bounds.
+  // s(x): the cell containing p, or -1 outside the bounds. Square cells are half-open, closed on the far
+  // bounds.
   [[nodiscard]] int cell_of(const Vec2& p) const;
   [[nodiscard]] Vec2 centre(int cell) const;
   // The cell's region (for hex6, the whole hexagon; cells on the border are clipped by the bounds in s(x)).
   [[nodiscard]] Polygon polygon(int cell) const;
 
   // The neighbour in the direction of `action`, or -1 past the border.
-  [[nodiscard]] int neighbour(int cell, int action) const { return neighbours_[cell * num_actions_ + action]; }
+  [[nodiscard]] int neighbour(int cell, int action) const {
+    return neighbours_[cell * num_actions_ + action];
+  }
   [[nodiscard]] std::vector<int> neighbours(int cell) const;
-  // The unit vector of an action in world coordinates: the direction from a cell's centre to that neighbour's.
+  // The unit vector of an action in world coordinates: the direction from a cell's centre to that
+  // neighbour's.
   [[nodiscard]] const Vec2& action_direction(int action) const { return directions_[action]; }
   [[nodiscard]] const std::vector<Vec2>& action_directions() const { return directions_; }
   [[nodiscard]] std::string_view action_name(int action) const;

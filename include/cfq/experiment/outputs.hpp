@@ -1,5 +1,5 @@
-// The files of an output directory (docs/reproduction.md lists them): curves.csv, summary.json, config.yaml, the
-// per-variant maps, and the table printed at the end of `cfq run`.
+// The files of an output directory (docs/reproduction.md lists them): curves.csv, summary.json, config.yaml,
+// the per-variant maps, and the table printed at the end of `cfq run`.
 #pragma once
 
 #include <filesystem>
@@ -15,8 +15,9 @@ namespace cfq::experiment {
 // Greedy episodes of each variant's first run written to traces/VARIANT.csv.
 inline constexpr int sample_trajectories = 5;
 
-// maps/VARIANT.csv: col, row, x, y, free, goal, patch, macro_state, greedy_action (of the learnt table; -1 where
-// all its actions are equal, i.e. never learnt). `on_cells`: the table is over S (Q-learning), else over M.
+// maps/VARIANT.csv: col, row, x, y, free, goal, patch, macro_state, greedy_action (of the learnt table; -1
+// where all its actions are equal, i.e. never learnt). `on_cells`: the table is over S (Q-learning), else
+// over M.
 void write_cell_map(const world::Layout& layout, const discretisation::MacroStates& macro_states,
                     const learning::QTable& q, bool on_cells, const std::filesystem::path& file);
 
@@ -24,7 +25,8 @@ void write_cell_map(const world::Layout& layout, const discretisation::MacroStat
 // summary.json, atomically; config.yaml, the effective scenario with every default.
 void write_outputs(const ExperimentResult& result, const std::filesystem::path& out);
 
-// The table `cfq run` prints: per variant the final means over the last final_window episodes, with standard errors.
+// The table `cfq run` prints: per variant the final means over the last final_window episodes, with standard
+// errors.
 [[nodiscard]] std::string summary_table(const ExperimentResult& result);
 
 }  // namespace cfq::experiment

@@ -1,6 +1,6 @@
-// One completed run of a variant, as kept on disk so that an interrupted experiment can resume: the learning curve
-// in blocks of episodes and the final window. Text with 17 significant digits, so a record reads back to the same
-// doubles and the curves written from it are the same bytes.
+// One completed run of a variant, as kept on disk so that an interrupted experiment can resume: the learning
+// curve in blocks of episodes and the final window. Text with 17 significant digits, so a record reads back
+// to the same doubles and the curves written from it are the same bytes.
 #pragma once
 
 #include <cstdint>
@@ -57,6 +57,7 @@ class RunRecorder {
 void save_record(const RunRecord& record, std::uint64_t fingerprint, const std::filesystem::path& file);
 // The record, or nothing when the file does not exist. Throws std::runtime_error when it is malformed or its
 // fingerprint differs (it belongs to another configuration).
-[[nodiscard]] std::optional<RunRecord> load_record(std::uint64_t fingerprint, const std::filesystem::path& file);
+[[nodiscard]] std::optional<RunRecord> load_record(std::uint64_t fingerprint,
+                                                   const std::filesystem::path& file);
 
 }  // namespace cfq::experiment

@@ -1,6 +1,6 @@
-// The experiment runner: every variant x run, spread over threads with OpenMP. Each run's seed is derived from
-// (scenario seed, variant name, run index) and each run writes its own record, so every output is the same bytes
-// whatever the thread count, and an interrupted experiment resumes where it stopped.
+// The experiment runner: every variant x run, spread over threads with OpenMP. Each run's seed is derived
+// from (scenario seed, variant name, run index) and each run writes its own record, so every output is the
+// same bytes whatever the thread count, and an interrupted experiment resumes where it stopped.
 #pragma once
 
 #include <atomic>
@@ -23,10 +23,10 @@ struct Progress {
 
 struct RunnerOptions {
   std::filesystem::path out;
-  int threads = 0;     // 0 = experiment.threads of the first variant, and 0 there = all cores
-  bool resume = false; // keep the run records already in `out` (of the same configuration)
+  int threads = 0;      // 0 = experiment.threads of the first variant, and 0 there = all cores
+  bool resume = false;  // keep the run records already in `out` (of the same configuration)
   std::function<void(const Progress&)> on_progress;  // called from one thread at a time, a few times a second
-  const std::atomic<bool>* stop = nullptr;           // set (by a signal handler) to stop after the runs under way
+  const std::atomic<bool>* stop = nullptr;  // set (by a signal handler) to stop after the runs under way
 };
 
 struct VariantResult {
@@ -35,16 +35,16 @@ struct VariantResult {
   int free_states = 0;
   int macro_states = 0;
   int actions = 0;
-  std::vector<RunRecord> runs;             // in run order
+  std::vector<RunRecord> runs;  // in run order
   std::optional<double> optimal_mean_steps;
-  std::vector<double> best_q_runs;          // the mean steps of each Best-Q run of its reference
-  double seconds = 0.0;                     // thread time spent in this variant's runs (this session)
-  long long decisions = 0;                  // decisions in this session's runs
+  std::vector<double> best_q_runs;  // the mean steps of each Best-Q run of its reference
+  double seconds = 0.0;             // thread time spent in this variant's runs (this session)
+  long long decisions = 0;          // decisions in this session's runs
 };
 
 struct ExperimentResult {
   std::vector<VariantResult> variants;
-  bool complete = true;   // false when stopped: some runs are missing
+  bool complete = true;  // false when stopped: some runs are missing
   int threads = 1;
   double wall_seconds = 0.0;
   int runs_resumed = 0;
@@ -52,8 +52,8 @@ struct ExperimentResult {
 
 // The seed of run `run` of a variant.
 [[nodiscard]] std::uint64_t run_seed(const scenario::Scenario& variant, int run);
-// A hash of everything in a variant that changes its results (not runs, threads or output): records of another
-// fingerprint are not resumed.
+// A hash of everything in a variant that changes its results (not runs, threads or output): records of
+// another fingerprint are not resumed.
 [[nodiscard]] std::uint64_t fingerprint(const scenario::Scenario& variant);
 // The key of a variant's Best-Q reference: variants with the same environment, learning parameters and Best-Q
 // settings share one set of Best-Q runs (in output.cache, when set, across outputs).

@@ -1,5 +1,5 @@
-// What every learner offers the experiment runner: learn for one episode, or run one greedy episode without learning.
-// Learners own their tables; the environment and its engine belong to the run.
+// What every learner offers the experiment runner: learn for one episode, or run one greedy episode without
+// learning. Learners own their tables; the environment and its engine belong to the run.
 #pragma once
 
 #include <filesystem>
@@ -24,7 +24,8 @@ class Agent {
   virtual ~Agent() = default;
 
   // One learning episode; `episode` (0-based) sets the schedules' alpha and epsilon.
-  virtual EpisodeStats learn_episode(world::Environment& environment, core::Random& random, long long episode) = 0;
+  virtual EpisodeStats learn_episode(world::Environment& environment, core::Random& random,
+                                     long long episode) = 0;
   // One episode of the greedy policy, learning nothing (ties broken at random).
   virtual EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) = 0;
   [[nodiscard]] virtual std::string_view name() const = 0;

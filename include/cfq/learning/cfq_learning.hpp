@@ -1,5 +1,5 @@
-// CFQ-Learning (Section 4, Table 1): Q-learning over macro-states while the compulsory flow takes control near
-// obstacles. The readings chosen where Table 1 is ambiguous or does not work as the text says are in
+// CFQ-Learning (Section 4, Table 1): Q-learning over macro-states while the compulsory flow takes control
+// near obstacles. The readings chosen where Table 1 is ambiguous or does not work as the text says are in
 // docs/algorithms.md (R1-R5); learning.cfq selects the literal rule where both are kept.
 #pragma once
 
@@ -15,53 +15,62 @@
 namespace cfq::learning {
 
 struct CfqParameters {
-  bool check_entry = true;              // R3: the action chosen on entry passes the flow's test as well
-  bool flow_only_in_rtf = true;         // R5: pi_TF takes control only inside R_TF (Section 4's mode 2)
-  std::vector<long long> macro_timeout; // R4: per macro-state, S steps before a macro action ends in place; 0 = never
+  bool check_entry = true;       // R3: the action chosen on entry passes the flow's test as well
+  bool flow_only_in_rtf = true;  // R5: pi_TF takes control only inside R_TF (Section 4's mode 2)
+  std::vector<long long>
+      macro_timeout;  // R4: per macro-state, S steps before a macro action ends in place; 0 = never
   // On-line CFQ (Section 5): the flow is learnt by Eq. 5 from the agent's own transitions.
   bool online = false;
   double flow_gamma = 1.0;
   std::optional<scenario::ScheduleConfig> flow_alpha;  // empty: 1 / n(s, a)
 };
 
-// R4's automatic timeout: twice the width plus height, in cells, of each macro-state's bounding box: long enough to
-// cross it along any wall-following path the flow may take, short enough to end a loop.
-[[nodiscard]] std::vector<long long> automatic_macro_timeouts(const discretisation::Lattice& lattice,
-                                                              const discretisation::MacroStates& macro_states);
+// R4's automatic timeout: twice the width plus height, in cells, of each macro-state's bounding box: long
+// enough to cross it along any wall-following path the flow may take, short enough to end a loop.
+[[nodiscard]] std::vector<long long> automatic_macro_timeouts(
+    const discretisation::Lattice& lattice, const discretisation::MacroStates& macro_states);
 
 class CfqLearning final : public Agent {
  public:
   // Off-line: the flow is given (computed once per environment, shared by every run).
   CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states,
-              std::shared_ptr<const CompulsoryFlow> flow, CfqParameters parameters, Schedule alpha, Schedule epsilon);
-  // On-line: the agent owns its flow (it starts at N_TF^min + online_epsilon everywhere, see make_online_flow).
+              std::shared_ptr<const CompulsoryFlow> flow, CfqParameters parameters, Schedule alpha,
+              Schedule epsilon);
+  // On-line: the agent owns its flow (it starts at N_TF^min + online_epsilon everywhere, see
+  // make_online_flow).
   CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states, CompulsoryFlow initial_flow,
               CfqParameters parameters, Schedule alpha, Schedule epsilon);
 
-  EpisodeStats learn_episode(world::Environment& environment, core::Random& random, long long episode) override;
+  EpisodeStats learn_episode(world::Environment& environment, core::Random& random,
+                             long long episode) override;
   EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) override;
   [[nodiscard]] std::string_view name() const override { return parameters_.online ? "cfq-online" : "cfq"; }
   void save_tables(const std::filesystem::path& dir) const override;
-  // Loads q.txt; and flow.txt into the on-line agent's own flow (an off-line agent keeps the flow it was given).
+  // Loads q.txt; and flow.txt into the on-line agent's own flow (an off-line agent keeps the flow it was
+  // given).
   void load_tables(const std::filesystem::path& dir) override;
 
   [[nodiscard]] const QTable& q() const { return q_; }
   [[nodiscard]] QTable& q() { return q_; }
   [[nodiscard]] const CompulsoryFlow& flow() const { return *flow_; }
-  // Decisions taken by pi_TF rather than by the macro action, since construction (how often the flow had control).
+  // Decisions taken by pi_TF rather than by the macro action, since construction (how often the flow had
+  // control).
   [[nodiscard]] long long flow_decisions() const { return flow_decisions_; }
   [[nodiscard]] long long flow_decisions_outside_rtf() const { return flow_outside_rtf_; }
 
  private:
   struct OnlineTag {};
-  CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states, std::shared_ptr<CompulsoryFlow> own_flow,
-              CfqParameters parameters, Schedule alpha, Schedule epsilon, OnlineTag);
+  CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states,
+              std::shared_ptr<CompulsoryFlow> own_flow, CfqParameters parameters, Schedule alpha,
+              Schedule epsilon, OnlineTag);
   CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states,
               std::shared_ptr<const CompulsoryFlow> flow, std::shared_ptr<CompulsoryFlow> own_flow,
               CfqParameters parameters, Schedule alpha, Schedule epsilon);
   template <class Env>
-  EpisodeStats run(Env& environment, core::Random& random, double alpha, double epsilon, bool learn, long long episode);
-  // The S-level action in state s under macro action a_macro after executing a_previous (Table 1's "else if").
+  EpisodeStats run(Env& environment, core::Random& random, double alpha, double epsilon, bool learn,
+                   long long episode);
+  // The S-level action in state s under macro action a_macro after executing a_previous (Table 1's "else
+  // if").
   int control(int s, int a_macro, int a_previous, core::Random& random);
 
   std::shared_ptr<const discretisation::MacroStates> macro_states_;

@@ -1,7 +1,7 @@
-// Coarse Q-learning on the macro-states (Section 5): the action chosen on entering a macro-state is executed at the
-// S level until a macro-state transition; after a collision a random action is executed instead (and kept until the
-// next transition or collision), still counted as part of the macro action chosen on entry. At the transition
-// Q(m, a^macro) is updated as in Table 1.
+// Coarse Q-learning on the macro-states (Section 5): the action chosen on entering a macro-state is executed
+// at the S level until a macro-state transition; after a collision a random action is executed instead (and
+// kept until the next transition or collision), still counted as part of the macro action chosen on entry. At
+// the transition Q(m, a^macro) is updated as in Table 1.
 #pragma once
 
 #include <memory>
@@ -15,13 +15,16 @@ namespace cfq::learning {
 
 class CoarseQLearning final : public Agent {
  public:
-  CoarseQLearning(std::shared_ptr<const discretisation::MacroStates> macro_states, int num_actions, Schedule alpha,
-                  Schedule epsilon);
+  CoarseQLearning(std::shared_ptr<const discretisation::MacroStates> macro_states, int num_actions,
+                  Schedule alpha, Schedule epsilon);
 
-  EpisodeStats learn_episode(world::Environment& environment, core::Random& random, long long episode) override;
+  EpisodeStats learn_episode(world::Environment& environment, core::Random& random,
+                             long long episode) override;
   EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) override;
   void save_tables(const std::filesystem::path& dir) const override { save_table(q_, "q", dir / "q.txt"); }
-  void load_tables(const std::filesystem::path& dir) override { q_ = load_table("q", q_.rows(), q_.cols(), dir / "q.txt"); }
+  void load_tables(const std::filesystem::path& dir) override {
+    q_ = load_table("q", q_.rows(), q_.cols(), dir / "q.txt");
+  }
   [[nodiscard]] std::string_view name() const override { return "coarse-q"; }
 
   [[nodiscard]] const QTable& q() const { return q_; }

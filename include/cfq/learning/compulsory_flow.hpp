@@ -1,6 +1,6 @@
-// The compulsory flow of Section 3: N_TF(s, a), the expected number of actions before an obstacle when a is executed
-// in s and a random policy follows; the tangential-flow region R_TF and the tangential-flow policy pi_TF
-// (Definition 1); and the update of Eq. 5 that learns N_TF from transitions.
+// The compulsory flow of Section 3: N_TF(s, a), the expected number of actions before an obstacle when a is
+// executed in s and a random policy follows; the tangential-flow region R_TF and the tangential-flow policy
+// pi_TF (Definition 1); and the update of Eq. 5 that learns N_TF from transitions.
 #pragma once
 
 #include <filesystem>
@@ -33,24 +33,25 @@ class CompulsoryFlow {
   // Definition 1: s is in R_TF iff mean_a N_TF(s, a) <= N_TF^min (near some obstacle).
   [[nodiscard]] bool in_rtf(int s) const { return mean_[s] <= n_min_; }
 
-  // Table 1's release test: the macro action a_macro may go on in s when it is within 90 degrees of the action just
-  // executed and N_TF(s, a_macro) > min(N_TF^min, mean_a N_TF(s, a)).
+  // Table 1's release test: the macro action a_macro may go on in s when it is within 90 degrees of the
+  // action just executed and N_TF(s, a_macro) > min(N_TF^min, mean_a N_TF(s, a)).
   [[nodiscard]] bool keeps(int s, int a_macro, int a_previous) const {
     return compatible(a_macro, a_previous) && n_(s, a_macro) > std::min(n_min_, mean_[s]);
   }
   [[nodiscard]] bool compatible(int a, int b) const { return compatible_[a * num_actions() + b] != 0; }
 
-  // Definition 1: pi_TF(s^{a_prev}) = argmin over a with <a_prev, a> >= 0 of |N_TF(s, a) - N_TF^min|, ties broken
-  // uniformly. The safe rule leaves out actions with N_TF(s, a) < 1 (they collide at once: an action into a wall has
-  // N_TF = 0, at distance exactly N_TF^min, and can win beside a thin wall); when every compatible action collides
-  // it falls back to the literal rule.
+  // Definition 1: pi_TF(s^{a_prev}) = argmin over a with <a_prev, a> >= 0 of |N_TF(s, a) - N_TF^min|, ties
+  // broken uniformly. The safe rule leaves out actions with N_TF(s, a) < 1 (they collide at once: an action
+  // into a wall has N_TF = 0, at distance exactly N_TF^min, and can win beside a thin wall); when every
+  // compatible action collides it falls back to the literal rule.
   [[nodiscard]] int pi_tf(int s, int a_previous, core::Random& random) const;
 
-  // Eq. 5: N(s, a) += alpha [r + gamma mean_a' N(s', a') - N(s, a)] with r = 1 without collision; on a collision
-  // r = 0 and the walk ends (no bootstrap).
+  // Eq. 5: N(s, a) += alpha [r + gamma mean_a' N(s', a') - N(s, a)] with r = 1 without collision; on a
+  // collision r = 0 and the walk ends (no bootstrap).
   void update(int s, int a, bool collided, int s_next, double alpha, double gamma);
 
-  // A text file: a header line `cfq-flow 1 LATTICE COLS ROWS ACTIONS N_MIN`, then one line of |A| values per state.
+  // A text file: a header line `cfq-flow 1 LATTICE COLS ROWS ACTIONS N_MIN`, then one line of |A| values per
+  // state.
   void save(const std::filesystem::path& file) const;
   // Throws std::runtime_error when the file is unreadable or its lattice differs from `lattice`.
   // Replaces the values by those of a saved flow over the same lattice.

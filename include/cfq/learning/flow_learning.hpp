@@ -1,5 +1,5 @@
-// Obtaining N_TF (Section 3): learnt by Eq. 5 from random walks on either backend, or, for the grid world, solved
-// exactly as the evaluation of the uniformly random policy.
+// Obtaining N_TF (Section 3): learnt by Eq. 5 from random walks on either backend, or, for the grid world,
+// solved exactly as the evaluation of the uniformly random policy.
 #pragma once
 
 #include "cfq/learning/compulsory_flow.hpp"
@@ -10,16 +10,16 @@ namespace cfq::learning {
 // The cells a random walk may start from: free cells, and on Box2D only those with room for the robot.
 [[nodiscard]] std::vector<int> walk_start_cells(const world::Layout& layout);
 
-// `steps` uniformly random actions; a walk ends at its first collision (r = 0) and the next starts at a uniformly
-// random walk start cell. The goal is no obstacle: a walk goes on through it. The learning rate is config.alpha at
-// the walk's index, or 1 / n(s, a) (the sample average) when config.alpha is empty.
+// `steps` uniformly random actions; a walk ends at its first collision (r = 0) and the next starts at a
+// uniformly random walk start cell. The goal is no obstacle: a walk goes on through it. The learning rate is
+// config.alpha at the walk's index, or 1 / n(s, a) (the sample average) when config.alpha is empty.
 [[nodiscard]] CompulsoryFlow learn_flow(world::Environment& environment, const scenario::FlowConfig& config,
                                         scenario::PiTfRule rule, long long steps, core::Random& random);
 
-// The exact random-policy values on the grid model of the lattice. With V(s) = mean_a N(s, a) and P(e | a) the slip
-// model,  N(s, a) = sum_e P(e | a) [move e from s is free] (1 + gamma V(s_e)),  a sparse symmetric positive-definite
-// system in V, solved directly (Eigen's SimplicialLDLT). Exact for the grid world; on Box2D it is the flow of the
-// same lattice's grid model (docs/algorithms.md, reading F2).
+// The exact random-policy values on the grid model of the lattice. With V(s) = mean_a N(s, a) and P(e | a)
+// the slip model,  N(s, a) = sum_e P(e | a) [move e from s is free] (1 + gamma V(s_e)),  a sparse symmetric
+// positive-definite system in V, solved directly (Eigen's SimplicialLDLT). Exact for the grid world; on Box2D
+// it is the flow of the same lattice's grid model (docs/algorithms.md, reading F2).
 [[nodiscard]] CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfig& config,
                                         scenario::PiTfRule rule);
 

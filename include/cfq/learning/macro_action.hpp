@@ -1,6 +1,6 @@
-// The bookkeeping of Table 1 shared by Coarse Q-learning and CFQ-Learning: the macro-state entered (m at t^macro),
-// the action chosen there (a^macro), the reward accumulated since, discounted from entry (R^macro), and the
-// discount gamma^((t - t^macro) / time_unit).
+// The bookkeeping of Table 1 shared by Coarse Q-learning and CFQ-Learning: the macro-state entered (m at
+// t^macro), the action chosen there (a^macro), the reward accumulated since, discounted from entry (R^macro),
+// and the discount gamma^((t - t^macro) / time_unit).
 #pragma once
 
 #include "cfq/learning/q_table.hpp"
@@ -17,7 +17,8 @@ struct MacroAction {
 
   void start(int m, int a) { *this = MacroAction{m, a}; }
 
-  // Table 1, steps 1-2: r(s_tn, a_tn) is discounted from t^macro (the step's own reward is discounted from t_n).
+  // Table 1, steps 1-2: r(s_tn, a_tn) is discounted from t^macro (the step's own reward is discounted from
+  // t_n).
   void add(const world::StepResult& step) {
     reward += discount * step.reward;
     discount *= step.discount;

@@ -17,10 +17,11 @@ struct AgentContext {
 };
 
 // The macro-states of the scenario.
-[[nodiscard]] std::shared_ptr<const discretisation::MacroStates> make_macro_states(const world::Layout& layout);
+[[nodiscard]] std::shared_ptr<const discretisation::MacroStates> make_macro_states(
+    const world::Layout& layout);
 
-// On-line CFQ's starting flow: N_TF = N_TF^min + online_epsilon everywhere, so that the flow takes no control until
-// the agent's own collisions teach it (Section 5).
+// On-line CFQ's starting flow: N_TF = N_TF^min + online_epsilon everywhere, so that the flow takes no control
+// until the agent's own collisions teach it (Section 5).
 [[nodiscard]] CompulsoryFlow make_online_flow(const world::Layout& layout);
 
 [[nodiscard]] std::unique_ptr<Agent> make_agent(const AgentContext& context);

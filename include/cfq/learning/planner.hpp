@@ -1,7 +1,8 @@
-// The planner baseline of the slippery study: it knows the map but not the ground. It plans the shortest path on the
-// S lattice (Dijkstra over free moves, each costing its length; on Box2D only over cells with room for the robot's
-// disc) and tracks it with a closed-loop controller: each decision it aims at the point a few cells ahead along the
-// path from the robot's current cell and takes the action nearest to that direction. It learns nothing.
+// The planner baseline of the slippery study: it knows the map but not the ground. It plans the shortest path
+// on the S lattice (Dijkstra over free moves, each costing its length; on Box2D only over cells with room for
+// the robot's disc plus half a cell) and tracks it with a closed-loop controller: each decision it aims at
+// the centre of the cell a few cells ahead along the path from the robot's current cell and takes the action
+// nearest to that direction among those whose move lands on a planned cell. It learns nothing.
 #pragma once
 
 #include <memory>
@@ -16,7 +17,8 @@ class Planner final : public Agent {
   // `lookahead`: how many cells ahead of the robot's cell along the path it aims.
   explicit Planner(std::shared_ptr<const world::Layout> layout, int lookahead = 3);
 
-  EpisodeStats learn_episode(world::Environment& environment, core::Random& random, long long episode) override;
+  EpisodeStats learn_episode(world::Environment& environment, core::Random& random,
+                             long long episode) override;
   EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) override;
   [[nodiscard]] std::string_view name() const override { return "planner"; }
   void save_tables(const std::filesystem::path& dir) const override;

@@ -14,10 +14,13 @@ class QLearning final : public Agent {
  public:
   QLearning(int num_states, int num_actions, Schedule alpha, Schedule epsilon);
 
-  EpisodeStats learn_episode(world::Environment& environment, core::Random& random, long long episode) override;
+  EpisodeStats learn_episode(world::Environment& environment, core::Random& random,
+                             long long episode) override;
   EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) override;
   void save_tables(const std::filesystem::path& dir) const override { save_table(q_, "q", dir / "q.txt"); }
-  void load_tables(const std::filesystem::path& dir) override { q_ = load_table("q", q_.rows(), q_.cols(), dir / "q.txt"); }
+  void load_tables(const std::filesystem::path& dir) override {
+    q_ = load_table("q", q_.rows(), q_.cols(), dir / "q.txt");
+  }
   [[nodiscard]] std::string_view name() const override { return "q"; }
 
   // Eq. 4 for one step.

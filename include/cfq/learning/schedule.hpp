@@ -13,7 +13,9 @@ class Schedule {
   // initial_may_be_zero is false) or decay outside (0, 1].
   Schedule(std::string what, double initial, double decay, bool initial_may_be_zero);
 
-  [[nodiscard]] double at(long long episode) const { return initial_ * std::pow(decay_, static_cast<double>(episode)); }
+  [[nodiscard]] double at(long long episode) const {
+    return initial_ * std::pow(decay_, static_cast<double>(episode));
+  }
   [[nodiscard]] double initial() const { return initial_; }
   [[nodiscard]] double decay() const { return decay_; }
 

@@ -1,5 +1,6 @@
-// The exact optimum of the grid world, the reference the learners are measured against: value iteration on the
-// known model (walls, the corner rule, slip, cliffs) for the minimal expected number of steps to the goal.
+// The exact optimum of the grid world, the reference the learners are measured against: value iteration on
+// the known model (walls, the corner rule, slip, cliffs) for the minimal expected number of steps to the
+// goal.
 #pragma once
 
 #include <vector>
@@ -9,14 +10,16 @@
 namespace cfq::learning {
 
 struct OptimalSteps {
-  std::vector<double> steps;  // per cell: minimal expected steps to the goal (0 in the goal, -1 for walls/unreachable)
-  std::vector<int> policy;    // per cell: an optimal action (-1 where there is none)
+  std::vector<double>
+      steps;  // per cell: minimal expected steps to the goal (0 in the goal, -1 for walls/unreachable)
+  std::vector<int> policy;        // per cell: an optimal action (-1 where there is none)
   double mean_from_starts = 0.0;  // averaged over the start distribution
   int sweeps = 0;
 };
 
-// T(s) = 1 + min_a sum_e P(e | a) T(next(s, e)), T = 0 in the goal; a blocked move stays, a cliff goes to the start
-// distribution. Gauss-Seidel sweeps in order of distance to the goal until no value changes by more than tolerance.
+// T(s) = 1 + min_a sum_e P(e | a) T(next(s, e)), T = 0 in the goal; a blocked move stays, a cliff goes to the
+// start distribution. Gauss-Seidel sweeps in order of distance to the goal until no value changes by more
+// than tolerance.
 [[nodiscard]] OptimalSteps optimal_steps(const world::Layout& layout, double tolerance = 1e-10);
 
 }  // namespace cfq::learning

@@ -1,5 +1,5 @@
-// The validated scenario: plain data with defaults, like Box2D's b2BodyDef. The loader fills it once from a YAML
-// file; the world, the lattice and the learners are built from it. Units: metres, seconds, radians.
+// The validated scenario: plain data with defaults, like Box2D's b2BodyDef. The loader fills it once from a
+// YAML file; the world, the lattice and the learners are built from it. Units: metres, seconds, radians.
 // docs/scenario-format.md documents every field's key, default and meaning.
 #pragma once
 
@@ -13,7 +13,8 @@
 namespace cfq::scenario {
 
 // An occupancy raster in world coordinates: cell (col, row) covers
-// [origin.x + col * resolution, +resolution) x [origin.y + row * resolution, +resolution); row 0 is at the bottom.
+// [origin.x + col * resolution, +resolution) x [origin.y + row * resolution, +resolution); row 0 is at the
+// bottom.
 struct Raster {
   Vec2 origin = Vec2::Zero();
   double resolution = 0.1;
@@ -30,11 +31,11 @@ struct Raster {
 struct Patch {
   std::string name;
   Region region;
-  double friction = 0.8;          // mu under the robot on this patch
-  double cost_rate = 0.0;         // extra cost per second spent on the patch
-  std::optional<double> slip;     // grid world: slip probability here (else physics.slip)
-  double entry_cost = 0.0;        // cost when the robot enters the patch
-  bool reset_to_start = false;    // entering puts the robot back at a start pose at rest (a cliff)
+  double friction = 0.8;        // mu under the robot on this patch
+  double cost_rate = 0.0;       // extra cost per second spent on the patch
+  std::optional<double> slip;   // grid world: slip probability here (else physics.slip)
+  double entry_cost = 0.0;      // cost when the robot enters the patch
+  bool reset_to_start = false;  // entering puts the robot back at a start pose at rest (a cliff)
 };
 
 struct GroundConfig {
@@ -44,9 +45,9 @@ struct GroundConfig {
 
 struct WorldConfig {
   Rect bounds;
-  std::string map_file;           // the ROS map's YAML (absolute), when the raster came from one
-  std::optional<Raster> raster;   // occupied cells of a ROS map or an ASCII map
-  std::vector<Polygon> walls;     // extra static walls, each a convex polygon
+  std::string map_file;          // the ROS map's YAML (absolute), when the raster came from one
+  std::optional<Raster> raster;  // occupied cells of a ROS map or an ASCII map
+  std::vector<Polygon> walls;    // extra static walls, each a convex polygon
   GroundConfig ground;
 
   // True when p is inside a wall or a raster's occupied cell (not bounds: those are closed walls themselves).
@@ -56,26 +57,26 @@ struct WorldConfig {
 };
 
 struct StartConfig {
-  bool random_free = true;        // uniform over free S-cells outside the goal
-  std::vector<Vec2> points;       // else one of these, uniformly
+  bool random_free = true;   // uniform over free S-cells outside the goal
+  std::vector<Vec2> points;  // else one of these, uniformly
 };
 
 struct RobotConfig {
-  double radius = 0.15;           // m
-  double mass = 5.0;              // kg
-  double speed = 1.0;             // m/s, the commanded speed
-  double direction_noise = 0.0;   // rad, standard deviation of the commanded direction
+  double radius = 0.15;          // m
+  double mass = 5.0;             // kg
+  double speed = 1.0;            // m/s, the commanded speed
+  double direction_noise = 0.0;  // rad, standard deviation of the commanded direction
 };
 
 enum class Backend { box2d, grid };
 
 struct PhysicsConfig {
   Backend backend = Backend::box2d;
-  double dt = 1.0 / 60.0;         // s, the fixed physics step
+  double dt = 1.0 / 60.0;  // s, the fixed physics step
   int velocity_iterations = 8;
   int position_iterations = 3;
-  double slip = 0.0;              // grid world: default slip probability
-  double gravity = 9.81;          // m/s^2, for the traction limit mu * m * g
+  double slip = 0.0;      // grid world: default slip probability
+  double gravity = 9.81;  // m/s^2, for the traction limit mu * m * g
 };
 
 enum class LatticeKind { square8, square4, hex6 };
@@ -86,8 +87,8 @@ struct DiscretisationConfig {
   int cols = 100;
   int rows = 100;
   Hold hold = Hold::until_transition;
-  double interval = 0.1;          // s, fixed mode
-  double max_interval = 1.0;      // s, cap of until_transition
+  double interval = 0.1;      // s, fixed mode
+  double max_interval = 1.0;  // s, cap of until_transition
 };
 
 // A grey-level image spread over the world bounds; each distinct level is one macro-state.
@@ -109,9 +110,9 @@ struct MacroStatesConfig {
 };
 
 struct RewardConfig {
-  double time_cost = 1.0;         // cost per time unit of motion
-  double collision_cost = 0.0;    // per contact that begins
-  double goal_reward = 0.0;       // once, on reaching the goal
+  double time_cost = 1.0;       // cost per time unit of motion
+  double collision_cost = 0.0;  // per contact that begins
+  double goal_reward = 0.0;     // once, on reaching the goal
 };
 
 // value(k) = initial * decay^k for episode k (0-based).
@@ -124,31 +125,32 @@ enum class Algorithm { q, coarse_q, cfq, cfq_online, planner };
 enum class FlowSource { exact, learn, file };
 
 struct FlowConfig {
-  double n_min = 17.0;                  // N_TF^min of Definition 1
+  double n_min = 17.0;  // N_TF^min of Definition 1
   FlowSource source = FlowSource::exact;
-  long long learn_steps = 10'000'000;   // random-walk steps of Eq. 5 (the paper: 10^6; reading F3)
-  std::string file;                     // flow file, source: file
-  double gamma = 0.97;                  // discount of Eq. 5 (the paper: 1; docs/algorithms.md, reading F1)
-  // Learning rate of Eq. 5: a schedule over walks (source learn) or episodes (cfq-online); empty = 1 / n(s, a),
-  // the sample average over visits.
+  long long learn_steps = 10'000'000;  // random-walk steps of Eq. 5 (the paper: 10^6; reading F3)
+  std::string file;                    // flow file, source: file
+  double gamma = 0.97;                 // discount of Eq. 5 (the paper: 1; docs/algorithms.md, reading F1)
+  // Learning rate of Eq. 5: a schedule over walks (source learn) or episodes (cfq-online); empty = 1 / n(s,
+  // a), the sample average over visits.
   std::optional<ScheduleConfig> alpha = ScheduleConfig{0.5, 1.0};
-  double online_epsilon = 1e-3;         // cfq-online: N_TF starts at n_min + online_epsilon (Section 5)
+  double online_epsilon = 1e-3;  // cfq-online: N_TF starts at n_min + online_epsilon (Section 5)
 };
 
 // Readings of Table 1 where the literal text does not work (docs/algorithms.md, ../NOTES traps 1-3).
 enum class PiTfRule { safe, literal };
 
 struct CfqConfig {
-  PiTfRule pi_tf = PiTfRule::safe;      // safe: pi_TF never picks an action that collides at once (N_TF < 1)
-  bool check_entry = true;              // the action chosen on entering a macro-state passes the flow's test too
-  bool flow_only_in_rtf = true;         // pi_TF takes control only inside R_TF (else Table 1's test everywhere)
-  std::optional<long long> macro_timeout;  // S steps a macro action may last in one macro-state; empty = auto, 0 = off
+  PiTfRule pi_tf = PiTfRule::safe;  // safe: pi_TF never picks an action that collides at once (N_TF < 1)
+  bool check_entry = true;          // the action chosen on entering a macro-state passes the flow's test too
+  bool flow_only_in_rtf = true;     // pi_TF takes control only inside R_TF (else Table 1's test everywhere)
+  std::optional<long long>
+      macro_timeout;  // S steps a macro action may last in one macro-state; empty = auto, 0 = off
 };
 
 struct LearningConfig {
   Algorithm algorithm = Algorithm::cfq;
-  double gamma = 0.99;                  // per time unit
-  std::optional<double> time_unit;      // s; empty = auto (cell size / speed; grid world: one step)
+  double gamma = 0.99;              // per time unit
+  std::optional<double> time_unit;  // s; empty = auto (cell size / speed; grid world: one step)
   ScheduleConfig alpha{0.3, 0.9999};
   ScheduleConfig epsilon{0.2, 0.99975};
   FlowConfig flow;
@@ -171,7 +173,7 @@ struct ExperimentConfig {
   int block = 50;
   long long max_steps = 20'000;
   int final_window = 500;
-  int threads = 0;                      // 0 = all cores
+  int threads = 0;  // 0 = all cores
   ReferenceConfig reference;
 };
 
@@ -183,8 +185,8 @@ struct OutputConfig {
 
 struct Scenario {
   std::string name;
-  std::string variant;                  // the variant's name; the scenario's name when it has none
-  std::string source_file;              // the file it was loaded from
+  std::string variant;      // the variant's name; the scenario's name when it has none
+  std::string source_file;  // the file it was loaded from
   std::uint64_t seed = 1;
   WorldConfig world;
   Region goal;

@@ -1,5 +1,5 @@
-// A YAML document as a tree whose every node remembers the file, line and column it came from, so that an error
-// found after includes, variants and --set overrides are merged still points at the right place.
+// A YAML document as a tree whose every node remembers the file, line and column it came from, so that an
+// error found after includes, variants and --set overrides are merged still points at the right place.
 #pragma once
 
 #include <filesystem>
@@ -44,8 +44,8 @@ struct Node::Entry {
 // Parses YAML text; a syntax error becomes a ScenarioError at the parser's mark. `file` names the source.
 [[nodiscard]] Node parse_yaml(const std::string& text, const std::string& file);
 
-// Reads and parses a file, then resolves its top-level `include:` (relative to the file, recursively, with cycle
-// detection): the file is deep-merged over what it includes.
+// Reads and parses a file, then resolves its top-level `include:` (relative to the file, recursively, with
+// cycle detection): the file is deep-merged over what it includes.
 [[nodiscard]] Node load_document(const std::filesystem::path& file);
 
 // Deep merge: maps merge key by key, anything else in `over` replaces what is in `base`.

@@ -1,5 +1,5 @@
-// The effective scenario as YAML, every default filled, numbers to 17 significant digits: loading the text gives the
-// same structs again (the runner writes it next to each result as config.yaml).
+// The effective scenario as YAML, every default filled, numbers to 17 significant digits: loading the text
+// gives the same structs again (the runner writes it next to each result as config.yaml).
 #pragma once
 
 #include <string>

@@ -10,9 +10,10 @@
 
 namespace cfq::scenario {
 
-// Loads a scenario file and returns one validated Scenario per variant (or the scenario itself when it has none).
-// Resolves `include:`, deep-merges each variant over the rest of the file, then applies the `KEY.PATH=VALUE`
-// overrides (so that they win over variants), then validates. Throws ScenarioError on any problem.
+// Loads a scenario file and returns one validated Scenario per variant (or the scenario itself when it has
+// none). Resolves `include:`, deep-merges each variant over the rest of the file, then applies the
+// `KEY.PATH=VALUE` overrides (so that they win over variants), then validates. Throws ScenarioError on any
+// problem.
 [[nodiscard]] std::vector<Scenario> load_scenarios(const std::filesystem::path& file,
                                                    const std::vector<std::string>& overrides = {});
 

@@ -14,7 +14,9 @@ struct GreyImage {
   int max_value = 255;
   std::vector<std::uint16_t> pixels;  // row-major, row 0 at the TOP as in the file
 
-  [[nodiscard]] std::uint16_t at(int col, int row) const { return pixels[static_cast<std::size_t>(row) * width + col]; }
+  [[nodiscard]] std::uint16_t at(int col, int row) const {
+    return pixels[static_cast<std::size_t>(row) * width + col];
+  }
 };
 
 // Throws std::runtime_error with the reason when the file is missing or not a valid PGM.

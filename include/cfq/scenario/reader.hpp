@@ -1,5 +1,6 @@
-// Typed, validated access to a located YAML map. Every lookup records the key as known, so that finish() can reject
-// an unknown key and suggest the nearest known one. Every failure is a ScenarioError at the offending node.
+// Typed, validated access to a located YAML map. Every lookup records the key as known, so that finish() can
+// reject an unknown key and suggest the nearest known one. Every failure is a ScenarioError at the offending
+// node.
 #pragma once
 
 #include <cstdint>
@@ -29,8 +30,8 @@ struct Range {
 inline constexpr Range any_number{};
 inline constexpr Range non_negative{0.0, 1e308, false, false};
 inline constexpr Range positive{0.0, 1e308, true, false};
-inline constexpr Range unit_interval{0.0, 1.0, false, false};     // [0, 1]
-inline constexpr Range half_open_unit{0.0, 1.0, true, false};     // (0, 1]
+inline constexpr Range unit_interval{0.0, 1.0, false, false};  // [0, 1]
+inline constexpr Range half_open_unit{0.0, 1.0, true, false};  // (0, 1]
 
 [[noreturn]] void fail(const Node& node, const std::string& path, const std::string& message);
 

@@ -1,9 +1,9 @@
-// The X level of the paper: a Box2D 2.4 world seen from above (zero gravity). The robot is a dynamic disc with fixed
-// rotation that tracks the commanded velocity through limited traction: each physics substep it receives the
-// impulse J = m (v_cmd - v), clamped to |J| <= mu m g dt with mu the friction of the patch under its centre (the
-// equivalent of a b2FrictionJoint with maxForce = mu m g). On mu 0.8 it reaches a 1 m/s command in about 0.13 s;
-// on oil (mu 0.05) it accelerates, brakes and turns at 0.49 m/s^2: it lags, drifts and overshoots.
-// docs/physics.md derives the model and the step semantics.
+// The X level of the paper: a Box2D 2.4 world seen from above (zero gravity). The robot is a dynamic disc
+// with fixed rotation that tracks the commanded velocity through limited traction: each physics substep it
+// receives the impulse J = m (v_cmd - v), clamped to |J| <= mu m g dt with mu the friction of the patch under
+// its centre (the equivalent of a b2FrictionJoint with maxForce = mu m g). On mu 0.8 it reaches a 1 m/s
+// command in about 0.13 s; on oil (mu 0.05) it accelerates, brakes and turns at 0.49 m/s^2: it lags, drifts
+// and overshoots. docs/physics.md derives the model and the step semantics.
 #pragma once
 
 #include <box2d/box2d.h>
@@ -20,8 +20,9 @@ class Box2DWorld final : public Environment {
   Box2DWorld(std::shared_ptr<const Layout> layout, long long max_steps);
   ~Box2DWorld() override;
 
-  // Box2D builds its contact-function table lazily on the first contact, which races when worlds are first used
-  // in several threads at once. Every constructor calls this once (std::call_once) before building its world.
+  // Box2D builds its contact-function table lazily on the first contact, which races when worlds are first
+  // used in several threads at once. Every constructor calls this once (std::call_once) before building its
+  // world.
   static void prepare_for_threads();
 
   [[nodiscard]] const b2World& physics() const { return *world_; }

@@ -1,6 +1,7 @@
-// The one environment interface of both backends (Gymnasium's reset/step, OpenSpiel's ApplyAction/DoApplyAction):
-// the public step() is non-virtual, counts steps and applies the cap in one place, then calls the backend's
-// do_step(). One call of step() is one S-level decision of the paper: a velocity command held over an interval.
+// The one environment interface of both backends (Gymnasium's reset/step, OpenSpiel's
+// ApplyAction/DoApplyAction): the public step() is non-virtual, counts steps and applies the cap in one
+// place, then calls the backend's do_step(). One call of step() is one S-level decision of the paper: a
+// velocity command held over an interval.
 #pragma once
 
 #include <cstdint>
@@ -22,14 +23,14 @@ struct Observation {
 
 struct StepResult {
   Observation observation;
-  // Eq. 4: the reward integrated over the interval and discounted from the start of the step, the sum over physics
-  // substeps of gamma^((t_k - t_n) / time_unit) * r(x(t_k)) * dt, plus the discounted event costs.
+  // Eq. 4: the reward integrated over the interval and discounted from the start of the step, the sum over
+  // physics substeps of gamma^((t_k - t_n) / time_unit) * r(x(t_k)) * dt, plus the discounted event costs.
   double reward = 0.0;
-  double discount = 1.0;  // gamma^(tau / time_unit), for bootstrapping
-  double tau = 0.0;       // the interval, in seconds (grid world: 1 step)
-  bool collided = false;  // the move was blocked (grid) or the robot touched a wall (Box2D) during the step
-  int contacts = 0;       // contacts that began during the step
-  bool restarted = false; // a reset_to_start patch (a cliff) put the robot back at a start pose
+  double discount = 1.0;    // gamma^(tau / time_unit), for bootstrapping
+  double tau = 0.0;         // the interval, in seconds (grid world: 1 step)
+  bool collided = false;    // the move was blocked (grid) or the robot touched a wall (Box2D) during the step
+  int contacts = 0;         // contacts that began during the step
+  bool restarted = false;   // a reset_to_start patch (a cliff) put the robot back at a start pose
   bool terminated = false;  // the goal was reached: the task ended
   bool truncated = false;   // the step cap was reached: cut off, never reported as terminated
 };
@@ -41,12 +42,13 @@ class Environment {
   Environment(const Environment&) = delete;
   Environment& operator=(const Environment&) = delete;
 
-  // Starts an episode. With a seed, the environment's engine is reseeded first (as Gymnasium's reset(seed)); without,
-  // it continues its stream.
+  // Starts an episode. With a seed, the environment's engine is reseeded first (as Gymnasium's reset(seed));
+  // without, it continues its stream.
   Observation reset(std::optional<std::uint64_t> seed = std::nullopt);
   // Starts an episode at a given position, at rest (for the flow's random walks, which start anywhere).
   Observation reset_at(const Vec2& position);
-  // Defined here so that a call through a final backend's type inlines and devirtualises do_step (the hot loop).
+  // Defined here so that a call through a final backend's type inlines and devirtualises do_step (the hot
+  // loop).
   StepResult step(int action) {
     check_action(action);
     StepResult result = do_step(action, random_);
@@ -79,8 +81,8 @@ class Environment {
   Observation observation_;
 };
 
-// The backend the scenario names, capped at experiment.max_steps. Its engine starts from the scenario's seed until a
-// reset gives another.
+// The backend the scenario names, capped at experiment.max_steps. Its engine starts from the scenario's seed
+// until a reset gives another.
 [[nodiscard]] std::unique_ptr<Environment> make_environment(std::shared_ptr<const Layout> layout);
 
 }  // namespace cfq::world

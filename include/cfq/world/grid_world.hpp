@@ -1,7 +1,7 @@
 // The paper's discrete simulation (Section 5) on the S lattice: a move goes to the neighbour in the action's
-// direction; a move into a wall cell, past the border, or diagonally past a wall corner leaves the agent where it was
-// and counts as a collision. With probability `slip` (the patch's, else physics.slip) the executed direction is one of
-// the other |A| - 1, uniformly. One step is one time unit.
+// direction; a move into a wall cell, past the border, or diagonally past a wall corner leaves the agent
+// where it was and counts as a collision. With probability `slip` (the patch's, else physics.slip) the
+// executed direction is one of the other |A| - 1, uniformly. One step is one time unit.
 #pragma once
 
 #include <vector>

@@ -1,5 +1,5 @@
-// What every backend and learner of one scenario shares, computed once: the lattice, its free cells, the goal and
-// patch of each cell, the cells an episode may start from, and the time unit of discounting.
+// What every backend and learner of one scenario shares, computed once: the lattice, its free cells, the goal
+// and patch of each cell, the cells an episode may start from, and the time unit of discounting.
 #pragma once
 
 #include <vector>
@@ -24,14 +24,15 @@ class Layout {
 
   [[nodiscard]] bool is_goal_cell(int cell) const { return goal_cell_[cell] != 0; }
   [[nodiscard]] const std::vector<int>& goal_cells() const { return goal_cells_; }
-  // The patch (index into world.ground.patches) holding the cell's centre, or -1 for the floor. The first listed wins.
+  // The patch (index into world.ground.patches) holding the cell's centre, or -1 for the floor. The first
+  // listed wins.
   [[nodiscard]] int patch_of_cell(int cell) const { return patch_of_cell_[cell]; }
   // The patch holding the point, or -1; the first listed wins.
   [[nodiscard]] int patch_at(const Vec2& p) const;
   [[nodiscard]] double friction_at_patch(int patch) const;
 
-  // Cells an episode may start from (start.random: free): free, outside the goal, from which the goal is reachable,
-  // and on the Box2D backend with room for the robot's disc.
+  // Cells an episode may start from (start.random: free): free, outside the goal, from which the goal is
+  // reachable, and on the Box2D backend with room for the robot's disc.
   [[nodiscard]] const std::vector<int>& start_cells() const { return start_cells_; }
   [[nodiscard]] Vec2 sample_start(core::Random& random) const;
 
