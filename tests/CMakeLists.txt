@@ -63,3 +63,6 @@ cfq_cli_test(simulate.learnt 0 "wrote .*learnt.csv: 2 episodes, [0-9]+ decisions
              --policy ${CMAKE_CURRENT_BINARY_DIR}/run-small/tables/cfq-16 --episodes 2
              --trace ${CMAKE_CURRENT_BINARY_DIR}/learnt.csv)
 set_tests_properties(cli.simulate.learnt PROPERTIES DEPENDS cli.run.small)
+add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check.sh ${PROJECT_BINARY_DIR}
+                                           ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.find_package PROPERTIES PASS_REGULAR_EXPRESSION "cells 10000")

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <thread>
 
 #include "cfq/world/environment.hpp"
 #include "support/layouts.hpp"
@@ -106,4 +107,23 @@ TEST_CASE("conformance: terminated only in the goal, and no NaN or infinite valu
     }
     CHECK(terminations >= 10);  // the suite saw real terminations
   }
+}
+
+TEST_CASE("conformance: Box2D worlds in two threads at once give the same trajectories as one by one",
+          "[world][conformance][box2d]") {
+  const auto layout = test::house_layout({"experiment.max_steps=400"});
+  const auto walk = [&](std::uint64_t seed) {
+    const auto env = world::make_environment(layout);
+    return random_walk(*env, seed, 2).values;
+  };
+  const std::vector<double> first = walk(31);
+  const std::vector<double> second = walk(32);
+  std::vector<double> parallel_first;
+  std::vector<double> parallel_second;
+  std::thread a([&] { parallel_first = walk(31); });
+  std::thread b([&] { parallel_second = walk(32); });
+  a.join();
+  b.join();
+  CHECK(parallel_first == first);
+  CHECK(parallel_second == second);
 }
