@@ -69,7 +69,9 @@ def plot_curves(out, summary, written):
         x = [p["block_end_episode"] for p in curve]
         y = [p["mean_steps"] for p in curve]
         e = [p["mean_steps_stderr"] for p in curve]
-        label = f'{variant["name"]} ({variant["algorithm"]}, |M|={variant["macro_states"]})'
+        on_cells = variant["algorithm"] in ("q", "planner")
+        size = f'|S|={variant["states"]}' if on_cells else f'|M|={variant["macro_states"]}'
+        label = f'{variant["name"]} ({variant["algorithm"]}, {size})'
         line, = ax.plot(x, y, label=label, linewidth=1.2)
         ax.fill_between(x, [a - b for a, b in zip(y, e)], [a + b for a, b in zip(y, e)], color=line.get_color(),
                         alpha=0.25, linewidth=0)
