@@ -214,6 +214,7 @@ def plot_comparison(dir_, outs, written):
             ax.bar(xs, values, width, yerr=errors, label=ground, capsize=3)
             ax.set_ylabel(label)
     for ax in axes:
+        ax.set_yscale("symlog", linthresh=1.0)  # the learners span three orders of magnitude
         ax.set_xticks(range(len(names)))
         ax.set_xticklabels(names, rotation=30, ha="right")
         ax.grid(True, axis="y", alpha=0.3)
