@@ -52,7 +52,7 @@ cfq_cli_test(simulate.trace 0 "wrote .*trace.csv: 2 episodes"
 cfq_cli_test(flow 0 "wrote .*flow/flow.txt, n_tf_mean.csv, r_tf.csv: [0-9]+ of 8876 free cells in R_TF"
              flow ${SCENARIOS}/house.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/flow)
 cfq_cli_test(run.small 0 "figures/curves.png"
-             run ${SCENARIOS}/house.yaml --runs 2 --episodes 30 --threads 2 --quiet --set physics.backend=grid
+             run ${SCENARIOS}/house.yaml --runs 2 --episodes 300 --threads 2 --quiet --set physics.backend=grid
              --out ${CMAKE_CURRENT_BINARY_DIR}/run-small)
 cfq_cli_test(compare 0 "compare.png"
              compare ${SCENARIOS}/slippery/normal.yaml ${SCENARIOS}/slippery/oil.yaml --runs 1 --episodes 4 --quiet

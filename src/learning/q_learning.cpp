@@ -14,11 +14,6 @@ QLearning::QLearning(int num_states, int num_actions, Schedule alpha, Schedule e
     throw std::invalid_argument("Q-learning needs at least one state and action");
 }
 
-void QLearning::update(int state, int action, const world::StepResult& step, double alpha) {
-  const double bootstrap = step.terminated ? 0.0 : step.discount * max_value(q_, step.observation.cell);
-  q_(state, action) += alpha * (step.reward + bootstrap - q_(state, action));
-}
-
 template <class Env>
 EpisodeStats QLearning::run(Env& environment, core::Random& random, double alpha, double epsilon,
                             bool learn) {

@@ -9,7 +9,10 @@
 namespace cfq::world {
 
 Environment::Environment(std::shared_ptr<const Layout> layout, long long max_steps)
-    : layout_(std::move(layout)), max_steps_(max_steps), random_(layout_->scenario().seed) {
+    : layout_(std::move(layout)),
+      num_actions_(layout_->lattice().num_actions()),
+      max_steps_(max_steps),
+      random_(layout_->scenario().seed) {
   if (max_steps_ < 1) throw std::invalid_argument("max_steps must be >= 1");
 }
 
@@ -26,11 +29,8 @@ Observation Environment::reset_at(const Vec2& position) {
   return observation_;
 }
 
-void Environment::check_action(int action) const {
-  if (action < 0 || action >= num_actions()) {
-    throw std::out_of_range("action " + std::to_string(action) + " is not in [0, " +
-                            std::to_string(num_actions()) + ")");
-  }
+void Environment::reject_action(int action) const {
+  throw std::out_of_range("action " + std::to_string(action) + " is not in [0, " + std::to_string(num_actions()) + ")");
 }
 
 std::unique_ptr<Environment> make_environment(std::shared_ptr<const Layout> layout) {

@@ -8,16 +8,26 @@ GridWorld::GridWorld(std::shared_ptr<const Layout> layout, long long max_steps)
     : Environment(std::move(layout), max_steps),
       lattice_(this->layout().lattice()),
       free_space_(this->layout().free_space()),
-      gamma_(this->layout().gamma()) {
+      gamma_(this->layout().gamma()),
+      moves_(free_space_.move_table()),
+      num_actions_(lattice_.num_actions()),
+      collision_cost_(this->layout().scenario().reward.collision_cost),
+      goal_reward_(this->layout().scenario().reward.goal_reward) {
   const scenario::Scenario& s = this->layout().scenario();
   const int n = lattice_.num_cells();
   slip_.resize(n);
   step_reward_.resize(n);
+  centre_.resize(n);
+  patch_.resize(n);
+  goal_.resize(n);
   for (int cell = 0; cell < n; ++cell) {
     const int patch = this->layout().patch_of_cell(cell);
     const scenario::Patch* p = patch < 0 ? nullptr : &s.world.ground.patches[patch];
     slip_[cell] = p != nullptr && p->slip ? *p->slip : s.physics.slip;
     step_reward_[cell] = -(s.reward.time_cost + (p != nullptr ? p->cost_rate : 0.0));
+    centre_[cell] = lattice_.centre(cell);
+    patch_[cell] = patch;
+    goal_[cell] = this->layout().is_goal_cell(cell) ? 1 : 0;
   }
 }
 
@@ -29,9 +39,9 @@ void GridWorld::place(const Vec2& position) {
 
 Observation GridWorld::observe() const {
   Observation o;
-  o.position = lattice_.centre(cell_);
+  o.position = centre_[cell_];
   o.cell = cell_;
-  o.patch = layout().patch_of_cell(cell_);
+  o.patch = patch_[cell_];
   o.time = time_;
   return o;
 }
@@ -49,11 +59,9 @@ Observation GridWorld::do_reset_at(const Vec2& position) {
 }
 
 StepResult GridWorld::do_step(int action, core::Random& random) {
-  const auto& reward = layout().scenario().reward;
-  const int num_actions = lattice_.num_actions();
   int executed = action;
   if (const double slip = slip_[cell_]; slip > 0.0 && random.bernoulli(slip)) {
-    const int other = static_cast<int>(random.below(static_cast<std::uint32_t>(num_actions - 1)));
+    const int other = static_cast<int>(random.below(static_cast<std::uint32_t>(num_actions_ - 1)));
     executed = other >= action ? other + 1 : other;
   }
   StepResult result;
@@ -62,16 +70,16 @@ StepResult GridWorld::do_step(int action, core::Random& random) {
   result.tau = 1.0;
   result.discount = gamma_;
   time_ += 1.0;
-  const int target = free_space_.move_target(cell_, executed);
+  const int target = moves_[static_cast<std::size_t>(cell_) * num_actions_ + executed];
   if (target < 0) {
     result.collided = true;
     result.contacts = 1;
-    result.reward -= reward.collision_cost * gamma_;
+    result.reward -= collision_cost_ * gamma_;
   } else {
-    const int before = layout().patch_of_cell(cell_);
+    const int before = patch_[cell_];
     cell_ = target;
-    const int after = layout().patch_of_cell(cell_);
-    if (after >= 0 && after != before) {
+    const int after = patch_[cell_];
+    if (after >= 0 && after != before) [[unlikely]] {
       const scenario::Patch& patch = layout().scenario().world.ground.patches[after];
       result.reward -= patch.entry_cost * gamma_;
       if (patch.reset_to_start) {
@@ -80,11 +88,15 @@ StepResult GridWorld::do_step(int action, core::Random& random) {
       }
     }
   }
-  if (layout().is_goal_cell(cell_)) {
+  if (goal_[cell_] != 0) {
     result.terminated = true;
-    result.reward += reward.goal_reward * gamma_;
+    result.reward += goal_reward_ * gamma_;
   }
-  result.observation = observe();
+  // Filled in place: the step's observation is read at every decision.
+  result.observation.position = centre_[cell_];
+  result.observation.cell = cell_;
+  result.observation.patch = patch_[cell_];
+  result.observation.time = time_;
   return result;
 }
 

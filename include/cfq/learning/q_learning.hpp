@@ -24,7 +24,10 @@ class QLearning final : public Agent {
   [[nodiscard]] std::string_view name() const override { return "q"; }
 
   // Eq. 4 for one step.
-  void update(int state, int action, const world::StepResult& step, double alpha);
+  void update(int state, int action, const world::StepResult& step, double alpha) {
+    const double bootstrap = step.terminated ? 0.0 : step.discount * max_value(q_, step.observation.cell);
+    q_(state, action) += alpha * (step.reward + bootstrap - q_(state, action));
+  }
 
   [[nodiscard]] const QTable& q() const { return q_; }
   [[nodiscard]] QTable& q() { return q_; }

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <filesystem>
 #include <string_view>
 
@@ -15,14 +16,40 @@ using QTable = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowM
 using QRow = Eigen::Block<const QTable, 1, Eigen::Dynamic, true>;
 
 // An action of maximal value, chosen uniformly among equal maxima (never "the first index": with a
-// zero-initialised table that would send every agent along action 0).
-[[nodiscard]] int greedy_action(const QTable& q, int state, core::Random& random);
+// zero-initialised table that would send every agent along action 0). Inline: it runs at every decision.
+[[nodiscard]] inline int greedy_action(const QTable& q, int state, core::Random& random) {
+  const double* row = q.data() + static_cast<Eigen::Index>(state) * q.cols();
+  const int n = static_cast<int>(q.cols());
+  double best = row[0];
+  int best_action = 0;
+  int ties = 1;
+  // One pass, reservoir sampling among the maxima: each of k tied actions is kept with probability 1/k.
+  for (int a = 1; a < n; ++a) {
+    if (row[a] > best) {
+      best = row[a];
+      best_action = a;
+      ties = 1;
+    } else if (row[a] == best) {
+      ++ties;
+      if (random.below(static_cast<std::uint32_t>(ties)) == 0) best_action = a;
+    }
+  }
+  return best_action;
+}
 
 // With probability epsilon a uniformly random action, else greedy_action.
-[[nodiscard]] int epsilon_greedy(const QTable& q, int state, double epsilon, core::Random& random);
+[[nodiscard]] inline int epsilon_greedy(const QTable& q, int state, double epsilon, core::Random& random) {
+  if (epsilon > 0.0 && random.bernoulli(epsilon)) {
+    return static_cast<int>(random.below(static_cast<std::uint32_t>(q.cols())));
+  }
+  return greedy_action(q, state, random);
+}
 
 [[nodiscard]] inline double max_value(const QTable& q, int state) {
-  return q.row(state).maxCoeff();
+  const double* row = q.data() + static_cast<Eigen::Index>(state) * q.cols();
+  double best = row[0];
+  for (Eigen::Index a = 1; a < q.cols(); ++a) best = std::max(best, row[a]);
+  return best;
 }
 
 // A table as text: the line `cfq-table 1 KIND ROWS COLS`, then one line of values per row, 17 significant

@@ -50,7 +50,7 @@ class Environment {
   // Defined here so that a call through a final backend's type inlines and devirtualises do_step (the hot
   // loop).
   StepResult step(int action) {
-    check_action(action);
+    if (action < 0 || action >= num_actions_) [[unlikely]] reject_action(action);
     StepResult result = do_step(action, random_);
     ++steps_;
     // Truncation only where the task did not end: a goal reached on the last allowed step is a termination.
@@ -72,9 +72,10 @@ class Environment {
   virtual StepResult do_step(int action, core::Random& random) = 0;
 
  private:
-  void check_action(int action) const;
+  [[noreturn]] void reject_action(int action) const;
 
   std::shared_ptr<const Layout> layout_;
+  int num_actions_;
   long long max_steps_;
   long long steps_ = 0;
   core::Random random_;

@@ -29,7 +29,16 @@ class GridWorld final : public Environment {
   const discretisation::FreeSpace& free_space_;
   std::vector<double> slip_;         // per cell
   std::vector<double> step_reward_;  // per cell: -(time_cost + cost_rate of its patch) for one step
+  // Per cell, copied out of the layout so that a step reads them from one place: its centre, its patch, whether it
+  // is a goal cell.
+  std::vector<Vec2> centre_;
+  std::vector<int> patch_;
+  std::vector<std::uint8_t> goal_;
   double gamma_;
+  const std::vector<int>& moves_;  // the free space's move table
+  int num_actions_;
+  double collision_cost_;
+  double goal_reward_;
   int cell_ = -1;
   double time_ = 0.0;
 };
