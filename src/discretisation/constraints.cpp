@@ -93,14 +93,8 @@ LevelReport check_cells(const Lattice& lattice, const FreeSpace& free_space) {
 // C1, first half: the macro-state's cells (free and wall) form a convex region of the lattice.
 bool is_compact(const Lattice& lattice, const std::vector<int>& cells, std::string& why) {
   if (lattice.kind() != LatticeKind::hex6) {
-    int cmin = lattice.cols(), cmax = -1, rmin = lattice.rows(), rmax = -1;
-    for (const int c : cells) {
-      cmin = std::min(cmin, lattice.col_of(c));
-      cmax = std::max(cmax, lattice.col_of(c));
-      rmin = std::min(rmin, lattice.row_of(c));
-      rmax = std::max(rmax, lattice.row_of(c));
-    }
-    const long long box = static_cast<long long>(cmax - cmin + 1) * (rmax - rmin + 1);
+    const CellBox bounds = bounding_box(lattice, cells);
+    const long long box = static_cast<long long>(bounds.cols()) * bounds.rows();
     if (box == static_cast<long long>(cells.size())) return true;
     why = "its " + std::to_string(cells.size()) + " cells are not a rectangle (bounding box of " +
           std::to_string(box) + " cells)";

@@ -1,5 +1,6 @@
 #include "cfq/discretisation/lattice.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -208,6 +209,18 @@ double Lattice::cell_area() const {
   // A regular hexagon of unit pitch has area sqrt(3)/2, and the map to world coordinates scales areas by
   // pitch_x * pitch_y / (sqrt(3)/2): every lattice kind tiles one pitch_x * pitch_y rectangle per cell.
   return pitch_x_ * pitch_y_;
+}
+
+CellBox bounding_box(const Lattice& lattice, const std::vector<int>& cells) {
+  if (cells.empty()) return {};
+  CellBox box{lattice.cols(), -1, lattice.rows(), -1};
+  for (const int c : cells) {
+    box.col_min = std::min(box.col_min, lattice.col_of(c));
+    box.col_max = std::max(box.col_max, lattice.col_of(c));
+    box.row_min = std::min(box.row_min, lattice.row_of(c));
+    box.row_max = std::max(box.row_max, lattice.row_of(c));
+  }
+  return box;
 }
 
 }  // namespace cfq::discretisation

@@ -5,29 +5,13 @@
 #include <sstream>
 
 #include "cfq/core/atomic_file.hpp"
+#include "cfq/experiment/outputs.hpp"
 
 namespace cfq::experiment {
 
 namespace {
 
 constexpr const char* algorithm_names[] = {"q", "coarse-q", "cfq", "cfq-online", "planner"};
-
-struct Stat {
-  double mean = 0.0;
-  double error = 0.0;
-};
-
-Stat final_stat(const VariantResult& v, double EpisodeMeans::*member) {
-  Stat s;
-  const double n = static_cast<double>(v.runs.size());
-  for (const RunRecord& r : v.runs) s.mean += r.final_window.*member / n;
-  if (v.runs.size() > 1) {
-    double squares = 0.0;
-    for (const RunRecord& r : v.runs) squares += std::pow(r.final_window.*member - s.mean, 2.0);
-    s.error = std::sqrt(squares / (n - 1.0) / n);
-  }
-  return s;
-}
 
 std::string number(double v) {
   char text[32];
@@ -46,9 +30,9 @@ void write_comparison(const std::vector<GroundResult>& grounds, const std::files
         "| --- | --- | --- | ---: | ---: | ---: |\n";
   for (const GroundResult& g : grounds) {
     for (const VariantResult& v : g.result.variants) {
-      const Stat time = final_stat(v, &EpisodeMeans::time);
-      const Stat collisions = final_stat(v, &EpisodeMeans::collisions);
-      const Stat steps = final_stat(v, &EpisodeMeans::steps);
+      const MeanError time = final_mean(v, &EpisodeMeans::time);
+      const MeanError collisions = final_mean(v, &EpisodeMeans::collisions);
+      const MeanError steps = final_mean(v, &EpisodeMeans::steps);
       const char* algorithm = algorithm_names[static_cast<int>(v.scenario.learning.algorithm)];
       csv << g.ground << ',' << v.scenario.variant << ',' << algorithm << ',' << number(time.mean) << ','
           << number(time.error) << ',' << number(collisions.mean) << ',' << number(collisions.error) << ','

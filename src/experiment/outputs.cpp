@@ -20,29 +20,19 @@ std::string format(double v) {
   return text;
 }
 
-struct MeanError {
-  double mean = 0.0;
-  double stderr_ = 0.0;
-};
-
-// Mean and standard error of the mean over runs.
+// Mean and standard error over runs of one value of each run.
 template <class Value>
 MeanError over_runs(const std::vector<RunRecord>& runs, Value value) {
-  MeanError m;
-  if (runs.empty()) return m;
-  for (const RunRecord& r : runs) m.mean += value(r);
-  m.mean /= static_cast<double>(runs.size());
-  if (runs.size() < 2) return m;
-  double squares = 0.0;
-  for (const RunRecord& r : runs) squares += (value(r) - m.mean) * (value(r) - m.mean);
-  m.stderr_ = std::sqrt(squares / static_cast<double>(runs.size() - 1) / static_cast<double>(runs.size()));
-  return m;
+  std::vector<double> values;
+  values.reserve(runs.size());
+  for (const RunRecord& r : runs) values.push_back(value(r));
+  return mean_and_error(values);
 }
 
 nlohmann::json means_json(const std::vector<RunRecord>& runs, const EpisodeMeans RunRecord::*window) {
   const auto field = [&](double EpisodeMeans::*member) {
     const MeanError m = over_runs(runs, [&](const RunRecord& r) { return (r.*window).*member; });
-    return std::make_pair(m.mean, m.stderr_);
+    return std::make_pair(m.mean, m.error);
   };
   nlohmann::json j;
   for (const auto& [key, member] :
@@ -69,13 +59,13 @@ nlohmann::json curve_json(const VariantResult& v) {
     const MeanError collisions = block(&EpisodeMeans::collisions);
     curve.push_back({{"block_end_episode", v.runs.front().blocks[b].end_episode},
                      {"mean_steps", steps.mean},
-                     {"mean_steps_stderr", steps.stderr_},
+                     {"mean_steps_stderr", steps.error},
                      {"mean_time_s", time.mean},
-                     {"mean_time_s_stderr", time.stderr_},
+                     {"mean_time_s_stderr", time.error},
                      {"mean_return", reward.mean},
-                     {"mean_return_stderr", reward.stderr_},
+                     {"mean_return_stderr", reward.error},
                      {"collisions", collisions.mean},
-                     {"collisions_stderr", collisions.stderr_}});
+                     {"collisions_stderr", collisions.error}});
   }
   return curve;
 }
@@ -85,6 +75,23 @@ std::string algorithm_of(const scenario::Scenario& s) {
 }
 
 }  // namespace
+
+MeanError mean_and_error(const std::vector<double>& values) {
+  MeanError m;
+  if (values.empty()) return m;
+  const double n = static_cast<double>(values.size());
+  for (const double v : values) m.mean += v;
+  m.mean /= n;
+  if (values.size() < 2) return m;
+  double squares = 0.0;
+  for (const double v : values) squares += (v - m.mean) * (v - m.mean);
+  m.error = std::sqrt(squares / (n - 1.0) / n);
+  return m;
+}
+
+MeanError final_mean(const VariantResult& variant, double EpisodeMeans::*member) {
+  return over_runs(variant.runs, [member](const RunRecord& r) { return r.final_window.*member; });
+}
 
 void write_cell_map(const world::Layout& layout, const discretisation::MacroStates& macro_states,
                     const learning::QTable& q, bool on_cells, const std::filesystem::path& file) {
@@ -138,11 +145,9 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
     nlohmann::json reference = nlohmann::json::object();
     if (v.optimal_mean_steps) reference["optimal_mean_steps"] = *v.optimal_mean_steps;
     if (!v.best_q_runs.empty()) {
-      std::vector<RunRecord> as_runs(v.best_q_runs.size());
-      for (std::size_t r = 0; r < as_runs.size(); ++r) as_runs[r].final_window.steps = v.best_q_runs[r];
-      const MeanError best = over_runs(as_runs, [](const RunRecord& r) { return r.final_window.steps; });
+      const MeanError best = mean_and_error(v.best_q_runs);
       reference["best_q_mean_steps"] = best.mean;
-      reference["best_q_mean_steps_stderr"] = best.stderr_;
+      reference["best_q_mean_steps_stderr"] = best.error;
     }
     j["reference"] = reference;
     // Timing is the only part that differs between two runs of the same configuration.
@@ -177,9 +182,8 @@ std::string summary_table(const ExperimentResult& result) {
     if (v.optimal_mean_steps) reference = "opt " + format(std::round(*v.optimal_mean_steps * 10.0) / 10.0);
     char steps_text[48];
     char collisions_text[48];
-    std::snprintf(steps_text, sizeof steps_text, "%.1f +- %.1f", steps.mean, steps.stderr_);
-    std::snprintf(collisions_text, sizeof collisions_text, "%.2f +- %.2f", collisions.mean,
-                  collisions.stderr_);
+    std::snprintf(steps_text, sizeof steps_text, "%.1f +- %.1f", steps.mean, steps.error);
+    std::snprintf(collisions_text, sizeof collisions_text, "%.2f +- %.2f", collisions.mean, collisions.error);
     // Q-learning learns on S: its macro-states are not used.
     const bool on_cells = v.scenario.learning.algorithm == scenario::Algorithm::q ||
                           v.scenario.learning.algorithm == scenario::Algorithm::planner;

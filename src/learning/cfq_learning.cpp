@@ -11,14 +11,8 @@ std::vector<long long> automatic_macro_timeouts(const discretisation::Lattice& l
                                                 const discretisation::MacroStates& macro_states) {
   std::vector<long long> timeouts;
   for (const std::vector<int>& cells : macro_states.cells_of_each()) {
-    int cmin = lattice.cols(), cmax = -1, rmin = lattice.rows(), rmax = -1;
-    for (const int c : cells) {
-      cmin = std::min(cmin, lattice.col_of(c));
-      cmax = std::max(cmax, lattice.col_of(c));
-      rmin = std::min(rmin, lattice.row_of(c));
-      rmax = std::max(rmax, lattice.row_of(c));
-    }
-    timeouts.push_back(cells.empty() ? 0 : 2LL * ((cmax - cmin + 1) + (rmax - rmin + 1)));
+    const discretisation::CellBox box = discretisation::bounding_box(lattice, cells);
+    timeouts.push_back(cells.empty() ? 0 : 2LL * (box.cols() + box.rows()));
   }
   return timeouts;
 }

@@ -30,7 +30,8 @@ Observation Environment::reset_at(const Vec2& position) {
 }
 
 void Environment::reject_action(int action) const {
-  throw std::out_of_range("action " + std::to_string(action) + " is not in [0, " + std::to_string(num_actions()) + ")");
+  throw std::out_of_range("action " + std::to_string(action) + " is not in [0, " +
+                          std::to_string(num_actions()) + ")");
 }
 
 std::unique_ptr<Environment> make_environment(std::shared_ptr<const Layout> layout) {

@@ -81,4 +81,16 @@ class Lattice {
 
 [[nodiscard]] std::string_view lattice_name(LatticeKind kind);
 
+// The smallest range of columns and rows (inclusive) holding a set of cells, in lattice coordinates.
+struct CellBox {
+  int col_min = 0;
+  int col_max = -1;
+  int row_min = 0;
+  int row_max = -1;
+
+  [[nodiscard]] int cols() const { return col_max - col_min + 1; }
+  [[nodiscard]] int rows() const { return row_max - row_min + 1; }
+};
+[[nodiscard]] CellBox bounding_box(const Lattice& lattice, const std::vector<int>& cells);
+
 }  // namespace cfq::discretisation

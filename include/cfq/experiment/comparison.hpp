@@ -16,9 +16,8 @@ struct GroundResult {
 };
 
 // Writes (atomically) DIR/compare.csv: ground, variant, algorithm, then the final window's mean_time_s,
-// mean_time_s_stderr, collisions, collisions_stderr, mean_steps, mean_steps_stderr, reached (fraction of
-// final episodes not truncated is not kept: the step cap shows in the time) ; and DIR/compare.md, the same as
-// a table.
+// mean_time_s_stderr, collisions, collisions_stderr, mean_steps and mean_steps_stderr over runs; and
+// DIR/compare.md, the same as a Markdown table.
 void write_comparison(const std::vector<GroundResult>& grounds, const std::filesystem::path& dir);
 
 }  // namespace cfq::experiment

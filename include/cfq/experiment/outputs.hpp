@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "cfq/discretisation/macro_states.hpp"
 #include "cfq/experiment/runner.hpp"
@@ -11,6 +12,15 @@
 #include "cfq/world/layout.hpp"
 
 namespace cfq::experiment {
+
+// The mean of values and its standard error (0 for fewer than two values).
+struct MeanError {
+  double mean = 0.0;
+  double error = 0.0;
+};
+[[nodiscard]] MeanError mean_and_error(const std::vector<double>& values);
+// The same over a variant's runs, of one quantity of its final window.
+[[nodiscard]] MeanError final_mean(const VariantResult& variant, double EpisodeMeans::*member);
 
 // Greedy episodes of each variant's first run written to traces/VARIANT.csv.
 inline constexpr int sample_trajectories = 5;

@@ -50,7 +50,8 @@ class Environment {
   // Defined here so that a call through a final backend's type inlines and devirtualises do_step (the hot
   // loop).
   StepResult step(int action) {
-    if (action < 0 || action >= num_actions_) [[unlikely]] reject_action(action);
+    if (action < 0 || action >= num_actions_) [[unlikely]]
+      reject_action(action);
     StepResult result = do_step(action, random_);
     ++steps_;
     // Truncation only where the task did not end: a goal reached on the last allowed step is a termination.

@@ -29,8 +29,8 @@ class GridWorld final : public Environment {
   const discretisation::FreeSpace& free_space_;
   std::vector<double> slip_;         // per cell
   std::vector<double> step_reward_;  // per cell: -(time_cost + cost_rate of its patch) for one step
-  // Per cell, copied out of the layout so that a step reads them from one place: its centre, its patch, whether it
-  // is a goal cell.
+  // Per cell, copied out of the layout so that a step reads them from one place: its centre, its patch,
+  // whether it is a goal cell.
   std::vector<Vec2> centre_;
   std::vector<int> patch_;
   std::vector<std::uint8_t> goal_;
