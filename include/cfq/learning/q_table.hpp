@@ -13,7 +13,6 @@
 namespace cfq::learning {
 
 using QTable = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-using QRow = Eigen::Block<const QTable, 1, Eigen::Dynamic, true>;
 
 // An action of maximal value, chosen uniformly among equal maxima (never "the first index": with a
 // zero-initialised table that would send every agent along action 0). Inline: it runs at every decision.

@@ -27,7 +27,6 @@ class Box2DWorld final : public Environment {
 
   [[nodiscard]] const b2World& physics() const { return *world_; }
   [[nodiscard]] b2World& physics() { return *world_; }
-  [[nodiscard]] const b2Body& robot() const { return *robot_; }
   [[nodiscard]] long long substeps() const { return substeps_; }
 
  protected:
