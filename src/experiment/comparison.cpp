@@ -11,8 +11,6 @@ namespace cfq::experiment {
 
 namespace {
 
-constexpr const char* algorithm_names[] = {"q", "coarse-q", "cfq", "cfq-online", "planner"};
-
 std::string number(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", v);
@@ -33,13 +31,13 @@ void write_comparison(const std::vector<GroundResult>& grounds, const std::files
       const MeanError time = final_mean(v, &EpisodeMeans::time);
       const MeanError collisions = final_mean(v, &EpisodeMeans::collisions);
       const MeanError steps = final_mean(v, &EpisodeMeans::steps);
-      const char* algorithm = algorithm_names[static_cast<int>(v.scenario.learning.algorithm)];
+      const std::string algorithm(scenario::algorithm_name(v.scenario.learning.algorithm));
       csv << g.ground << ',' << v.scenario.variant << ',' << algorithm << ',' << number(time.mean) << ','
           << number(time.error) << ',' << number(collisions.mean) << ',' << number(collisions.error) << ','
           << number(steps.mean) << ',' << number(steps.error) << '\n';
       char row[256];
       std::snprintf(row, sizeof row, "| %s | %s | %s | %.1f +- %.1f | %.2f +- %.2f | %.0f +- %.0f |\n",
-                    g.ground.c_str(), v.scenario.variant.c_str(), algorithm, time.mean, time.error,
+                    g.ground.c_str(), v.scenario.variant.c_str(), algorithm.c_str(), time.mean, time.error,
                     collisions.mean, collisions.error, steps.mean, steps.error);
       md << row;
     }

@@ -12,8 +12,6 @@ namespace cfq::experiment {
 
 namespace {
 
-constexpr const char* algorithm_names[] = {"q", "coarse-q", "cfq", "cfq-online", "planner"};
-
 std::string format(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.10g", v);
@@ -71,7 +69,7 @@ nlohmann::json curve_json(const VariantResult& v) {
 }
 
 std::string algorithm_of(const scenario::Scenario& s) {
-  return algorithm_names[static_cast<int>(s.learning.algorithm)];
+  return std::string(scenario::algorithm_name(s.learning.algorithm));
 }
 
 }  // namespace

@@ -106,7 +106,6 @@ void world(std::ostringstream& out, const WorldConfig& w) {
 constexpr std::string_view backend_names[] = {"box2d", "grid"};
 constexpr std::string_view lattice_names[] = {"square8", "square4", "hex6"};
 constexpr std::string_view hold_names[] = {"until_transition", "fixed"};
-constexpr std::string_view algorithm_names[] = {"q", "coarse-q", "cfq", "cfq-online", "planner"};
 constexpr std::string_view source_names[] = {"exact", "learn", "file"};
 constexpr std::string_view rule_names[] = {"safe", "literal"};
 
@@ -151,8 +150,7 @@ void body(std::ostringstream& out, const Scenario& s) {
   out << "reward: {time_cost: " << number(w.time_cost) << ", collision_cost: " << number(w.collision_cost)
       << ", goal_reward: " << number(w.goal_reward) << "}\n";
   const LearningConfig& l = s.learning;
-  out << "learning:\n  algorithm: " << algorithm_names[static_cast<int>(l.algorithm)]
-      << "\n  gamma: " << number(l.gamma)
+  out << "learning:\n  algorithm: " << algorithm_name(l.algorithm) << "\n  gamma: " << number(l.gamma)
       << "\n  time_unit: " << (l.time_unit ? number(*l.time_unit) : std::string("auto"))
       << "\n  alpha: " << schedule(l.alpha) << "\n  epsilon: " << schedule(l.epsilon) << "\n";
   const FlowConfig& f = l.flow;

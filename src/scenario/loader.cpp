@@ -230,8 +230,8 @@ LearningConfig read_learning(const Node* node) {
   LearningConfig l;
   if (node == nullptr) return l;
   MapReader reader(*node, "learning");
-  l.algorithm = static_cast<Algorithm>(
-      reader.choice("algorithm", 2, {"q", "coarse-q", "cfq", "cfq-online", "planner"}));
+  l.algorithm =
+      static_cast<Algorithm>(reader.choice("algorithm", 2, {algorithm_names.begin(), algorithm_names.end()}));
   l.gamma = reader.number("gamma", 0.99, half_open_unit);
   if (const Node* unit = reader.optional("time_unit");
       unit != nullptr && !(unit->is_scalar() && unit->scalar == "auto")) {

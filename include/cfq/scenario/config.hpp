@@ -3,9 +3,11 @@
 // docs/scenario-format.md documents every field's key, default and meaning.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cfq/scenario/geometry.hpp"
@@ -122,6 +124,12 @@ struct ScheduleConfig {
 };
 
 enum class Algorithm { q, coarse_q, cfq, cfq_online, planner };
+// The names of the algorithms in the format, in the enum's order.
+inline constexpr std::array<std::string_view, 5> algorithm_names{"q", "coarse-q", "cfq", "cfq-online",
+                                                                 "planner"};
+[[nodiscard]] constexpr std::string_view algorithm_name(Algorithm algorithm) {
+  return algorithm_names[static_cast<std::size_t>(algorithm)];
+}
 enum class FlowSource { exact, learn, file };
 
 struct FlowConfig {
