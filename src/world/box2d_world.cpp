@@ -176,12 +176,6 @@ Observation Box2DWorld::observe() const {
   return o;
 }
 
-Observation Box2DWorld::do_reset(core::Random& random) {
-  time_ = 0.0;
-  place(layout().sample_start(random));
-  return observe();
-}
-
 Observation Box2DWorld::do_reset_at(const Vec2& position) {
   time_ = 0.0;
   place(position);

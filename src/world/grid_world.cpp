@@ -46,12 +46,6 @@ Observation GridWorld::observe() const {
   return o;
 }
 
-Observation GridWorld::do_reset(core::Random& random) {
-  time_ = 0.0;
-  place(layout().sample_start(random));
-  return observe();
-}
-
 Observation GridWorld::do_reset_at(const Vec2& position) {
   time_ = 0.0;
   place(position);

@@ -30,7 +30,6 @@ class Box2DWorld final : public Environment {
   [[nodiscard]] long long substeps() const { return substeps_; }
 
  protected:
-  Observation do_reset(core::Random& random) override;
   Observation do_reset_at(const Vec2& position) override;
   StepResult do_step(int action, core::Random& random) override;
 

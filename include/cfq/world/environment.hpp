@@ -68,7 +68,9 @@ class Environment {
   [[nodiscard]] const Observation& observation() const { return observation_; }
 
  protected:
-  virtual Observation do_reset(core::Random& random) = 0;
+  // A new episode at a start drawn from the layout's distribution; a backend only places the robot
+  // (do_reset_at). A decorator may override it to forward the draw instead.
+  virtual Observation do_reset(core::Random& random) { return do_reset_at(layout_->sample_start(random)); }
   virtual Observation do_reset_at(const Vec2& position) = 0;
   virtual StepResult do_step(int action, core::Random& random) = 0;
 

@@ -17,7 +17,6 @@ class GridWorld final : public Environment {
   [[nodiscard]] int cell() const { return cell_; }
 
  protected:
-  Observation do_reset(core::Random& random) override;
   Observation do_reset_at(const Vec2& position) override;
   StepResult do_step(int action, core::Random& random) override;
 
