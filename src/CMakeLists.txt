@@ -5,19 +5,24 @@ add_library(cfq
   scenario/error.cpp
   scenario/geometry.cpp
   scenario/loader.cpp
+  scenario/image.cpp
   scenario/maps.cpp
+  scenario/occupancy_grid.cpp
   scenario/pgm.cpp
   scenario/reader.cpp
+  discretisation/auto_partition.cpp
   discretisation/constraints.cpp
   discretisation/free_space.cpp
   discretisation/lattice.cpp
   discretisation/macro_states.cpp
+  discretisation/occupancy.cpp
   world/box2d_world.cpp
   world/environment.cpp
   world/grid_world.cpp
   world/layout.cpp
   world/sampling.cpp
   core/atomic_file.cpp
+  core/read_file.cpp
   experiment/comparison.cpp
   experiment/flow_maps.cpp
   experiment/outputs.cpp
@@ -42,3 +47,8 @@ target_include_directories(cfq PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/in
 target_link_libraries(cfq PUBLIC cfq_options Eigen3::Eigen box2d::box2d nlohmann_json::nlohmann_json
                                  OpenMP::OpenMP_CXX
                           PRIVATE yaml-cpp)
+
+# Map images in PNG are decoded by Debian's stb_image (header-only; the implementation is compiled once, in
+# scenario/image.cpp).
+find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+target_include_directories(cfq PRIVATE ${STB_INCLUDE_DIR})

@@ -5,6 +5,7 @@ add_executable(cfq_tests
   scenario/bad_corpus_test.cpp
   scenario/emit_test.cpp
   scenario/loader_test.cpp
+  scenario/occupancy_grid_test.cpp
   discretisation/constraints_test.cpp
   experiment/runner_test.cpp
   discretisation/free_space_test.cpp
@@ -20,7 +21,7 @@ add_executable(cfq_tests
   world/conformance_test.cpp
   world/grid_world_test.cpp
 )
-target_include_directories(cfq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(cfq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${STB_INCLUDE_DIR})
 target_link_libraries(cfq_tests PRIVATE cfq::cfq Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_compile_definitions(cfq_tests PRIVATE CFQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CFQ_BINARY_DIR="${PROJECT_BINARY_DIR}")
 catch_discover_tests(cfq_tests)

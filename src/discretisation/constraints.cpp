@@ -11,8 +11,10 @@ namespace cfq::discretisation {
 
 namespace {
 
-void offend(ConstraintCheck& check, std::string what) {
+void offend(ConstraintCheck& check, int state, std::string what) {
   check.holds = false;
+  if (check.offending_states.empty() || check.offending_states.back() != state)
+    check.offending_states.push_back(state);
   if (check.offenders.size() < max_offenders_listed) check.offenders.push_back(std::move(what));
 }
 
@@ -68,12 +70,13 @@ LevelReport check_cells(const Lattice& lattice, const FreeSpace& free_space) {
       const int n = lattice.neighbour(cell, a);
       if (n < 0) continue;
       if (angle_between(lattice.centre(n) - lattice.centre(cell), lattice.action_direction(a)) > tolerance) {
-        offend(report.c3, cell_name(lattice, cell) + " -> " + cell_name(lattice, n) + ": action " +
-                              std::string(lattice.action_name(a)) + " does not point to it");
+        offend(report.c3, cell,
+               cell_name(lattice, cell) + " -> " + cell_name(lattice, n) + ": action " +
+                   std::string(lattice.action_name(a)) + " does not point to it");
       }
       const int target = free_space.move_target(cell, a);
       if (target >= 0 && target != n)
-        offend(report.c2, cell_name(lattice, cell) + " moves to a non-neighbour");
+        offend(report.c2, cell, cell_name(lattice, cell) + " moves to a non-neighbour");
     }
   }
   report.c1.summary = std::string("every cell is a convex ") +
@@ -81,8 +84,9 @@ LevelReport check_cells(const Lattice& lattice, const FreeSpace& free_space) {
   report.c2.summary = "a move reaches one of the " + std::to_string(report.max_neighbours) +
                       " lattice neighbours (structural; the sampled part is cfq check --sample N)";
   if (report.max_neighbours > lattice.num_actions()) {
-    offend(report.c3, "a cell has " + std::to_string(report.max_neighbours) + " neighbours for " +
-                          std::to_string(lattice.num_actions()) + " actions");
+    offend(report.c3, -1,
+           "a cell has " + std::to_string(report.max_neighbours) + " neighbours for " +
+               std::to_string(lattice.num_actions()) + " actions");
   }
   report.c3.summary = "|A| = " + std::to_string(lattice.num_actions()) +
                       " >= " + std::to_string(report.max_neighbours) +
@@ -139,8 +143,9 @@ int count_components(const FreeSpace& free_space, const MacroStates& macro, int 
   return components;
 }
 
-LevelReport check_macro_states(const Lattice& lattice, const FreeSpace& free_space,
-                               const MacroStates& macro) {
+}  // namespace
+
+LevelReport check_macro_level(const Lattice& lattice, const FreeSpace& free_space, const MacroStates& macro) {
   LevelReport report;
   report.level = "M";
   report.states = macro.count();
@@ -167,10 +172,10 @@ LevelReport check_macro_states(const Lattice& lattice, const FreeSpace& free_spa
     ++report.free_states;
     centroid[m] /= free_cells[m];
     std::string why;
-    if (!is_compact(lattice, cells[m], why)) offend(report.c1, macro_name(m) + ": " + why);
+    if (!is_compact(lattice, cells[m], why)) offend(report.c1, m, macro_name(m) + ": " + why);
     const int components = count_components(free_space, macro, m, cells[m]);
     if (components > 1) {
-      offend(report.c1,
+      offend(report.c1, m,
              macro_name(m) + ": its free cells are split into " + std::to_string(components) + " parts");
     }
 
@@ -178,8 +183,9 @@ LevelReport check_macro_states(const Lattice& lattice, const FreeSpace& free_spa
     pairs += k;
     report.max_neighbours = std::max(report.max_neighbours, k);
     if (k > lattice.num_actions()) {
-      offend(report.c3, macro_name(m) + ": " + std::to_string(k) + " neighbours for " +
-                            std::to_string(lattice.num_actions()) + " actions");
+      offend(report.c3, m,
+             macro_name(m) + ": " + std::to_string(k) + " neighbours for " +
+                 std::to_string(lattice.num_actions()) + " actions");
       continue;
     }
     // The actions that can lead into the neighbour: those less than one action spacing from the direction
@@ -201,8 +207,9 @@ LevelReport check_macro_states(const Lattice& lattice, const FreeSpace& free_spa
       admissible.push_back(std::move(actions));
     }
     if (!has_complete_matching(admissible, lattice.num_actions())) {
-      offend(report.c3, macro_name(m) + ": its " + std::to_string(k) +
-                            " neighbours cannot each have an action of their own");
+      offend(report.c3, m,
+             macro_name(m) + ": its " + std::to_string(k) +
+                 " neighbours cannot each have an action of their own");
     }
   }
   report.c1.summary = lattice.kind() == LatticeKind::hex6
@@ -219,6 +226,8 @@ LevelReport check_macro_states(const Lattice& lattice, const FreeSpace& free_spa
       " degrees";
   return report;
 }
+
+namespace {
 
 void print_check(std::ostringstream& out, const char* name, const ConstraintCheck& check) {
   out << "  " << name << ": " << (check.holds ? "holds" : "violated") << " (" << check.summary << ")\n";
@@ -240,7 +249,7 @@ ConstraintReport check_constraints(const Lattice& lattice, const FreeSpace& free
   ConstraintReport report;
   report.num_actions = lattice.num_actions();
   report.s = check_cells(lattice, free_space);
-  report.m = check_macro_states(lattice, free_space, macro_states);
+  report.m = check_macro_level(lattice, free_space, macro_states);
   return report;
 }
 

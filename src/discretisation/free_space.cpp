@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "cfq/discretisation/occupancy.hpp"
+
 namespace cfq::discretisation {
 
-FreeSpace::FreeSpace(const Lattice& lattice, const scenario::WorldConfig& world) {
-  free_.resize(lattice.num_cells());
-  for (int cell = 0; cell < lattice.num_cells(); ++cell)
-    free_[cell] = world.occupied(lattice.centre(cell)) ? 0 : 1;
+FreeSpace::FreeSpace(const Lattice& lattice, const scenario::WorldConfig& world)
+    : free_(free_cells(lattice, world)) {
   build_moves(lattice);
 }
 
@@ -37,6 +37,24 @@ void FreeSpace::build_moves(const Lattice& lattice) {
       moves_[cell * num_actions_ + a] = target;
     }
   }
+}
+
+FreeSpace FreeSpace::reachable_from(const std::vector<int>& targets) const {
+  const std::vector<int> distance = distances_to(targets);
+  FreeSpace reachable;
+  reachable.free_ = free_;
+  reachable.num_actions_ = num_actions_;
+  reachable.moves_ = moves_;
+  for (int cell = 0; cell < num_cells(); ++cell) {
+    if (!is_free(cell) || distance[cell] >= 0) continue;
+    // No move leads from a reachable cell into a pocket (moves are symmetric), so closing the pocket's own
+    // moves is all it takes.
+    reachable.free_[cell] = 0;
+    std::fill_n(reachable.moves_.begin() + static_cast<std::ptrdiff_t>(cell) * num_actions_, num_actions_,
+                -1);
+  }
+  reachable.free_count_ = static_cast<int>(std::count(reachable.free_.begin(), reachable.free_.end(), 1));
+  return reachable;
 }
 
 std::vector<int> FreeSpace::distances_to(const std::vector<int>& targets) const {

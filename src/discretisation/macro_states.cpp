@@ -4,6 +4,8 @@
 #include <array>
 #include <sstream>
 
+#include "cfq/discretisation/auto_partition.hpp"
+
 namespace cfq::discretisation {
 
 namespace {
@@ -22,16 +24,22 @@ std::vector<int> uniform_table(const Lattice& lattice, int blocks_x, int blocks_
     throw PartitionError("uniform blocks exceed the lattice's " + std::to_string(lattice.cols()) + " x " +
                          std::to_string(lattice.rows()) + " cells");
   }
-  if (lattice.cols() % blocks_x != 0 || lattice.rows() % blocks_y != 0) {
-    throw PartitionError("uniform blocks " + std::to_string(blocks_x) + " x " + std::to_string(blocks_y) +
-                         " do not divide the lattice's " + std::to_string(lattice.cols()) + " x " +
-                         std::to_string(lattice.rows()) + " cells");
-  }
-  const int width = lattice.cols() / blocks_x;
-  const int height = lattice.rows() / blocks_y;
+  // Block i spans the cells floor(i * n / k) <= c < floor((i + 1) * n / k): near-equal, exact when k divides
+  // n.
+  const auto block_of = [](int cells, int blocks) {
+    std::vector<int> block(cells);
+    for (int i = 0; i < blocks; ++i) {
+      const auto begin = static_cast<int>(static_cast<long long>(i) * cells / blocks);
+      const auto end = static_cast<int>(static_cast<long long>(i + 1) * cells / blocks);
+      std::fill(block.begin() + begin, block.begin() + end, i);
+    }
+    return block;
+  };
+  const std::vector<int> column_block = block_of(lattice.cols(), blocks_x);
+  const std::vector<int> row_block = block_of(lattice.rows(), blocks_y);
   std::vector<int> table(lattice.num_cells());
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {
-    table[cell] = (lattice.row_of(cell) / height) * blocks_x + lattice.col_of(cell) / width;
+    table[cell] = row_block[lattice.row_of(cell)] * blocks_x + column_block[lattice.col_of(cell)];
   }
   return table;
 }
@@ -98,6 +106,8 @@ MacroStates MacroStates::build(const Lattice& lattice, const FreeSpace& free_spa
       return MacroStates(rect_table(lattice, free_space, config.rects));
     case scenario::MacroKind::labels:
       return MacroStates(label_table(lattice, config.labels));
+    case scenario::MacroKind::automatic:
+      return MacroStates(rooms_partition(lattice, free_space, config.auto_target));
   }
   throw PartitionError("unknown macro-state kind");
 }

@@ -12,7 +12,7 @@ std::vector<int> walk_start_cells(const world::Layout& layout) {
   std::vector<int> cells;
   for (int cell = 0; cell < layout.lattice().num_cells(); ++cell) {
     if (!layout.free_space().is_free(cell)) continue;
-    if (!grid && s.world.clearance(layout.lattice().centre(cell)) < s.robot.radius) continue;
+    if (!grid && !s.world.has_clearance(layout.lattice().centre(cell), s.robot.radius)) continue;
     cells.push_back(cell);
   }
   return cells;
@@ -75,7 +75,7 @@ CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfi
   for (int cell = 0; cell < n; ++cell) {
     const int patch = layout.patch_of_cell(cell);
     const bool cliff = patch >= 0 && s.world.ground.patches[patch].reset_to_start;
-    const bool no_room = disc && s.world.clearance(layout.lattice().centre(cell)) < s.robot.radius;
+    const bool no_room = disc && !s.world.has_clearance(layout.lattice().centre(cell), s.robot.radius);
     blocked[cell] = cliff || no_room ? 1 : 0;
   }
   const auto target = [&](int cell, int e) {

@@ -19,8 +19,8 @@ Planner::Planner(std::shared_ptr<const world::Layout> layout, int lookahead)
     // On Box2D, room for the disc with a margin of half a cell: the robot's centre strays that far from a
     // cell's.
     const double room = s.robot.radius + 0.5 * lattice.step_length();
-    usable[cell] = free_space.is_free(cell) &&
-                   (!disc || layout_->is_goal_cell(cell) || s.world.clearance(lattice.centre(cell)) >= room);
+    usable[cell] = free_space.is_free(cell) && (!disc || layout_->is_goal_cell(cell) ||
+                                                s.world.has_clearance(lattice.centre(cell), room));
   }
   // Dijkstra from the goal cells over usable cells; moves are symmetric, so this is the distance to the goal.
   distance_.assign(n, -1.0);

@@ -5,41 +5,57 @@
 
 namespace cfq::scenario {
 
-bool Raster::occupied_at(const Vec2& p) const {
+std::uint8_t Raster::value_at(const Vec2& p) const {
   const double col = std::floor((p.x() - origin.x()) / resolution);
   const double row = std::floor((p.y() - origin.y()) / resolution);
-  if (col < 0 || row < 0 || col >= width || row >= height) return false;
-  return occupied[static_cast<std::size_t>(row) * width + static_cast<std::size_t>(col)] != 0;
+  if (col < 0 || row < 0 || col >= width || row >= height) return outside_set ? raster_unknown : 0;
+  return occupied[static_cast<std::size_t>(row) * width + static_cast<std::size_t>(col)];
 }
 
 bool WorldConfig::occupied(const Vec2& p) const {
-  if (raster && raster->occupied_at(p)) return true;
+  for (const Raster* r : rasters()) {
+    if (r != nullptr && r->occupied_at(p)) return true;
+  }
   return std::any_of(walls.begin(), walls.end(), [&p](const Polygon& wall) { return wall.contains(p); });
 }
 
-double WorldConfig::clearance(const Vec2& p) const {
-  double best =
-      std::min({p.x() - bounds.xmin, bounds.xmax - p.x(), p.y() - bounds.ymin, bounds.ymax - p.y()});
-  for (const Polygon& wall : walls) best = std::min(best, wall.distance(p));
-  if (raster) {
-    // Only raster cells within `best` can be nearer: scan that window.
+bool WorldConfig::has_clearance(const Vec2& p, double distance) const {
+  if (p.x() - bounds.xmin < distance || bounds.xmax - p.x() < distance || p.y() - bounds.ymin < distance ||
+      bounds.ymax - p.y() < distance) {
+    return false;
+  }
+  for (const Polygon& wall : walls) {
+    if (wall.distance(p) < distance) return false;
+  }
+  const Rect window{p.x() - distance, p.y() - distance, p.x() + distance, p.y() + distance};
+  for (const Raster* raster : rasters()) {
+    if (raster == nullptr) continue;
+    const Rect e = raster->extent();
+    if (raster->outside_set &&
+        (window.xmin < e.xmin || window.xmax > e.xmax || window.ymin < e.ymin || window.ymax > e.ymax)) {
+      // Part of the window lies beyond the raster, where everything is an obstacle: p is too close to it
+      // exactly when its distance to the outside is below `distance`.
+      const double inside = std::min({p.x() - e.xmin, e.xmax - p.x(), p.y() - e.ymin, e.ymax - p.y()});
+      if (inside < distance) return false;
+    }
+    // Only raster cells within the window can be nearer than `distance`.
     const double res = raster->resolution;
-    const int c0 = std::max(0, static_cast<int>(std::floor((p.x() - best - raster->origin.x()) / res)));
+    const int c0 = std::max(0, static_cast<int>(std::floor((window.xmin - raster->origin.x()) / res)));
     const int c1 =
-        std::min(raster->width - 1, static_cast<int>(std::floor((p.x() + best - raster->origin.x()) / res)));
-    const int r0 = std::max(0, static_cast<int>(std::floor((p.y() - best - raster->origin.y()) / res)));
+        std::min(raster->width - 1, static_cast<int>(std::floor((window.xmax - raster->origin.x()) / res)));
+    const int r0 = std::max(0, static_cast<int>(std::floor((window.ymin - raster->origin.y()) / res)));
     const int r1 =
-        std::min(raster->height - 1, static_cast<int>(std::floor((p.y() + best - raster->origin.y()) / res)));
+        std::min(raster->height - 1, static_cast<int>(std::floor((window.ymax - raster->origin.y()) / res)));
     for (int row = r0; row <= r1; ++row) {
       for (int col = c0; col <= c1; ++col) {
         if (raster->occupied[static_cast<std::size_t>(row) * raster->width + col] == 0) continue;
         const Rect cell{raster->origin.x() + col * res, raster->origin.y() + row * res,
                         raster->origin.x() + (col + 1) * res, raster->origin.y() + (row + 1) * res};
-        best = std::min(best, cell.distance(p));
+        if (cell.distance(p) < distance) return false;
       }
     }
   }
-  return std::max(best, 0.0);
+  return true;
 }
 
 }  // namespace cfq::scenario

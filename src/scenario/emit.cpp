@@ -88,6 +88,9 @@ void world(std::ostringstream& out, const WorldConfig& w) {
       out << "\n";
     }
   }
+  out << "  unknown: " << (w.unknown == UnknownPolicy::wall ? "wall" : "free") << "\n";
+  out << "  occupancy: " << (w.occupancy == OccupancyRule::any ? "any" : "centre") << "\n";
+  if (!w.keepout_file.empty()) out << "  keepout: " << quoted(w.keepout_file) << "\n";
   out << "  walls:" << (w.walls.empty() ? " []\n" : "\n");
   for (const Polygon& p : w.walls) out << "    - polygon: " << polygon(p) << "\n";
   out << "  ground:\n    friction: " << number(w.ground.friction)
@@ -95,6 +98,10 @@ void world(std::ostringstream& out, const WorldConfig& w) {
   for (const Patch& p : w.ground.patches) {
     out << "      - name: " << quoted(p.name) << "\n";
     region(out, p.region, "        ");
+    if (p.mask) {
+      out << "        mask: {map: " << quoted(p.mask->file) << ", values: [" << p.mask->low << ", "
+          << p.mask->high << "]}\n";
+    }
     out << "        friction: " << number(p.friction) << "\n        cost_rate: " << number(p.cost_rate)
         << "\n";
     if (p.slip) out << "        slip: " << number(*p.slip) << "\n";
@@ -144,6 +151,9 @@ void body(std::ostringstream& out, const Scenario& s) {
       break;
     case MacroKind::labels:
       out << "  labels: " << quoted(m.labels_file) << "\n";
+      break;
+    case MacroKind::automatic:
+      out << "  auto: {target: " << m.auto_target << ", method: rooms}\n";
       break;
   }
   const RewardConfig& w = s.reward;

@@ -9,6 +9,7 @@
 #include "cfq/discretisation/lattice.hpp"
 #include "cfq/discretisation/macro_states.hpp"
 #include "cfq/scenario/maps.hpp"
+#include "cfq/scenario/occupancy_grid.hpp"
 #include "cfq/scenario/pgm.hpp"
 #include "cfq/scenario/reader.hpp"
 
@@ -98,6 +99,29 @@ Polygon read_wall(const Node& node, const std::string& path) {
   return thick_segment(a, b, thickness);
 }
 
+// A ground patch from a Nav2 costmap filter mask: the pixels whose value (under the mask's own mode) lies in
+// [low, high], e.g. a speed mask's zones.
+PatchMask read_patch_mask(const Node& node, const std::string& path) {
+  MapReader reader(node, path);
+  const Node& map = reader.required("map");
+  const Node& values = reader.required("values");
+  reader.finish();
+  const std::string values_path = path + ".values";
+  if (!values.is_sequence() || values.items.size() != 2) fail(values, values_path, "expected [low, high]");
+  const Range value_range{occupancy_unknown, occupancy_occupied};
+  PatchMask mask;
+  mask.low = static_cast<int>(as_integer(values.items[0], values_path + "[0]", value_range));
+  mask.high = static_cast<int>(as_integer(values.items[1], values_path + "[1]", value_range));
+  if (mask.low > mask.high) fail(values, values_path, "low must not exceed high");
+  const OccupancyGrid grid = load_ros_map(map, path + ".map");
+  mask.file = grid.file;
+  mask.pixels =
+      grid.select([&](int v) { return v >= mask.low && v <= mask.high ? raster_occupied : 0; }, false);
+  if (std::find(mask.pixels.occupied.begin(), mask.pixels.occupied.end(), 1) == mask.pixels.occupied.end())
+    fail(values, values_path, "no pixel of the mask has a value in this range");
+  return mask;
+}
+
 std::vector<Patch> read_patches(const Node& node, const std::string& path, double floor_friction) {
   if (!node.is_sequence()) fail(node, path, "expected a list of patches");
   std::vector<Patch> patches;
@@ -115,6 +139,8 @@ std::vector<Patch> read_patches(const Node& node, const std::string& path, doubl
         fail(name, reader.child_path("name"), "duplicate patch name '" + patch.name + "'");
     }
     if (std::optional<Region> region = read_region(reader)) patch.region = std::move(*region);
+    if (const Node* mask = reader.optional("mask"))
+      patch.mask = read_patch_mask(*mask, reader.child_path("mask"));
     patch.friction = reader.number("friction", floor_friction, non_negative);
     patch.cost_rate = reader.number("cost_rate", 0.0, non_negative);
     if (const Node* slip = reader.optional("slip"))
@@ -150,12 +176,24 @@ WorldParse read_world(const Node& node) {
   const Node* ascii = reader.optional("ascii");
   if (map != nullptr && ascii != nullptr)
     fail(*ascii, "world.ascii", "give either world.map or world.ascii, not both");
+  world.unknown = static_cast<UnknownPolicy>(reader.choice("unknown", 0, {"wall", "free"}));
+  world.occupancy = static_cast<OccupancyRule>(reader.choice("occupancy", 0, {"any", "centre"}));
   if (map != nullptr) {
-    world.raster = load_ros_map(*map, "world.map");
-    world.map_file =
-        std::filesystem::absolute(std::filesystem::path(map->where.file).parent_path() / map->scalar)
-            .lexically_normal()
-            .string();
+    const OccupancyGrid grid = load_ros_map(*map, "world.map");
+    const bool unknown_is_wall = world.unknown == UnknownPolicy::wall;
+    // Nav2's static layer: 100 is lethal; -1 is unknown; the values between are costs a robot may cross.
+    world.raster = grid.select(
+        [&](int v) {
+          if (v >= occupancy_occupied) return raster_occupied;
+          return v == occupancy_unknown && unknown_is_wall ? raster_unknown : std::uint8_t{0};
+        },
+        unknown_is_wall);
+    world.map_file = grid.file;
+  }
+  if (const Node* keepout = reader.optional("keepout")) {
+    const OccupancyGrid grid = load_ros_map(*keepout, "world.keepout");
+    world.keepout = grid.select([](int v) { return v >= occupancy_occupied ? raster_occupied : 0; }, false);
+    world.keepout_file = grid.file;
   }
   if (ascii != nullptr) {
     std::vector<std::string> names;
@@ -170,9 +208,9 @@ WorldParse read_world(const Node& node) {
     }
   }
   for (std::size_t i = 0; i < world.ground.patches.size(); ++i) {
-    if (world.ground.patches[i].region.empty()) {
+    if (world.ground.patches[i].region.empty() && !world.ground.patches[i].mask) {
       fail(node.find("ground")->find("patches")->items[i], "world.ground.patches[" + std::to_string(i) + "]",
-           "the patch has no rect, polygon or circle, and no ascii map cell names it");
+           "the patch has no rect, polygon, circle or mask, and no ascii map cell names it");
     }
   }
 
@@ -311,14 +349,14 @@ ExperimentConfig read_experiment(const Node* node) {
 // Checks that need the lattice: the goal, the starts and the macro-states.
 void check_against_lattice(Scenario& s, const Node& document, const std::optional<AsciiMap>& ascii) {
   const discretisation::Lattice lattice = discretisation::Lattice::from(s);
-  const discretisation::FreeSpace free_space(lattice, s.world);
+  const discretisation::FreeSpace map_space(lattice, s.world);
   const Node* goal_node = document.find("goal");
   const Node& goal_where = goal_node != nullptr ? *goal_node : document;
 
   std::vector<int> goal_cells;
   std::vector<char> in_goal(lattice.num_cells(), 0);
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {
-    if (free_space.is_free(cell) && s.goal.contains(lattice.centre(cell))) {
+    if (map_space.is_free(cell) && s.goal.contains(lattice.centre(cell))) {
       goal_cells.push_back(cell);
       in_goal[cell] = 1;
     }
@@ -327,11 +365,20 @@ void check_against_lattice(Scenario& s, const Node& document, const std::optiona
     bool any_cell = false;
     for (int cell = 0; cell < lattice.num_cells() && !any_cell; ++cell)
       any_cell = s.goal.contains(lattice.centre(cell));
+    if (!any_cell)
+      fail(goal_where, "goal",
+           "the goal holds no cell centre: it lies outside the world bounds or between centres");
+    bool unknown = false;
+    for (int cell = 0; cell < lattice.num_cells() && !unknown; ++cell) {
+      const Vec2 c = lattice.centre(cell);
+      unknown = s.goal.contains(c) && s.world.raster && s.world.raster->value_at(c) == raster_unknown;
+    }
     fail(goal_where, "goal",
-         any_cell ? "the goal lies inside walls: it holds no free cell centre"
-                  : "the goal holds no cell centre: it lies outside the world bounds or between centres");
+         unknown
+             ? "the goal lies in unknown space of the map (world.unknown: wall): it holds no free cell centre"
+             : "the goal lies inside walls: it holds no free cell centre");
   }
-  const std::vector<int> distance = free_space.distances_to(goal_cells);
+  const std::vector<int> distance = map_space.distances_to(goal_cells);
 
   if (s.start.random_free) {
     bool any = false;
@@ -350,13 +397,21 @@ void check_against_lattice(Scenario& s, const Node& document, const std::optiona
       const std::string path = "start.points[" + std::to_string(i) + "]";
       const int cell = lattice.cell_of(s.start.points[i]);
       if (cell < 0) fail(where, path, "the start point is outside the world bounds");
-      if (!free_space.is_free(cell)) fail(where, path, "the start point is inside a wall");
+      if (!map_space.is_free(cell)) fail(where, path, "the start point is inside a wall");
       if (in_goal[cell]) fail(where, path, "the start point is inside the goal");
       if (distance[cell] < 0) fail(where, path, "the goal cannot be reached from this start point");
     }
   }
 
+  // Macro-states partition the task's space, as world::Layout has it.
+  const discretisation::FreeSpace free_space = map_space.reachable_from(goal_cells);
   const Node* macro_node = document.find("macro_states");
+  if (s.macro_states.kind == MacroKind::automatic && s.macro_states.auto_target > free_space.free_count()) {
+    const Node* target = macro_node->find("auto")->find("target");
+    fail(target != nullptr ? *target : *macro_node->find("auto"), "macro_states.auto.target",
+         "must not exceed the " + std::to_string(free_space.free_count()) +
+             " free cells that reach the goal, got " + std::to_string(s.macro_states.auto_target));
+  }
   try {
     (void)discretisation::MacroStates::build(lattice, free_space, s.macro_states);
   } catch (const discretisation::PartitionError& e) {
@@ -376,9 +431,18 @@ MacroStatesConfig read_macro_states(const Node* node, const std::string& base_fi
   const Node* uniform = reader.optional("uniform");
   const Node* rects = reader.optional("rects");
   const Node* labels = reader.optional("labels");
+  const Node* automatic = reader.optional("auto");
   reader.finish();
-  if ((uniform != nullptr) + (rects != nullptr) + (labels != nullptr) != 1) {
-    fail(*node, "macro_states", "give exactly one of uniform, rects and labels");
+  if ((uniform != nullptr) + (rects != nullptr) + (labels != nullptr) + (automatic != nullptr) != 1) {
+    fail(*node, "macro_states", "give exactly one of uniform, rects, labels and auto");
+  }
+  if (automatic != nullptr) {
+    m.kind = MacroKind::automatic;
+    MapReader a(*automatic, "macro_states.auto");
+    m.auto_target = static_cast<int>(a.integer("target", m.auto_target, Range{1, 1e6}));
+    m.auto_method = static_cast<AutoMethod>(a.choice("method", 0, {"rooms"}));
+    a.finish();
+    return m;
   }
   if (uniform != nullptr) {
     if (!uniform->is_sequence() || uniform->items.size() != 2)

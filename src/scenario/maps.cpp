@@ -1,20 +1,12 @@
 #include "cfq/scenario/maps.hpp"
 
 #include <algorithm>
-#include <filesystem>
 
-#include "cfq/scenario/pgm.hpp"
 #include "cfq/scenario/reader.hpp"
 
 namespace cfq::scenario {
 
 namespace {
-
-std::filesystem::path relative_to(const Node& node, const std::string& name) {
-  const std::filesystem::path path(name);
-  if (path.is_absolute()) return path;
-  return std::filesystem::path(node.where.file).parent_path() / path;
-}
 
 std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> lines;
@@ -32,51 +24,6 @@ std::vector<std::string> split_lines(const std::string& text) {
 }
 
 }  // namespace
-
-Raster load_ros_map(const Node& node, const std::string& key_path) {
-  const std::string name = as_string(node, key_path);
-  const std::filesystem::path file = relative_to(node, name);
-  if (!std::filesystem::is_regular_file(file))
-    fail(node, key_path, "cannot read map file '" + file.string() + "'");
-  const Node map_document = load_document(file);
-  MapReader reader(map_document, "");
-  const Node& image_node = reader.required("image");
-  const double resolution = as_number(reader.required("resolution"), "resolution", positive);
-  const Node& origin_node = reader.required("origin");
-  const std::vector<double> origin = as_numbers(origin_node, "origin", 3);
-  if (origin[2] != 0.0) fail(origin_node.items[2], "origin[2]", "rotated maps (yaw != 0) are not supported");
-  const bool negate = reader.integer("negate", 0, Range{0, 1}) != 0;
-  const double occupied_thresh = reader.number("occupied_thresh", 0.65, unit_interval);
-  const double free_thresh = reader.number("free_thresh", 0.196, unit_interval);
-  if (free_thresh > occupied_thresh) {
-    fail(*map_document.find("free_thresh"), "free_thresh", "must not exceed occupied_thresh");
-  }
-  (void)reader.choice("mode", 0, {"trinary", "scale", "raw"});
-  reader.finish();
-
-  const std::filesystem::path image_file = relative_to(image_node, as_string(image_node, "image"));
-  GreyImage image;
-  try {
-    image = read_pgm(image_file);
-  } catch (const std::runtime_error& e) {
-    fail(image_node, "image", e.what());
-  }
-  Raster raster;
-  raster.origin = Vec2(origin[0], origin[1]);
-  raster.resolution = resolution;
-  raster.width = image.width;
-  raster.height = image.height;
-  raster.occupied.resize(static_cast<std::size_t>(image.width) * image.height);
-  for (int image_row = 0; image_row < image.height; ++image_row) {
-    const int row = image.height - 1 - image_row;  // image rows run top to bottom, y runs up
-    for (int col = 0; col < image.width; ++col) {
-      const double shade = static_cast<double>(image.at(col, image_row)) / image.max_value;
-      const double p = negate ? shade : 1.0 - shade;
-      raster.occupied[static_cast<std::size_t>(row) * image.width + col] = p > occupied_thresh ? 1 : 0;
-    }
-  }
-  return raster;
-}
 
 AsciiMap parse_ascii_map(const Node& node, const std::string& key_path,
                          const std::vector<std::string>& patch_names) {

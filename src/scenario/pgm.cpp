@@ -1,5 +1,7 @@
 #include "cfq/scenario/pgm.hpp"
 
+#include "cfq/core/read_file.hpp"
+
 #include <cctype>
 #include <fstream>
 #include <iterator>
@@ -56,11 +58,12 @@ class Cursor {
 }  // namespace
 
 GreyImage read_pgm(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open '" + file.string() + "'");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_pgm(core::read_regular_file(file, max_pgm_file_bytes), file.string());
+}
+
+GreyImage parse_pgm(const std::string& bytes, const std::string& name) {
   if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '2' && bytes[1] != '5')) {
-    throw std::runtime_error("'" + file.string() + "' is not a PGM image (P2 or P5)");
+    throw std::runtime_error("'" + name + "' is not a PGM image (P2 or P5)");
   }
   try {
     Cursor cursor(bytes);
@@ -71,7 +74,7 @@ GreyImage read_pgm(const std::filesystem::path& file) {
     if (image.width <= 0 || image.height <= 0) throw std::runtime_error("empty image");
     if (image.max_value <= 0 || image.max_value > 65535) throw std::runtime_error("max value out of range");
     const std::size_t count = static_cast<std::size_t>(image.width) * image.height;
-    if (count > 100'000'000) throw std::runtime_error("image too large");
+    if (count > max_pgm_pixels) throw std::runtime_error("image too large");
     image.pixels.resize(count);
     if (bytes[1] == '2') {
       for (std::uint16_t& p : image.pixels) {
@@ -93,7 +96,7 @@ GreyImage read_pgm(const std::filesystem::path& file) {
     }
     return image;
   } catch (const std::runtime_error& e) {
-    throw std::runtime_error("'" + file.string() + "' is not a valid PGM image: " + e.what());
+    throw std::runtime_error("'" + name + "' is not a valid PGM image: " + e.what());
   }
 }
 

@@ -59,6 +59,7 @@ std::vector<scenario::Rect> merge_raster(const scenario::Raster& raster) {
 }
 
 void add_box(b2Body* body, const scenario::Rect& r) {
+  if (r.width() <= 0.0 || r.height() <= 0.0) return;
   b2PolygonShape shape;
   shape.SetAsBox(
       static_cast<float>(0.5 * r.width()), static_cast<float>(0.5 * r.height()),
@@ -137,11 +138,19 @@ void Box2DWorld::build_walls() {
     shape.Set(vertices.data(), static_cast<int32>(vertices.size()));
     walls->CreateFixture(&shape, 0.0F);
   }
-  if (w.raster) {
-    for (const scenario::Rect& r : merge_raster(*w.raster)) add_box(walls, r);
+  const scenario::Rect& b = w.bounds;
+  for (const scenario::Raster* raster : w.rasters()) {
+    if (raster == nullptr) continue;
+    for (const scenario::Rect& r : merge_raster(*raster)) add_box(walls, r);
+    if (!raster->outside_set) continue;
+    // The bounds beyond the raster's extent are obstacles too (unknown space): a box for each side.
+    const scenario::Rect e = raster->extent();
+    if (e.xmin > b.xmin) add_box(walls, {b.xmin, b.ymin, e.xmin, b.ymax});
+    if (e.xmax < b.xmax) add_box(walls, {e.xmax, b.ymin, b.xmax, b.ymax});
+    if (e.ymin > b.ymin) add_box(walls, {std::max(b.xmin, e.xmin), b.ymin, std::min(b.xmax, e.xmax), e.ymin});
+    if (e.ymax < b.ymax) add_box(walls, {std::max(b.xmin, e.xmin), e.ymax, std::min(b.xmax, e.xmax), b.ymax});
   }
   // The bounds are closed by four boxes 1 m thick just outside them.
-  const scenario::Rect& b = w.bounds;
   add_box(walls, {b.xmin - 1.0, b.ymin - 1.0, b.xmax + 1.0, b.ymin});
   add_box(walls, {b.xmin - 1.0, b.ymax, b.xmax + 1.0, b.ymax + 1.0});
   add_box(walls, {b.xmin - 1.0, b.ymin, b.xmin, b.ymax});

@@ -25,6 +25,10 @@ Layout::Layout(scenario::Scenario scenario)
   } else {
     time_unit_ = scenario_.learning.time_unit.value_or(lattice_.step_length() / scenario_.robot.speed);
   }
+  // The task's S: free cells from which the goal cannot be reached are closed (cfq check counts them).
+  const int free_cells = free_space_.free_count();
+  free_space_ = free_space_.reachable_from(goal_cells_);
+  cut_off_cells_ = free_cells - free_space_.free_count();
   const std::vector<int> distance = free_space_.distances_to(goal_cells_);
   for (int cell = 0; cell < n; ++cell) {
     if (distance[cell] <= 0 || goal_cell_[cell]) continue;
@@ -41,7 +45,7 @@ Layout::Layout(scenario::Scenario scenario)
 int Layout::patch_at(const Vec2& p) const {
   const auto& patches = scenario_.world.ground.patches;
   for (int i = 0; i < static_cast<int>(patches.size()); ++i) {
-    if (patches[i].region.contains(p)) return i;
+    if (patches[i].contains(p)) return i;
   }
   return -1;
 }
@@ -51,7 +55,7 @@ double Layout::friction_at_patch(int patch) const {
 }
 
 bool Layout::has_room_for_robot(int cell) const {
-  return scenario_.world.clearance(lattice_.centre(cell)) >= scenario_.robot.radius;
+  return scenario_.world.has_clearance(lattice_.centre(cell), scenario_.robot.radius);
 }
 
 Vec2 Layout::sample_start(core::Random& random) const {

@@ -58,12 +58,25 @@ TEST_CASE("labels: one macro-state per grey level, image rows from the top", "[m
   CHECK(m.of(lattice.index(3, 1)) == 1);
 }
 
-TEST_CASE("uniform blocks that do not divide or exceed the lattice are rejected", "[macro]") {
+TEST_CASE("uniform blocks need not divide the lattice: boundaries at floor(i * n / k)", "[macro]") {
   const Lattice lattice(LatticeKind::square8, Rect{0, 0, 10, 10}, 10, 10);
   const FreeSpace free_space(lattice, std::vector<std::uint8_t>(100, 1));
   MacroStatesConfig config;
   config.blocks_x = 3;
-  CHECK_THROWS_AS(MacroStates::build(lattice, free_space, config), PartitionError);
-  config.blocks_x = 20;
+  config.blocks_y = 1;
+  const MacroStates m = MacroStates::build(lattice, free_space, config);
+  CHECK(m.count() == 3);
+  // Columns 0-2, 3-5 and 6-9: floor(10 / 3) = 3, floor(20 / 3) = 6.
+  const std::vector<int> expected{0, 0, 0, 1, 1, 1, 2, 2, 2, 2};
+  for (int col = 0; col < 10; ++col) CHECK(m.of(lattice.index(col, 7)) == expected[col]);
+  config.blocks_x = 10;
+  CHECK(MacroStates::build(lattice, free_space, config).count() == 10);
+}
+
+TEST_CASE("uniform blocks that exceed the lattice are rejected", "[macro]") {
+  const Lattice lattice(LatticeKind::square8, Rect{0, 0, 10, 10}, 10, 10);
+  const FreeSpace free_space(lattice, std::vector<std::uint8_t>(100, 1));
+  MacroStatesConfig config;
+  config.blocks_x = 11;
   CHECK_THROWS_AS(MacroStates::build(lattice, free_space, config), PartitionError);
 }

@@ -349,8 +349,10 @@ TEST_CASE("a ROS map: relative image, origin, row flip, negate and thresholds", 
   dir.write("maps/room_negated.yaml", map_yaml + "negate: 1\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
   dir.write("maps/room_low.yaml", map_yaml + "negate: 0\noccupied_thresh: 0.2\nfree_thresh: 0.1\n");
   // The goal must hold a free cell of each map, so it moves with the free space.
+  // Unknown pixels count as free here, as they did before world.unknown (its own test is below).
   const auto scenario_for = [&](const std::string& map, const std::string& goal = "[2.0, 2.0, 3.0, 3.0]") {
-    return dir.write("s.yaml", "name: ros\nworld: {map: maps/" + map + "}\ngoal: {rect: " + goal +
+    return dir.write("s.yaml", "name: ros\nworld: {map: maps/" + map +
+                                   ", unknown: free}\ngoal: {rect: " + goal +
                                    "}\ndiscretisation: {cells: [4, 3]}\nmacro_states: {uniform: [1, 1]}\n");
   };
   {

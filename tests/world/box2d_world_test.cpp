@@ -101,20 +101,19 @@ TEST_CASE("a million random decisions at full speed never end inside a wall or o
   const double radius = layout->scenario().robot.radius;
   core::Random policy(99);
   env.reset(99);
-  long long worst_decision = -1;
-  double worst_clearance = 1e9;
+  // Box2D lets shapes overlap by up to its linear slop (0.005 m) plus the polygon skin (0.01 m).
+  const double allowed = radius - 0.02;
+  long long too_close = 0;
+  long long first_too_close = -1;
   for (long long i = 0; i < 1'000'000; ++i) {
     const auto r = env.step(static_cast<int>(policy.below(8)));
-    const double clearance = world_config.clearance(r.observation.position);
-    if (clearance < worst_clearance) {
-      worst_clearance = clearance;
-      worst_decision = i;
+    if (!world_config.has_clearance(r.observation.position, allowed)) {
+      if (too_close++ == 0) first_too_close = i;
     }
     if (r.terminated || r.truncated) env.reset();
   }
-  INFO("worst decision " << worst_decision);
-  // Box2D lets shapes overlap by up to its linear slop (0.005 m) plus the polygon skin (0.01 m).
-  CHECK(worst_clearance > radius - 0.02);
+  INFO("first decision too close to a wall: " << first_too_close);
+  CHECK(too_close == 0);
 }
 
 TEST_CASE("the reward integral equals its closed form for a constant cost and a known tau",

@@ -26,6 +26,7 @@ struct ConstraintCheck {
   bool holds = true;
   std::string summary;                 // one line: what was checked and what was found
   std::vector<std::string> offenders;  // the first offending states, described
+  std::vector<int> offending_states;   // every offending state (a cell for S, a macro-state for M), ascending
 };
 
 struct LevelReport {
@@ -53,6 +54,10 @@ inline constexpr std::size_t max_offenders_listed = 5;
 
 [[nodiscard]] ConstraintReport check_constraints(const Lattice& lattice, const FreeSpace& free_space,
                                                  const MacroStates& macro_states);
+
+// The M level alone (what a partition builder checks its result with).
+[[nodiscard]] LevelReport check_macro_level(const Lattice& lattice, const FreeSpace& free_space,
+                                            const MacroStates& macro_states);
 
 // The report as the text `cfq check` prints.
 [[nodiscard]] std::string to_text(const ConstraintReport& report);

@@ -1,6 +1,5 @@
-// Which S-cells are free, and the moves between free cells. A cell is a wall when its centre is occupied by a
-// wall shape or by an occupied cell of the map (so thin walls must be at least one cell thick to appear on
-// the lattice).
+// Which S-cells are free, and the moves between free cells. Which cells are walls follows world.occupancy
+// (discretisation/occupancy.hpp).
 #pragma once
 
 #include <cstdint>
@@ -29,10 +28,16 @@ class FreeSpace {
   [[nodiscard]] int move_target(int cell, int action) const { return moves_[cell * num_actions_ + action]; }
   [[nodiscard]] const std::vector<int>& move_table() const { return moves_; }
 
+  // The same free space with every free cell that cannot reach one of `targets` closed, as a wall: the
+  // space of a task whose goal cells are `targets` (a pocket the goal cannot be reached from is no state
+  // of it).
+  [[nodiscard]] FreeSpace reachable_from(const std::vector<int>& targets) const;
+
   // Breadth-first number of moves from every cell to the nearest target cell (-1 when unreachable or a wall).
   [[nodiscard]] std::vector<int> distances_to(const std::vector<int>& targets) const;
 
  private:
+  FreeSpace() = default;
   void build_moves(const Lattice& lattice);
 
   std::vector<std::uint8_t> free_;

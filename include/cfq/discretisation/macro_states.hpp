@@ -19,11 +19,12 @@ class PartitionError : public std::invalid_argument {
 
 class MacroStates {
  public:
-  // uniform: blocks_x x blocks_y equal blocks of lattice columns and rows (each must divide its count);
-  // rects: world rectangles, a cell belongs to the one holding its centre (every free cell exactly once, a
-  // wall
+  // uniform: blocks_x x blocks_y near-equal blocks of lattice columns and rows, boundaries at floor(i * n /
+  // k); rects: world rectangles, a cell belongs to the one holding its centre (every free cell exactly once,
+  // a wall
   //        cell at most once; an uncovered wall cell has no macro-state);
-  // labels: one macro-state per grey level of an image spread over the bounds, numbered by ascending level.
+  // labels: one macro-state per grey level of an image spread over the bounds, numbered by ascending level;
+  // automatic: derived from the map (auto_partition.hpp).
   static MacroStates build(const Lattice& lattice, const FreeSpace& free_space,
                            const scenario::MacroStatesConfig& config);
   // From an explicit table (-1 = none), for tests.

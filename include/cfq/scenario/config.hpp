@@ -16,28 +16,48 @@ namespace cfq::scenario {
 
 // An occupancy raster in world coordinates: cell (col, row) covers
 // [origin.x + col * resolution, +resolution) x [origin.y + row * resolution, +resolution); row 0 is at the
-// bottom.
+// bottom. `outside_set` is what every point beyond the raster's extent counts as.
+inline constexpr std::uint8_t raster_occupied = 1;
+inline constexpr std::uint8_t raster_unknown = 2;  // an unknown pixel closed as a wall (world.unknown: wall)
+
 struct Raster {
   Vec2 origin = Vec2::Zero();
   double resolution = 0.1;
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> occupied;  // width * height, row-major from the bottom row
+  bool outside_set = false;
+  std::vector<std::uint8_t> occupied;  // width * height, row-major from the bottom row; 0 = free, else set
+                                       // (a map's raster: raster_occupied or raster_unknown)
 
-  [[nodiscard]] bool occupied_at(const Vec2& p) const;
+  [[nodiscard]] bool occupied_at(const Vec2& p) const { return value_at(p) != 0; }
+  // The cell's value under p; beyond the extent, raster_unknown when outside_set, else 0.
+  [[nodiscard]] std::uint8_t value_at(const Vec2& p) const;
   [[nodiscard]] Rect extent() const {
     return {origin.x(), origin.y(), origin.x() + width * resolution, origin.y() + height * resolution};
   }
 };
 
+// The pixels of a Nav2 costmap filter mask whose OccupancyGrid value lies in [low, high].
+struct PatchMask {
+  std::string file;  // the mask's map YAML, absolute
+  int low = 0;
+  int high = 100;
+  Raster pixels;  // set where the value is in range; the mask keeps its own resolution and origin
+};
+
 struct Patch {
   std::string name;
   Region region;
-  double friction = 0.8;        // mu under the robot on this patch
-  double cost_rate = 0.0;       // extra cost per second spent on the patch
-  std::optional<double> slip;   // grid world: slip probability here (else physics.slip)
-  double entry_cost = 0.0;      // cost when the robot enters the patch
-  bool reset_to_start = false;  // entering puts the robot back at a start pose at rest (a cliff)
+  std::optional<PatchMask> mask;  // a point is on the patch when it is in the region or on a set mask pixel
+  double friction = 0.8;          // mu under the robot on this patch
+  double cost_rate = 0.0;         // extra cost per second spent on the patch
+  std::optional<double> slip;     // grid world: slip probability here (else physics.slip)
+  double entry_cost = 0.0;        // cost when the robot enters the patch
+  bool reset_to_start = false;    // entering puts the robot back at a start pose at rest (a cliff)
+
+  [[nodiscard]] bool contains(const Vec2& p) const {
+    return region.contains(p) || (mask && mask->pixels.occupied_at(p));
+  }
 };
 
 struct GroundConfig {
@@ -45,17 +65,34 @@ struct GroundConfig {
   std::vector<Patch> patches;
 };
 
+// What an unknown map pixel (and the part of the bounds outside the map image) is.
+enum class UnknownPolicy { wall, free };
+// When a lattice cell is a wall: when any obstacle overlaps it with positive area (a costmap's conservative
+// rule), or when its centre lies on an obstacle.
+enum class OccupancyRule { any, centre };
+
 struct WorldConfig {
   Rect bounds;
   std::string map_file;          // the ROS map's YAML (absolute), when the raster came from one
-  std::optional<Raster> raster;  // occupied cells of a ROS map or an ASCII map
-  std::vector<Polygon> walls;    // extra static walls, each a convex polygon
+  std::optional<Raster> raster;  // obstacle cells of a ROS map (occupied, and unknown as `unknown` says) or
+                                 // an ASCII map
+  UnknownPolicy unknown = UnknownPolicy::wall;
+  OccupancyRule occupancy = OccupancyRule::any;
+  std::string keepout_file;       // a Nav2 keepout mask's YAML (absolute)
+  std::optional<Raster> keepout;  // its occupied pixels, walls at the mask's own resolution
+  std::vector<Polygon> walls;     // extra static walls, each a convex polygon
   GroundConfig ground;
+
+  // The obstacle rasters: the map's, then the keepout mask's; nullptr where absent.
+  [[nodiscard]] std::array<const Raster*, 2> rasters() const {
+    return {raster ? &*raster : nullptr, keepout ? &*keepout : nullptr};
+  }
 
   // True when p is inside a wall or a raster's occupied cell (not bounds: those are closed walls themselves).
   [[nodiscard]] bool occupied(const Vec2& p) const;
-  // Distance from p to the nearest wall, occupied raster cell or side of the bounds (0 inside a wall).
-  [[nodiscard]] double clearance(const Vec2& p) const;
+  // True when nothing is nearer to p than `distance`: no wall, obstacle raster cell (or the outside of a
+  // raster whose outside is set) and side of the bounds. Looks only within `distance` of p.
+  [[nodiscard]] bool has_clearance(const Vec2& p, double distance) const;
 };
 
 struct StartConfig {
@@ -100,12 +137,16 @@ struct LabelImage {
   std::vector<std::uint8_t> levels;  // row-major, row 0 at the TOP as in the image
 };
 
-enum class MacroKind { uniform, rects, labels };
+enum class MacroKind { uniform, rects, labels, automatic };
+// How macro_states.auto derives the partition from the map (discretisation/auto_partition.hpp).
+enum class AutoMethod { rooms };
 
 struct MacroStatesConfig {
   MacroKind kind = MacroKind::uniform;
-  int blocks_x = 4;
+  int blocks_x = 4;  // uniform: near-equal blocks, boundaries at floor(i * cells / blocks)
   int blocks_y = 4;
+  int auto_target = 24;  // auto: about this many macro-states
+  AutoMethod auto_method = AutoMethod::rooms;
   std::vector<Rect> rects;
   LabelImage labels;
   std::string labels_file;  // the label image (absolute)

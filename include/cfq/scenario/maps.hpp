@@ -1,4 +1,4 @@
-// Occupancy maps of the scenario format: a ROS map_server map (YAML + PGM) or an ASCII map.
+// ASCII maps of the scenario format (ROS maps are read by occupancy_grid.hpp).
 #pragma once
 
 #include <map>
@@ -9,12 +9,6 @@
 #include "cfq/scenario/document.hpp"
 
 namespace cfq::scenario {
-
-// Loads the ROS map named by `node` (a path relative to the file holding it) with map_server's semantics:
-// `image` relative to the map YAML, `resolution` m/pixel, `origin` [x, y, yaw] of the lower-left pixel,
-// occupancy p = negate ? shade : 1 - shade with shade = value / max, occupied when p > occupied_thresh. Image
-// rows run top to bottom while y runs up.
-[[nodiscard]] Raster load_ros_map(const Node& node, const std::string& key_path);
 
 struct AsciiMap {
   Raster raster;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace cfq::scenario {
@@ -19,8 +20,15 @@ struct GreyImage {
   }
 };
 
-// Throws std::runtime_error with the reason when the file is missing or not a valid PGM.
+// The largest PGM read: in pixels (8192 x 8192), and in bytes (a plain P2 of that size with 16-bit values).
+inline constexpr std::size_t max_pgm_pixels = 8192ULL * 8192ULL;
+inline constexpr long long max_pgm_file_bytes = 512LL * 1024 * 1024;
+
+// Throws std::runtime_error with the reason when the file is missing, not a regular file, too large or not a
+// valid PGM.
 [[nodiscard]] GreyImage read_pgm(const std::filesystem::path& file);
+// The same from the file's bytes; `name` names it in errors.
+[[nodiscard]] GreyImage parse_pgm(const std::string& bytes, const std::string& name);
 
 // Writes a binary (P5) 8-bit PGM.
 void write_pgm(const std::filesystem::path& file, const GreyImage& image);

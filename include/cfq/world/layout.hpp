@@ -20,7 +20,10 @@ class Layout {
 
   [[nodiscard]] const scenario::Scenario& scenario() const { return scenario_; }
   [[nodiscard]] const discretisation::Lattice& lattice() const { return lattice_; }
+  // The free cells from which the goal can be reached; the others are closed as walls.
   [[nodiscard]] const discretisation::FreeSpace& free_space() const { return free_space_; }
+  // Free cells of the map that were closed because the goal cannot be reached from them.
+  [[nodiscard]] int cut_off_cells() const { return cut_off_cells_; }
 
   [[nodiscard]] bool is_goal_cell(int cell) const { return goal_cell_[cell] != 0; }
   [[nodiscard]] const std::vector<int>& goal_cells() const { return goal_cells_; }
@@ -50,6 +53,7 @@ class Layout {
   std::vector<int> goal_cells_;
   std::vector<int> patch_of_cell_;
   std::vector<int> start_cells_;
+  int cut_off_cells_ = 0;
   double time_unit_ = 1.0;
 };
 

@@ -3,4 +3,4 @@ world: {bounds: [0, 0, 10, 10]}
 goal: {rect: [0, 9, 1, 10]}
 discretisation: {cells: [100, 100]}
 macro_states:
-  uniform: [3, 3]
+  auto: {target: 0}

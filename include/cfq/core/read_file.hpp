@@ -1,0 +1,14 @@
+// Reading an input file whole, with a bound on its size: only regular files are read (never a device, a FIFO
+// or a directory), and a file larger than the bound is refused before anything is allocated for it.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace cfq::core {
+
+// Throws std::runtime_error naming the file when it is not a regular file, cannot be opened or read, or has
+// more than max_bytes bytes.
+[[nodiscard]] std::string read_regular_file(const std::filesystem::path& file, long long max_bytes);
+
+}  // namespace cfq::core

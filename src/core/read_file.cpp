@@ -1,0 +1,27 @@
+#include "cfq/core/read_file.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+namespace cfq::core {
+
+std::string read_regular_file(const std::filesystem::path& file, long long max_bytes) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error))
+    throw std::runtime_error("cannot read '" + file.string() + "': not a regular file");
+  const auto size = std::filesystem::file_size(file, error);
+  if (error) throw std::runtime_error("cannot read '" + file.string() + "': " + error.message());
+  if (static_cast<long long>(size) > max_bytes) {
+    throw std::runtime_error("'" + file.string() + "' has " + std::to_string(size) +
+                             " bytes, above the limit of " + std::to_string(max_bytes));
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open '" + file.string() + "'");
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size))
+    throw std::runtime_error("cannot read '" + file.string() + "': it changed while being read");
+  return bytes;
+}
+
+}  // namespace cfq::core

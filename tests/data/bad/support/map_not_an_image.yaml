@@ -1,0 +1,3 @@
+image: not_an_image.jpg
+resolution: 0.5
+origin: [0.0, 0.0, 0.0]

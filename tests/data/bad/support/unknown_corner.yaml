@@ -1,0 +1,3 @@
+image: unknown_corner.pgm
+resolution: 0.5
+origin: [0.0, 0.0, 0.0]
