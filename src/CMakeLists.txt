@@ -29,6 +29,7 @@ add_library(cfq
   experiment/recording_environment.cpp
   experiment/run_record.cpp
   experiment/runner.cpp
+  experiment/scenario_map.cpp
   learning/best_q.cpp
   learning/cfq_learning.cpp
   learning/coarse_q_learning.cpp

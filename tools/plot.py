@@ -4,6 +4,8 @@
     plot.py OUT [--quiet]
     plot.py --compare DIR OUT_A OUT_B ... [--quiet]     DIR/figures/compare.png: time to goal and collisions of
                                                         each variant on each ground (one output per ground)
+    plot.py --map DIR ... [--quiet]                     DIR/scenario.png and DIR/macro-states.png from the
+                                                        DIR/cells.csv of cfq map
 
 Writes OUT/figures/*.png and prints their paths:
   curves.png                   mean steps per episode against episodes, one line per variant, with a band of one
@@ -31,6 +33,20 @@ except ImportError:
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
+
+# Macro-state colours: cfq gives each macro-state a colour index that no neighbouring macro-state shares
+# (experiment/scenario_map.hpp); the index picks from this palette (tab20's distinct light and dark tones, then
+# golden-angle hues for the rare partition that needs more).
+PALETTE = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#bcbd22", "#17becf",
+           "#aec7e8", "#ffbb78", "#98df8a", "#ff9896", "#c5b0d5", "#c49c94", "#f7b6d2", "#dbdb8d", "#9edae5"]
+
+
+def palette_colour(index):
+    if index < len(PALETTE):
+        return matplotlib.colors.to_rgb(PALETTE[index])
+    import colorsys
+    return colorsys.hsv_to_rgb(((index - len(PALETTE)) * 0.618033988749895) % 1.0, 0.55, 0.9)
+
 
 # Square8, square4 and hex6 action directions in the lattice's order (counter-clockwise from east).
 DIRECTIONS = {
@@ -146,20 +162,72 @@ def plot_flow(out, name, written):
     save(fig, os.path.join(out, "figures", f"flow-{name}.png"), written)
 
 
+def macro_image(rows, cols_count, rows_count, is_free):
+    """An RGB image of the macro-states over the free cells, black elsewhere, in cfq's neighbour-distinct colours."""
+    image = [[(0.0, 0.0, 0.0)] * cols_count for _ in range(rows_count)]
+    for r in rows:
+        if not is_free(r) or int(r["colour"]) < 0:
+            continue
+        image[rows_count - 1 - int(r["row"])][int(r["col"])] = palette_colour(int(r["colour"]))
+    return image
+
+
+def figure_size(extent, width=7.0):
+    aspect = (extent[3] - extent[2]) / max(extent[1] - extent[0], 1e-9)
+    return (width, max(2.5, min(12.0, width * aspect + 0.8)))
+
+
 def plot_macro(out, name, rows, written):
     extent, cols_count, rows_count = extent_of(rows)
-    grid = cell_grid(rows, "macro_state", cols_count, rows_count)
-    walls = cell_grid(rows, "free", cols_count, rows_count)
-    for i in range(rows_count):
-        for j in range(cols_count):
-            if walls[i][j] == 0:
-                grid[i][j] = math.nan
-    fig, ax = plt.subplots(figsize=(6, 6))
-    ax.set_facecolor("black")
-    ax.imshow(grid, extent=extent, cmap="tab20", interpolation="nearest", origin="upper")
+    fig, ax = plt.subplots(figsize=figure_size(extent, 6))
+    ax.imshow(macro_image(rows, cols_count, rows_count, lambda r: r["free"] == "1"), extent=extent,
+              interpolation="nearest", origin="upper")
     count = len({r["macro_state"] for r in rows if r["macro_state"] != "-1"})
-    ax.set_title(f"{name}: {count} macro-states (Figure 8)")
+    ax.set_title(f"{name}: {count} macro-states" + (" (Figure 8)" if name.startswith("fig") else ""))
     save(fig, os.path.join(out, "figures", f"macro-{name}.png"), written)
+
+
+def plot_scenario_map(dir_, written):
+    """cfq map: the scenario as cfq sees it, and its macro-states."""
+    from matplotlib.patches import Patch
+    rows = read_rows(os.path.join(dir_, "cells.csv"))
+    extent, cols_count, rows_count = extent_of(rows)
+    name = os.path.basename(os.path.normpath(dir_))
+    kinds = {"wall": (0.1, 0.1, 0.1), "unknown": (0.55, 0.55, 0.6), "cut_off": (0.93, 0.6, 0.6)}
+    patch_colours = [(0.98, 0.85, 0.55), (0.6, 0.8, 0.95), (0.8, 0.7, 0.95), (0.95, 0.7, 0.8)]
+    image = [[(1.0, 1.0, 1.0)] * cols_count for _ in range(rows_count)]
+    patches = sorted({int(r["patch"]) for r in rows if int(r["patch"]) >= 0})
+    for r in rows:
+        i, j = rows_count - 1 - int(r["row"]), int(r["col"])
+        if r["kind"] in kinds:
+            colour = kinds[r["kind"]]
+        elif r["goal"] == "1":
+            colour = (0.2, 0.7, 0.3)
+        elif int(r["patch"]) >= 0:
+            colour = patch_colours[int(r["patch"]) % len(patch_colours)]
+        elif r["start"] == "0":
+            colour = (0.85, 0.85, 0.85)
+        else:
+            colour = (1.0, 1.0, 1.0)
+        image[i][j] = colour
+    fig, ax = plt.subplots(figsize=figure_size(extent))
+    ax.imshow(image, extent=extent, interpolation="nearest", origin="upper")
+    legend = [Patch(facecolor=kinds["wall"], label="wall"), Patch(facecolor=kinds["unknown"], label="unknown space"),
+              Patch(facecolor=kinds["cut_off"], label="cut off from the goal"),
+              Patch(facecolor=(0.2, 0.7, 0.3), label="goal"),
+              Patch(facecolor=(1, 1, 1), edgecolor="black", label="free, can start"),
+              Patch(facecolor=(0.85, 0.85, 0.85), label="free, cannot start")]
+    legend += [Patch(facecolor=patch_colours[p % len(patch_colours)], label=f"patch {p}") for p in patches]
+    ax.legend(handles=legend, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    free = sum(1 for r in rows if r["kind"] == "free")
+    ax.set_title(f"{name}: {cols_count} x {rows_count} cells, {free} free")
+    save(fig, os.path.join(dir_, "scenario.png"), written)
+    fig, ax = plt.subplots(figsize=figure_size(extent))
+    ax.imshow(macro_image(rows, cols_count, rows_count, lambda r: r["kind"] == "free"), extent=extent,
+              interpolation="nearest", origin="upper")
+    count = len({r["macro_state"] for r in rows if r["macro_state"] != "-1" and r["kind"] == "free"})
+    ax.set_title(f"{name}: {count} macro-states, neighbours in distinct colours")
+    save(fig, os.path.join(dir_, "macro-states.png"), written)
 
 
 def plot_policy(out, name, rows, written):
@@ -227,6 +295,13 @@ def plot_comparison(dir_, outs, written):
 def main(argv):
     args = [a for a in argv[1:] if not a.startswith("--")]
     quiet = "--quiet" in argv
+    if "--map" in argv:
+        written = []
+        for dir_ in args:
+            plot_scenario_map(dir_, written)
+        for path in written:
+            print("  " + path)
+        return
     if "--compare" in argv:
         if len(args) < 2:
             sys.exit(__doc__)

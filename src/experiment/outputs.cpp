@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cfq/core/atomic_file.hpp"
+#include "cfq/experiment/scenario_map.hpp"
 #include "cfq/scenario/emit.hpp"
 
 namespace cfq::experiment {
@@ -96,7 +97,8 @@ void write_cell_map(const world::Layout& layout, const discretisation::MacroStat
   const auto& lattice = layout.lattice();
   std::ostringstream csv;
   csv.precision(9);
-  csv << "col,row,x,y,free,goal,patch,macro_state,greedy_action\n";
+  const std::vector<int> colours = macro_colours(lattice, macro_states);
+  csv << "col,row,x,y,free,goal,patch,macro_state,colour,greedy_action\n";
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {
     const int m = macro_states.of(cell);
     const int row_index = on_cells ? cell : m;
@@ -106,7 +108,8 @@ void write_cell_map(const world::Layout& layout, const discretisation::MacroStat
     const auto centre = lattice.centre(cell);
     csv << lattice.col_of(cell) << ',' << lattice.row_of(cell) << ',' << centre.x() << ',' << centre.y()
         << ',' << (layout.free_space().is_free(cell) ? 1 : 0) << ',' << (layout.is_goal_cell(cell) ? 1 : 0)
-        << ',' << layout.patch_of_cell(cell) << ',' << m << ',' << greedy << '\n';
+        << ',' << layout.patch_of_cell(cell) << ',' << m << ',' << (m >= 0 ? colours[m] : -1) << ',' << greedy
+        << '\n';
   }
   core::write_file_atomically(file, csv.str());
 }

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "cfq/core/read_file.hpp"
+
 #include <algorithm>
 #include <fstream>
 #include <set>
@@ -50,11 +52,14 @@ Node convert(const YAML::Node& yaml, const std::string& file, const std::string&
 
 std::string read_text(const std::filesystem::path& file, const Location& referenced_from,
                       const std::string& key) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(referenced_from, key, "cannot read file '" + file.string() + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::error_code error;
+  if (!std::filesystem::exists(file, error))
+    throw ScenarioError(referenced_from, key, "cannot read file '" + file.string() + "'");
+  try {
+    return core::read_regular_file(file, max_document_bytes);
+  } catch (const std::runtime_error& e) {
+    throw ScenarioError(referenced_from, key, e.what());
+  }
 }
 
 Node load_recursive(const std::filesystem::path& file, const Location& referenced_from,
@@ -72,13 +77,26 @@ Node load_recursive(const std::filesystem::path& file, const Location& reference
   if (!document.is_map()) throw ScenarioError(document.where, "", "a scenario must be a YAML map");
   const Node* include = document.find("include");
   if (include == nullptr) return document;
-  if (!include->is_scalar()) throw ScenarioError(include->where, "include", "expected a file name");
+  // One file, or a list of files merged in order (a later one wins), under this file's own keys.
+  std::vector<const Node*> names;
+  if (include->is_scalar()) names.push_back(include);
+  if (include->is_sequence()) {
+    for (const Node& item : include->items) names.push_back(&item);
+  }
+  if (names.empty()) throw ScenarioError(include->where, "include", "expected a file name or a list of them");
   chain.push_back(identity);
-  const std::filesystem::path included = file.parent_path() / include->scalar;
-  Node merged = load_recursive(included, include->where, "include", chain);
+  Node merged;
+  merged.kind = Node::Kind::map;
+  merged.where = document.where;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string key = include->is_scalar() ? "include" : "include[" + std::to_string(i) + "]";
+    if (!names[i]->is_scalar()) throw ScenarioError(names[i]->where, key, "expected a file name");
+    Node layer = load_recursive(file.parent_path() / names[i]->scalar, names[i]->where, key, chain);
+    layer.erase("include");
+    merge_into(merged, layer);
+  }
   chain.pop_back();
   document.erase("include");
-  merged.erase("include");
   merge_into(merged, document);
   return merged;
 }

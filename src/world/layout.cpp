@@ -26,9 +26,11 @@ Layout::Layout(scenario::Scenario scenario)
     time_unit_ = scenario_.learning.time_unit.value_or(lattice_.step_length() / scenario_.robot.speed);
   }
   // The task's S: free cells from which the goal cannot be reached are closed (cfq check counts them).
-  const int free_cells = free_space_.free_count();
-  free_space_ = free_space_.reachable_from(goal_cells_);
-  cut_off_cells_ = free_cells - free_space_.free_count();
+  const discretisation::FreeSpace map_space = free_space_;
+  free_space_ = map_space.reachable_from(goal_cells_);
+  for (int cell = 0; cell < n; ++cell) {
+    if (map_space.is_free(cell) && !free_space_.is_free(cell)) cut_off_cells_.push_back(cell);
+  }
   const std::vector<int> distance = free_space_.distances_to(goal_cells_);
   for (int cell = 0; cell < n; ++cell) {
     if (distance[cell] <= 0 || goal_cell_[cell]) continue;

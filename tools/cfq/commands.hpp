@@ -18,6 +18,7 @@ struct Subcommand {
 Subcommand add_check(CLI::App& app);
 Subcommand add_simulate(CLI::App& app);
 Subcommand add_flow(CLI::App& app);
+Subcommand add_map(CLI::App& app);
 Subcommand add_run(CLI::App& app);
 Subcommand add_compare(CLI::App& app);
 

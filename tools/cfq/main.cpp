@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<cfq::cli::Subcommand> commands{cfq::cli::add_run(app), cfq::cli::add_compare(app),
                                                    cfq::cli::add_check(app), cfq::cli::add_simulate(app),
-                                                   cfq::cli::add_flow(app)};
+                                                   cfq::cli::add_flow(app), cfq::cli::add_map(app)};
 
   try {
     app.parse(argc, argv);

@@ -47,7 +47,7 @@ std::string python_with_matplotlib() {
 void draw_plots(const std::vector<std::string>& arguments, bool quiet) {
   const std::string python = python_with_matplotlib();
   if (python.empty()) {
-    std::cerr << "cfq run: no Python with matplotlib found (install python3-matplotlib, or set CFQ_PYTHON); "
+    std::cerr << "cfq: no Python with matplotlib found (install python3-matplotlib, or set CFQ_PYTHON); "
                  "no figures\n";
     return;
   }
@@ -57,7 +57,8 @@ void draw_plots(const std::vector<std::string>& arguments, bool quiet) {
     command += shell_quoted(argument);
   }
   if (quiet) command += " --quiet";
-  if (std::system(command.c_str()) != 0) std::cerr << "cfq run: drawing the figures failed\n";
+  std::cout.flush();  // what the command printed so far comes before the figures' paths
+  if (std::system(command.c_str()) != 0) std::cerr << "cfq: drawing the figures failed\n";
 }
 
 }  // namespace cfq::cli

@@ -13,6 +13,10 @@
 
 namespace cfq::scenario {
 
+// The largest scenario or map YAML file read (16 MiB): far above any real scenario, far below what would
+// exhaust memory.
+inline constexpr long long max_document_bytes = 16LL * 1024 * 1024;
+
 class Node {
  public:
   enum class Kind { null, scalar, sequence, map };

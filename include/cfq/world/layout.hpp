@@ -2,6 +2,7 @@
 // and patch of each cell, the cells an episode may start from, and the time unit of discounting.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "cfq/core/random.hpp"
@@ -23,7 +24,10 @@ class Layout {
   // The free cells from which the goal can be reached; the others are closed as walls.
   [[nodiscard]] const discretisation::FreeSpace& free_space() const { return free_space_; }
   // Free cells of the map that were closed because the goal cannot be reached from them.
-  [[nodiscard]] int cut_off_cells() const { return cut_off_cells_; }
+  [[nodiscard]] const std::vector<int>& cut_off_cells() const { return cut_off_cells_; }
+  [[nodiscard]] bool is_cut_off(int cell) const {
+    return std::binary_search(cut_off_cells_.begin(), cut_off_cells_.end(), cell);
+  }
 
   [[nodiscard]] bool is_goal_cell(int cell) const { return goal_cell_[cell] != 0; }
   [[nodiscard]] const std::vector<int>& goal_cells() const { return goal_cells_; }
@@ -53,7 +57,7 @@ class Layout {
   std::vector<int> goal_cells_;
   std::vector<int> patch_of_cell_;
   std::vector<int> start_cells_;
-  int cut_off_cells_ = 0;
+  std::vector<int> cut_off_cells_;  // ascending
   double time_unit_ = 1.0;
 };
 
