@@ -27,8 +27,13 @@ constexpr double room_opening = 0.4;
 constexpr double room_min_share = 0.25;
 // Leaves smaller than this fraction of the share are merged into a neighbour where the union is a rectangle.
 constexpr double sliver_share = 0.2;
-// C3 repair rounds before giving up (each cuts every violating block once).
+// A block longer than this many times its width is cut across (a corridor into segments, so that a robot
+// entering it from a side door gets to choose again soon).
+constexpr double max_aspect = 2.0;
+// C3 repair rounds before giving up (each cuts every violating block once), and how far past the target
+// the repair may grow the partition.
 constexpr int max_repair_rounds = 32;
+constexpr double max_growth = 4.0;
 
 struct Block {
   int c0 = 0;
@@ -187,6 +192,8 @@ class Partitioner {
   [[nodiscard]] std::optional<Cut> cut_needed(const Block& b) const {
     const long long free = covered_count(b);
     if (components(b) > 1 || static_cast<double>(free) > size_tolerance * share_) return best_cut(b, true);
+    const double aspect = static_cast<double>(std::max(b.width(), b.height())) / std::min(b.width(), b.height());
+    if (aspect > max_aspect && static_cast<double>(free) > room_min_share * share_) return best_cut(b, true);
     // Two rooms joined by a doorway are two macro-states even when small enough together.
     const std::optional<Cut> cut = best_cut(b, true);
     if (cut && cut->open_fraction <= room_opening &&
@@ -323,12 +330,22 @@ void merge_slivers(const Lattice& lattice, const FreeSpace& free_space, const Pa
   }
 }
 
-// Cuts every block that violates C1 or C3 until the partition holds them, or the rounds run out.
+// Cuts every block that violates C1 or C3 until the partition holds them. Cutting can also add violations
+// (a lattice of 4 actions admits few neighbours): it stops when a round no longer lowers the number of
+// violating blocks, or the partition has grown past max_blocks, and keeps the best partition seen.
 void repair(const Lattice& lattice, const FreeSpace& free_space, const Partitioner& partitioner,
-            std::vector<Block>& blocks) {
+            std::size_t max_blocks, std::vector<Block>& blocks) {
   std::vector<int> offending;
+  std::vector<Block> best = blocks;
+  std::size_t best_offending = std::numeric_limits<std::size_t>::max();
   for (int round = 0; round < max_repair_rounds; ++round) {
     if (holds_c1_c3(lattice, free_space, blocks, &offending)) return;
+    if (offending.size() >= best_offending || blocks.size() > max_blocks) {
+      blocks = std::move(best);
+      return;
+    }
+    best_offending = offending.size();
+    best = blocks;
     std::vector<Block> next;
     for (int m = 0; m < static_cast<int>(blocks.size()); ++m) {
       if (!std::binary_search(offending.begin(), offending.end(), m)) {
@@ -340,6 +357,8 @@ void repair(const Lattice& lattice, const FreeSpace& free_space, const Partition
     if (next.size() == blocks.size()) return;  // nothing could be cut further
     blocks = std::move(next);
   }
+  if (!holds_c1_c3(lattice, free_space, blocks, &offending) && offending.size() >= best_offending)
+    blocks = std::move(best);
 }
 
 // Macro-states numbered row-major by their lower-left corner, so the numbering does not depend on the order
@@ -359,7 +378,7 @@ std::vector<int> rooms_partition(const Lattice& lattice, const FreeSpace& free_s
   }
   const Partitioner partitioner(lattice, free_space, target);
   std::vector<Block> blocks = partitioner.partition();
-  repair(lattice, free_space, partitioner, blocks);
+  repair(lattice, free_space, partitioner, static_cast<std::size_t>(max_growth * target) + 8, blocks);
   merge_slivers(lattice, free_space, partitioner, blocks);
   number_in_reading_order(blocks);
   return table_of(lattice, blocks);

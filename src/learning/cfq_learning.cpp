@@ -55,7 +55,14 @@ CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macr
 
 int CfqLearning::control(int s, int a_macro, int a_previous, core::Random& random) {
   // R5: outside R_TF the agent is in Section 4's mode 1 (obstacle free): the macro action runs.
-  if (parameters_.flow_only_in_rtf && !flow_->in_rtf(s)) return a_macro;
+  if (parameters_.flow_only_in_rtf && !flow_->in_rtf(s)) {
+    // R7: an obstacle too small to pull the mean of N_TF below n_min (a pillar's corner, a wall's end) leaves
+    // its neighbours outside R_TF; a macro action into it would collide at once, so the flow takes that step.
+    if (!parameters_.guard || flow_->n_tf(s, a_macro) >= 1.0) return a_macro;
+    ++flow_decisions_;
+    ++flow_outside_rtf_;
+    return flow_->pi_tf(s, a_previous, random);
+  }
   if (flow_->keeps(s, a_macro, a_previous)) return a_macro;
   ++flow_decisions_;
   flow_outside_rtf_ += flow_->in_rtf(s) ? 0 : 1;

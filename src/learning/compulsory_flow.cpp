@@ -51,12 +51,12 @@ void CompulsoryFlow::fill(double value) {
 
 int CompulsoryFlow::pi_tf(int s, int a_previous, core::Random& random) const {
   const int a_count = num_actions();
-  const auto choose = [&](bool skip_colliding) {
+  const auto choose = [&](bool skip_colliding, bool keep_direction = true) {
     int best = -1;
     double best_distance = std::numeric_limits<double>::infinity();
     int ties = 0;
     for (int a = 0; a < a_count; ++a) {
-      if (!compatible(a_previous, a)) continue;
+      if (keep_direction && !compatible(a_previous, a)) continue;
       if (skip_colliding && n_(s, a) < 1.0) continue;
       const double distance = std::abs(n_(s, a) - n_min_);
       if (distance < best_distance) {
@@ -71,6 +71,8 @@ int CompulsoryFlow::pi_tf(int s, int a_previous, core::Random& random) const {
   };
   if (rule_ == scenario::PiTfRule::safe) {
     if (const int a = choose(true); a >= 0) return a;
+    // Every action within 90 degrees collides (a dead end ahead): turning back beats pushing into the wall.
+    if (const int a = choose(true, false); a >= 0) return a;
   }
   return choose(false);
 }

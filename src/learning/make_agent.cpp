@@ -37,6 +37,7 @@ std::unique_ptr<Agent> make_agent(const AgentContext& context) {
       CfqParameters parameters;
       parameters.check_entry = learning.cfq.check_entry;
       parameters.flow_only_in_rtf = learning.cfq.flow_only_in_rtf;
+      parameters.guard = learning.cfq.guard;
       parameters.macro_timeout =
           learning.cfq.macro_timeout
               ? std::vector<long long>(context.macro_states->count(), *learning.cfq.macro_timeout)

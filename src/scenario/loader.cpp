@@ -306,7 +306,8 @@ LearningConfig read_learning(const Node* node) {
     MapReader c(*cfq, "learning.cfq");
     l.cfq.pi_tf = static_cast<PiTfRule>(c.choice("pi_tf", 0, {"safe", "literal"}));
     l.cfq.check_entry = c.boolean("check_entry", true);
-    l.cfq.flow_only_in_rtf = c.boolean("flow_only_in_rtf", true);
+    l.cfq.flow_only_in_rtf = c.boolean("flow_only_in_rtf", l.cfq.flow_only_in_rtf);
+    l.cfq.guard = c.boolean("guard", l.cfq.guard);
     if (const Node* timeout = c.optional("macro_timeout");
         timeout != nullptr && !(timeout->is_scalar() && timeout->scalar == "auto")) {
       l.cfq.macro_timeout = as_integer(*timeout, "learning.cfq.macro_timeout", Range{0, 1e12});

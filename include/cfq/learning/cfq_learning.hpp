@@ -17,6 +17,7 @@ namespace cfq::learning {
 struct CfqParameters {
   bool check_entry = true;       // R3: the action chosen on entry passes the flow's test as well
   bool flow_only_in_rtf = true;  // R5: pi_TF takes control only inside R_TF (Section 4's mode 2)
+  bool guard = true;             // R7: ... except for a macro action that collides at once (N_TF < 1)
   std::vector<long long>
       macro_timeout;  // R4: per macro-state, S steps before a macro action ends in place; 0 = never
   // On-line CFQ (Section 5): the flow is learnt by Eq. 5 from the agent's own transitions.

@@ -43,7 +43,8 @@ class CompulsoryFlow {
   // Definition 1: pi_TF(s^{a_prev}) = argmin over a with <a_prev, a> >= 0 of |N_TF(s, a) - N_TF^min|, ties
   // broken uniformly. The safe rule leaves out actions with N_TF(s, a) < 1 (they collide at once: an action
   // into a wall has N_TF = 0, at distance exactly N_TF^min, and can win beside a thin wall); when every
-  // compatible action collides it falls back to the literal rule.
+  // compatible action collides it turns back, to the best action that does not collide, whatever its
+  // direction; only when every action collides does it fall back to the literal rule.
   [[nodiscard]] int pi_tf(int s, int a_previous, core::Random& random) const;
 
   // Eq. 5: N(s, a) += alpha [r + gamma mean_a' N(s', a') - N(s, a)] with r = 1 without collision; on a

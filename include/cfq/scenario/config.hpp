@@ -192,6 +192,7 @@ struct CfqConfig {
   PiTfRule pi_tf = PiTfRule::safe;  // safe: pi_TF never picks an action that collides at once (N_TF < 1)
   bool check_entry = true;          // the action chosen on entering a macro-state passes the flow's test too
   bool flow_only_in_rtf = true;     // pi_TF takes control only inside R_TF (else Table 1's test everywhere)
+  bool guard = true;                // R7: outside R_TF, a macro action that collides at once goes to pi_TF
   std::optional<long long>
       macro_timeout;  // S steps a macro action may last in one macro-state; empty = auto, 0 = off
 };
