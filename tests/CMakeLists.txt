@@ -6,6 +6,7 @@ add_executable(cfq_tests
   scenario/emit_test.cpp
   scenario/loader_test.cpp
   scenario/occupancy_grid_test.cpp
+  discretisation/auto_partition_test.cpp
   discretisation/constraints_test.cpp
   experiment/runner_test.cpp
   discretisation/free_space_test.cpp

@@ -34,6 +34,7 @@ constexpr double max_aspect = 2.0;
 // the repair may grow the partition.
 constexpr int max_repair_rounds = 32;
 constexpr double max_growth = 4.0;
+constexpr int repair_patience = 3;  // rounds that may add violations before the repair gives up
 
 struct Block {
   int c0 = 0;
@@ -192,7 +193,8 @@ class Partitioner {
   [[nodiscard]] std::optional<Cut> cut_needed(const Block& b) const {
     const long long free = covered_count(b);
     if (components(b) > 1 || static_cast<double>(free) > size_tolerance * share_) return best_cut(b, true);
-    const double aspect = static_cast<double>(std::max(b.width(), b.height())) / std::min(b.width(), b.height());
+    const double aspect =
+        static_cast<double>(std::max(b.width(), b.height())) / std::min(b.width(), b.height());
     if (aspect > max_aspect && static_cast<double>(free) > room_min_share * share_) return best_cut(b, true);
     // Two rooms joined by a doorway are two macro-states even when small enough together.
     const std::optional<Cut> cut = best_cut(b, true);
@@ -338,14 +340,17 @@ void repair(const Lattice& lattice, const FreeSpace& free_space, const Partition
   std::vector<int> offending;
   std::vector<Block> best = blocks;
   std::size_t best_offending = std::numeric_limits<std::size_t>::max();
+  int rounds_without_progress = 0;
   for (int round = 0; round < max_repair_rounds; ++round) {
     if (holds_c1_c3(lattice, free_space, blocks, &offending)) return;
-    if (offending.size() >= best_offending || blocks.size() > max_blocks) {
-      blocks = std::move(best);
-      return;
+    if (offending.size() < best_offending) {
+      best_offending = offending.size();
+      best = blocks;
+      rounds_without_progress = 0;
+    } else if (++rounds_without_progress > repair_patience) {
+      break;
     }
-    best_offending = offending.size();
-    best = blocks;
+    if (blocks.size() > max_blocks) break;
     std::vector<Block> next;
     for (int m = 0; m < static_cast<int>(blocks.size()); ++m) {
       if (!std::binary_search(offending.begin(), offending.end(), m)) {
@@ -354,7 +359,7 @@ void repair(const Lattice& lattice, const FreeSpace& free_space, const Partition
       }
       for (const Block& part : partitioner.split(blocks[m])) next.push_back(part);
     }
-    if (next.size() == blocks.size()) return;  // nothing could be cut further
+    if (next.size() == blocks.size()) break;  // nothing could be cut further
     blocks = std::move(next);
   }
   if (!holds_c1_c3(lattice, free_space, blocks, &offending) && offending.size() >= best_offending)

@@ -39,7 +39,7 @@ TEST_CASE("R_TF and the release test follow Definition 1 and Table 1", "[learnin
   CHECK_FALSE(flow.in_rtf(0));
 }
 
-TEST_CASE("pi_TF never turns by more than 90 degrees", "[learning][flow]") {
+TEST_CASE("pi_TF never turns by more than 90 degrees but to leave a dead end", "[learning][flow]") {
   for (const auto kind :
        {scenario::LatticeKind::square8, scenario::LatticeKind::square4, scenario::LatticeKind::hex6}) {
     const discretisation::Lattice lattice(kind, scenario::Rect{0, 0, 1, 1}, 4, 4);
@@ -52,6 +52,11 @@ TEST_CASE("pi_TF never turns by more than 90 degrees", "[learning][flow]") {
         const int previous =
             static_cast<int>(random.below(static_cast<std::uint32_t>(lattice.num_actions())));
         const int chosen = flow.pi_tf(s, previous, random);
+        bool dead_end = rule == PiTfRule::safe;
+        for (int a = 0; a < lattice.num_actions(); ++a) {
+          if (flow.compatible(previous, a) && flow.n_tf(s, a) >= 1.0) dead_end = false;
+        }
+        if (dead_end) continue;
         REQUIRE(lattice.action_direction(chosen).dot(lattice.action_direction(previous)) >= -1e-9);
       }
     }
@@ -73,6 +78,23 @@ TEST_CASE("pi_TF literal can choose the wall, the safe rule does not", "[learnin
   CHECK(literal.pi_tf(0, 0, random) == 0);  // |0 - 17| = 17 < |40 - 17| = 23: into the wall
   const int a = safe.pi_tf(0, 0, random);
   CHECK((a == 1 || a == 7));  // the nearest non-colliding actions within 90 degrees
+}
+
+TEST_CASE("pi_TF safe turns back in a dead end instead of colliding", "[learning][flow]") {
+  // Heading east into a dead end: every action within 90 degrees of east collides (N = 0); west, south-west
+  // and north-west are free.
+  const discretisation::Lattice lattice(scenario::LatticeKind::square8, scenario::Rect{0, 0, 1, 1}, 1, 1);
+  CompulsoryFlow literal(lattice, 17.0, PiTfRule::literal);
+  CompulsoryFlow safe(lattice, 17.0, PiTfRule::safe);
+  const double n[8] = {0.0, 0.0, 0.0, 12.0, 20.0, 12.0, 0.0, 0.0};
+  for (int a = 0; a < 8; ++a) {
+    literal.set(0, a, n[a]);
+    safe.set(0, a, n[a]);
+  }
+  core::Random random(1);
+  CHECK(safe.pi_tf(0, 0, random) == 4);  // west: |20 - 17| = 3 is the nearest of the free actions
+  const int a = literal.pi_tf(0, 0, random);
+  CHECK(n[a] == 0.0);  // the literal rule keeps the direction, into the wall
 }
 
 TEST_CASE("the exact flow matches a Monte Carlo estimate of the random walk", "[learning][flow]") {

@@ -143,3 +143,50 @@ TEST_CASE("on-line CFQ starts with no flow and learns R_TF from its own collisio
   CHECK(rtf_cells() > 100);
   CHECK(online.flow_decisions() > 0);
 }
+
+TEST_CASE("R7: outside R_TF the guard keeps CFQ off obstacles too small to make an R_TF", "[learning][cfq]") {
+  // An open room with isolated pillars one cell wide: beside a pillar only one action in eight collides, so
+  // the mean N_TF stays above n_min and the cell is outside R_TF; a macro action aimed at the pillar runs
+  // into it unless the guard hands that step to pi_TF.
+  const auto layout = test::layout_from(R"(name: pillars
+world:
+  bounds: [0, 0, 4, 4]
+  walls:
+    - rect: [1.0, 1.0, 1.1, 1.1]
+    - rect: [2.0, 2.5, 2.1, 2.6]
+    - rect: [3.0, 1.5, 3.1, 1.6]
+    - rect: [1.5, 3.0, 1.6, 3.1]
+    - rect: [2.5, 0.6, 2.6, 0.7]
+goal: {rect: [0, 3.5, 0.5, 4]}
+physics: {backend: grid}
+discretisation: {cells: [40, 40]}
+macro_states: {uniform: [2, 2]}
+)");
+  const auto macro = make_macro_states(*layout);
+  core::Random flow_random(3);
+  const auto flow = std::make_shared<const CompulsoryFlow>(make_flow(layout, flow_random));
+  int pillar_neighbours_outside_rtf = 0;
+  const auto& lattice = layout->lattice();
+  for (int s = 0; s < lattice.num_cells(); ++s) {
+    if (!layout->free_space().is_free(s) || flow->in_rtf(s)) continue;
+    for (int a = 0; a < 8; ++a) pillar_neighbours_outside_rtf += flow->n_tf(s, a) < 1.0 ? 1 : 0;
+  }
+  REQUIRE(pillar_neighbours_outside_rtf > 0);  // the case exists on this map
+  const auto collisions = [&](bool guard) {
+    CfqParameters parameters;
+    parameters.macro_timeout = automatic_macro_timeouts(lattice, *macro);
+    parameters.guard = guard;
+    CfqLearning cfq(macro, flow, parameters, Schedule("alpha", 0.3, 0.9999, false),
+                    Schedule("epsilon", 0.2, 0.99975, true));
+    const auto env = world::make_environment(layout);
+    core::Random random(5);
+    long long total = 0;
+    for (int e = 0; e < 600; ++e) total += cfq.learn_episode(*env, random, e).collisions;
+    return total;
+  };
+  const long long guarded = collisions(true);
+  const long long unguarded = collisions(false);
+  INFO("guarded " << guarded << ", unguarded " << unguarded);
+  CHECK(guarded == 0);
+  CHECK(unguarded > 0);
+}
