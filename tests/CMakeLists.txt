@@ -48,6 +48,16 @@ cfq_cli_test(check.bad_set 2 "^--set:1:1: learning.gamma: must be in \\(0, 1\\],
              check ${SCENARIOS}/house.yaml --set learning.gamma=7)
 cfq_cli_test(check.missing_file 2 "cannot read file" check ${SCENARIOS}/no-such-file.yaml)
 cfq_cli_test(usage 2 "subcommand is required" frobnicate)
+# Maps cfq was not made for: the Nav2 depot (unknown space, keepout and speed masks), an office, a hall.
+cfq_cli_test(check.depot.json 0 "\"cut_off_states\":828,.*\"macro_states\":30,.*\"patch_states\":\\{\"slow-50\":2893,\"slow-75\":3784\\},.*\"reachable_starts\":34180"
+             check ${SCENARIOS}/maps/depot.yaml --json)
+cfq_cli_test(check.office 0 "all constraints hold" check ${SCENARIOS}/maps/office.yaml)
+cfq_cli_test(check.hall 0 "all constraints hold" check ${SCENARIOS}/maps/hall.yaml)
+cfq_cli_test(check.house_offset 0 "all constraints hold" check ${SCENARIOS}/maps/house-offset.yaml)
+cfq_cli_test(check.shared_once 0 "^S: as variant q-100x100$" check ${SCENARIOS}/house.yaml)
+cfq_cli_test(check.lattice_limit 2 "discretisation.cells: 7000 x 7000 = 49000000 cells exceed the limit of 4000000"
+             check ${SCENARIOS}/house.yaml --set "discretisation.cells=[7000,7000]")
+cfq_cli_test(map.depot 0 "cfq-auto/macro-states.png" map ${SCENARIOS}/maps/depot.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/map-depot)
 cfq_cli_test(simulate.trace 0 "wrote .*trace.csv: 2 episodes"
              simulate ${SCENARIOS}/house.yaml --episodes 2 --trace ${CMAKE_CURRENT_BINARY_DIR}/trace.csv
              --set experiment.max_steps=200)

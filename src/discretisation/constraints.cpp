@@ -118,25 +118,26 @@ bool is_compact(const Lattice& lattice, const std::vector<int>& cells, std::stri
   return false;
 }
 
-// C1, second half: the free cells of the macro-state are connected by moves that stay inside it.
-int count_components(const FreeSpace& free_space, const MacroStates& macro, int m,
-                     const std::vector<int>& cells) {
-  std::set<int> unvisited;
-  for (const int c : cells) {
-    if (free_space.is_free(c)) unvisited.insert(c);
-  }
-  int components = 0;
-  while (!unvisited.empty()) {
-    ++components;
-    std::vector<int> stack{*unvisited.begin()};
-    unvisited.erase(unvisited.begin());
+// C1, second half: the free cells of each macro-state are connected by moves that stay inside it. Counts the
+// components of every macro-state in one pass over the lattice.
+std::vector<int> count_components(const FreeSpace& free_space, const MacroStates& macro) {
+  std::vector<int> components(macro.count(), 0);
+  std::vector<char> visited(free_space.num_cells(), 0);
+  std::vector<int> stack;
+  for (int start = 0; start < free_space.num_cells(); ++start) {
+    const int m = macro.of(start);
+    if (m < 0 || !free_space.is_free(start) || visited[start]) continue;
+    ++components[m];
+    visited[start] = 1;
+    stack.assign(1, start);
     while (!stack.empty()) {
       const int cell = stack.back();
       stack.pop_back();
       for (int a = 0; a < free_space.num_actions(); ++a) {
         const int next = free_space.move_target(cell, a);
-        if (next < 0 || macro.of(next) != m) continue;
-        if (unvisited.erase(next) > 0) stack.push_back(next);
+        if (next < 0 || visited[next] || macro.of(next) != m) continue;
+        visited[next] = 1;
+        stack.push_back(next);
       }
     }
   }
@@ -151,8 +152,13 @@ LevelReport check_macro_level(const Lattice& lattice, const FreeSpace& free_spac
   report.states = macro.count();
   const std::vector<std::vector<int>> cells = macro.cells_of_each();
 
-  // Neighbouring macro-states, and for each pair the cells of the neighbour reached by one move (its border).
-  std::vector<std::map<int, std::vector<int>>> border(macro.count());
+  // Neighbouring macro-states, and for each pair the mean position of the neighbour's cells reached by one
+  // move (its border; a cell counted once per move that reaches it).
+  struct Border {
+    Vec2 sum = Vec2::Zero();
+    long long count = 0;
+  };
+  std::vector<std::map<int, Border>> border(macro.count());
   std::vector<Vec2> centroid(macro.count(), Vec2::Zero());
   std::vector<int> free_cells(macro.count(), 0);
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {
@@ -162,10 +168,14 @@ LevelReport check_macro_level(const Lattice& lattice, const FreeSpace& free_spac
     ++free_cells[m];
     for (int a = 0; a < lattice.num_actions(); ++a) {
       const int next = free_space.move_target(cell, a);
-      if (next >= 0 && macro.of(next) != m) border[m][macro.of(next)].push_back(next);
+      if (next < 0 || macro.of(next) == m) continue;
+      Border& b = border[m][macro.of(next)];
+      b.sum += lattice.centre(next);
+      ++b.count;
     }
   }
 
+  const std::vector<int> components_of = count_components(free_space, macro);
   int pairs = 0;
   for (int m = 0; m < macro.count(); ++m) {
     if (free_cells[m] == 0) continue;
@@ -173,7 +183,7 @@ LevelReport check_macro_level(const Lattice& lattice, const FreeSpace& free_spac
     centroid[m] /= free_cells[m];
     std::string why;
     if (!is_compact(lattice, cells[m], why)) offend(report.c1, m, macro_name(m) + ": " + why);
-    const int components = count_components(free_space, macro, m, cells[m]);
+    const int components = components_of[m];
     if (components > 1) {
       offend(report.c1, m,
              macro_name(m) + ": its free cells are split into " + std::to_string(components) + " parts");
@@ -193,10 +203,8 @@ LevelReport check_macro_level(const Lattice& lattice, const FreeSpace& free_spac
     // nearest action alone is too strict for macro-states: a doorway near a corner of m is reached by a
     // diagonal as well.)
     std::vector<std::vector<int>> admissible;
-    for (const auto& [neighbour, border_cells] : border[m]) {
-      Vec2 target = Vec2::Zero();
-      for (const int c : border_cells) target += lattice.centre(c);
-      target /= static_cast<double>(border_cells.size());
+    for (const auto& [neighbour, side] : border[m]) {
+      const Vec2 target = side.sum / static_cast<double>(side.count);
       std::vector<int> actions;
       for (int a = 0; a < lattice.num_actions(); ++a) {
         if (angle_between(target - centroid[m], lattice.action_direction(a)) <
@@ -251,6 +259,12 @@ ConstraintReport check_constraints(const Lattice& lattice, const FreeSpace& free
   report.s = check_cells(lattice, free_space);
   report.m = check_macro_level(lattice, free_space, macro_states);
   return report;
+}
+
+std::string to_text(const LevelReport& level) {
+  std::ostringstream out;
+  print_level(out, level);
+  return out.str();
 }
 
 std::string to_text(const ConstraintReport& report) {

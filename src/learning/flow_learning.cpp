@@ -1,6 +1,6 @@
 #include "cfq/learning/flow_learning.hpp"
 
-#include <Eigen/SparseCholesky>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 #include <stdexcept>
 
@@ -101,11 +101,18 @@ CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfi
   }
   Eigen::SparseMatrix<double> system(unknowns, unknowns);
   system.setFromTriplets(entries.begin(), entries.end());
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
-  if (solver.info() != Eigen::Success) {
-    throw std::runtime_error("the exact flow's system is singular: some free region has no wall to reach");
-  }
+  // The matrix is symmetric, positive definite when some wall can be reached, and diagonally dominant for
+  // gamma < 1: conjugate gradients converge in a few hundred iterations and need memory only for the matrix
+  // (a sparse factorisation of a 350,000-cell lattice fills in to some 250 MB).
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
+  solver.setTolerance(1e-13);
+  solver.setMaxIterations(std::max(1000, 20 * unknowns));
+  solver.compute(system);
   const Eigen::VectorXd v = solver.solve(rhs);
+  if (solver.info() != Eigen::Success) {
+    throw std::runtime_error(
+        "the exact flow's system did not converge: some free region has no wall to reach");
+  }
 
   std::vector<double> slip(n, s.physics.slip);
   for (int cell = 0; cell < n; ++cell) {

@@ -244,6 +244,14 @@ DiscretisationConfig read_discretisation(const Node* node, const PhysicsConfig& 
     const Range count{1, 10000};
     d.cols = static_cast<int>(as_integer(cells->items[0], "discretisation.cells[0]", count));
     d.rows = static_cast<int>(as_integer(cells->items[1], "discretisation.cells[1]", count));
+    const long long total = static_cast<long long>(d.cols) * d.rows;
+    if (total > max_lattice_cells) {
+      fail(*cells, "discretisation.cells",
+           std::to_string(d.cols) + " x " + std::to_string(d.rows) + " = " + std::to_string(total) +
+               " cells exceed the limit of " + std::to_string(max_lattice_cells) + " (about " +
+               std::to_string(total * bytes_per_lattice_cell / (1024 * 1024)) + " MB at " +
+               std::to_string(bytes_per_lattice_cell) + " bytes per cell)");
+    }
   }
   d.hold = static_cast<Hold>(reader.choice("hold", 0, {"until_transition", "fixed"}));
   const Range at_least_dt{physics.dt, 1e308};

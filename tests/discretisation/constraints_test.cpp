@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include "cfq/learning/make_agent.hpp"
+#include "cfq/world/layout.hpp"
+
 #include "cfq/discretisation/constraints.hpp"
 #include "cfq/discretisation/free_space.hpp"
 #include "cfq/discretisation/lattice.hpp"
@@ -131,12 +134,12 @@ TEST_CASE("every shipped scenario loads and satisfies all constraints on S and M
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (text.find("\nname:") == std::string::npos && text.rfind("name:", 0) != 0) continue;
     ++files;
-    for (const auto& s : cfq::scenario::load_scenarios(entry.path())) {
+    for (auto& s : cfq::scenario::load_scenarios(entry.path())) {
       INFO(entry.path().string() << " variant " << s.variant);
-      const Lattice lattice = Lattice::from(s);
-      const FreeSpace free_space(lattice, s.world);
+      // The task's space, as the runner has it: pockets the goal cannot be reached from are closed.
+      const cfq::world::Layout layout(std::move(s));
       const ConstraintReport report =
-          check_constraints(lattice, free_space, MacroStates::build(lattice, free_space, s.macro_states));
+          check_constraints(layout.lattice(), layout.free_space(), *cfq::learning::make_macro_states(layout));
       INFO(to_text(report));
       CHECK(report.all_hold());
     }

@@ -1,9 +1,16 @@
-// cfq check FILE [--sample N]: validation, |S|, |A|, |M| and the discretisation constraints of Section 2.2.
+// cfq check FILE [--sample N] [--json]: validation, |S|, |A|, |M| and the discretisation constraints of
+// Section 2.2 for each variant. The text report says once what variants share; --json prints one object per
+// variant.
 #include <iostream>
+#include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
 
 #include "cfq/discretisation/constraints.hpp"
 #include "cfq/discretisation/macro_states.hpp"
+#include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "cfq/world/environment.hpp"
 #include "cfq/world/sampling.hpp"
@@ -16,40 +23,140 @@ namespace {
 struct CheckOptions {
   ScenarioOptions scenario;
   long long sample = 0;
+  bool json = false;
 };
 
-bool report_sample(const std::shared_ptr<const world::Layout>& layout, long long decisions) {
-  const auto environment = world::make_environment(layout);
-  core::Random random(core::derive_seed(layout->scenario().seed, "check-sample", 0));
-  const world::TransitionSample sample = world::sample_transitions(*environment, decisions, random);
-  const bool holds = sample.violations == 0;
-  std::cout << "  C2 sampled ("
-            << (layout->scenario().physics.backend == scenario::Backend::grid ? "grid" : "box2d") << ", "
-            << sample.decisions << " random decisions, " << sample.episodes
-            << " episodes): " << (holds ? "holds" : "violated") << " (" << sample.violations
+// What cfq check finds for one variant.
+struct VariantCheck {
+  std::shared_ptr<const world::Layout> layout;
+  std::shared_ptr<const discretisation::MacroStates> macro_states;
+  discretisation::ConstraintReport report;
+  std::optional<world::TransitionSample> sample;
+
+  [[nodiscard]] bool holds() const { return report.all_hold() && (!sample || sample->violations == 0); }
+};
+
+VariantCheck check_variant(scenario::Scenario s, long long sample) {
+  VariantCheck check;
+  check.layout = std::make_shared<const world::Layout>(std::move(s));
+  check.macro_states = learning::make_macro_states(*check.layout);
+  check.report = discretisation::check_constraints(check.layout->lattice(), check.layout->free_space(),
+                                                   *check.macro_states);
+  if (sample > 0) {
+    const auto environment = world::make_environment(check.layout);
+    core::Random random(core::derive_seed(check.layout->scenario().seed, "check-sample", 0));
+    check.sample = world::sample_transitions(*environment, sample, random);
+  }
+  return check;
+}
+
+std::map<std::string, int> patch_states(const world::Layout& layout) {
+  std::map<std::string, int> counts;
+  const auto& patches = layout.scenario().world.ground.patches;
+  for (const auto& patch : patches) counts[patch.name] = 0;
+  for (int cell = 0; cell < layout.lattice().num_cells(); ++cell) {
+    const int patch = layout.patch_of_cell(cell);
+    if (patch >= 0 && layout.free_space().is_free(cell)) ++counts[patches[patch].name];
+  }
+  return counts;
+}
+
+nlohmann::json level_json(const discretisation::LevelReport& level) {
+  const auto verdict = [](const discretisation::ConstraintCheck& c) {
+    return nlohmann::json{{"holds", c.holds}, {"summary", c.summary}, {"offenders", c.offenders}};
+  };
+  return {
+      {"states", level.states},  {"free_states", level.free_states}, {"max_neighbours", level.max_neighbours},
+      {"C1", verdict(level.c1)}, {"C2", verdict(level.c2)},          {"C3", verdict(level.c3)}};
+}
+
+nlohmann::json to_json(const VariantCheck& check) {
+  const world::Layout& layout = *check.layout;
+  const auto& lattice = layout.lattice();
+  nlohmann::json out{{"scenario", layout.scenario().name},
+                     {"variant", layout.scenario().variant},
+                     {"lattice", discretisation::lattice_name(lattice.kind())},
+                     {"cells", {lattice.cols(), lattice.rows()}},
+                     {"states", lattice.num_cells()},
+                     {"free_states", layout.free_space().free_count()},
+                     {"cut_off_states", layout.cut_off_cells().size()},
+                     {"reachable_starts", layout.start_cells().size()},
+                     {"goal_states", layout.goal_cells().size()},
+                     {"macro_states", check.macro_states->count()},
+                     {"actions", lattice.num_actions()},
+                     {"patch_states", patch_states(layout)},
+                     {"constraints", {{"S", level_json(check.report.s)}, {"M", level_json(check.report.m)}}},
+                     {"all_hold", check.holds()}};
+  if (check.sample) {
+    out["sample"] = {{"decisions", check.sample->decisions},
+                     {"episodes", check.sample->episodes},
+                     {"violations", check.sample->violations},
+                     {"same_cell", check.sample->same_cell}};
+  }
+  return out;
+}
+
+// The S level of a variant as text: the lattice, its cells and the constraints on them.
+std::string s_text(const VariantCheck& check) {
+  const world::Layout& layout = *check.layout;
+  const auto& lattice = layout.lattice();
+  std::ostringstream out;
+  out << discretisation::lattice_name(lattice.kind()) << " " << lattice.cols() << " x " << lattice.rows()
+      << ": |S| = " << lattice.num_cells() << " (" << layout.free_space().free_count() << " free, "
+      << layout.cut_off_cells().size()
+      << " cut off from the goal and closed), |A| = " << lattice.num_actions() << ", "
+      << layout.goal_cells().size() << " goal cells, " << layout.start_cells().size()
+      << " cells can start an episode\n";
+  for (const auto& [name, count] : patch_states(layout))
+    out << "  patch " << name << ": " << count << " free cells\n";
+  out << discretisation::to_text(check.report.s);
+  return out.str();
+}
+
+std::string m_text(const VariantCheck& check) {
+  return "|M| = " + std::to_string(check.macro_states->count()) + "\n" +
+         discretisation::to_text(check.report.m);
+}
+
+void print_sample(const VariantCheck& check) {
+  const world::TransitionSample& sample = *check.sample;
+  const bool grid = check.layout->scenario().physics.backend == scenario::Backend::grid;
+  std::cout << "  C2 sampled (" << (grid ? "grid" : "box2d") << ", " << sample.decisions
+            << " random decisions, " << sample.episodes
+            << " episodes): " << (sample.violations == 0 ? "holds" : "violated") << " (" << sample.violations
             << " transitions to a non-neighbour, " << sample.same_cell
             << " decisions ended in their own cell)\n";
   for (const std::string& example : sample.examples) std::cout << "      " << example << "\n";
-  return holds;
 }
 
 int run(const CheckOptions& options) {
   bool all_hold = true;
+  std::map<std::string, std::string> s_seen;  // text -> the first variant that printed it
+  std::map<std::string, std::string> m_seen;
+  bool first = true;
   for (scenario::Scenario& s : scenario::load_scenarios(options.scenario.file, options.scenario.overrides)) {
-    const std::string title = s.name + (s.variant != s.name ? ", variant " + s.variant : std::string());
-    const auto layout = std::make_shared<const world::Layout>(std::move(s));
-    const auto& lattice = layout->lattice();
-    const auto macro =
-        discretisation::MacroStates::build(lattice, layout->free_space(), layout->scenario().macro_states);
-    const auto report = discretisation::check_constraints(lattice, layout->free_space(), macro);
-    std::cout << "scenario " << title << ": " << discretisation::lattice_name(lattice.kind()) << " "
-              << lattice.cols() << " x " << lattice.rows() << "\n|S| = " << lattice.num_cells() << " ("
-              << layout->free_space().free_count() << " free), |M| = " << macro.count() << ", "
-              << discretisation::to_text(report);
-    all_hold = all_hold && report.all_hold();
-    if (options.sample > 0) all_hold = report_sample(layout, options.sample) && all_hold;
-    std::cout << "\n";
+    const VariantCheck check = check_variant(std::move(s), options.sample);
+    all_hold = all_hold && check.holds();
+    if (options.json) {
+      std::cout << to_json(check).dump() << "\n";
+      continue;
+    }
+    const scenario::Scenario& scenario = check.layout->scenario();
+    if (first) std::cout << "scenario " << scenario.name << "\n";
+    first = false;
+    std::cout << "variant " << scenario.variant << ":\n";
+    for (auto [text, seen] : {std::pair{s_text(check), &s_seen}, std::pair{m_text(check), &m_seen}}) {
+      const auto [it, inserted] = seen->emplace(text, scenario.variant);
+      if (inserted) {
+        std::cout << text;
+      } else {
+        std::cout << (seen == &s_seen ? "S" : "M") << ": as variant " << it->second << "\n";
+      }
+    }
+    if (check.sample) print_sample(check);
   }
+  if (!options.json)
+    std::cout << (all_hold ? "all constraints hold" : "some constraints are violated") << "\n";
   return all_hold ? 0 : 1;
 }
 
@@ -63,6 +170,7 @@ Subcommand add_check(CLI::App& app) {
   command
       ->add_option("--sample", options->sample, "also drive N random decisions and check C2 in the physics")
       ->check(CLI::NonNegativeNumber);
+  command->add_flag("--json", options->json, "print one JSON object per variant instead of the text report");
   return {command, [options] { return run(*options); }};
 }
 

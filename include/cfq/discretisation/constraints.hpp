@@ -59,6 +59,9 @@ inline constexpr std::size_t max_offenders_listed = 5;
 [[nodiscard]] LevelReport check_macro_level(const Lattice& lattice, const FreeSpace& free_space,
                                             const MacroStates& macro_states);
 
+// One level's part of the report.
+[[nodiscard]] std::string to_text(const LevelReport& level);
+
 // The report as the text `cfq check` prints.
 [[nodiscard]] std::string to_text(const ConstraintReport& report);
 

@@ -121,6 +121,12 @@ struct PhysicsConfig {
 enum class LatticeKind { square8, square4, hex6 };
 enum class Hold { until_transition, fixed };
 
+// The largest lattice cfq builds, and what a cell costs at most (moves, neighbours, the flow and a Q table on
+// S, the learners' and outputs' per-cell data; measured ~400 bytes on a 344,400-cell map, docs/maps.md): the
+// limit keeps a run under about 1.5 GB.
+inline constexpr long long max_lattice_cells = 4'000'000;
+inline constexpr long long bytes_per_lattice_cell = 400;
+
 struct DiscretisationConfig {
   LatticeKind lattice = LatticeKind::square8;
   int cols = 100;
