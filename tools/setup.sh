@@ -3,7 +3,7 @@
 set -euo pipefail
 
 packages=(build-essential cmake pkg-config libbox2d-dev libeigen3-dev libyaml-cpp-dev catch2 libcli11-dev
-          nlohmann-json3-dev libbenchmark-dev python3 python3-matplotlib time)
+          nlohmann-json3-dev libbenchmark-dev python3 python3-matplotlib time libstb-dev)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <thread>
 
+#include "cfq/discretisation/auto_partition.hpp"
+#include "cfq/discretisation/occupancy.hpp"
 #include "cfq/experiment/runner.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/make_agent.hpp"
@@ -190,12 +192,48 @@ void BM_RunnerThreads(benchmark::State& state) {
 
 }  // namespace
 
+// The Nav2 depot on a lattice of `cols` x `rows` cells: the map-derived stages of a large map.
+std::shared_ptr<const world::Layout> depot(int cols, int rows) {
+  return std::make_shared<const world::Layout>(
+      scenario::load_scenarios(std::filesystem::path(CFQ_SOURCE_DIR) / "scenarios/maps/depot.yaml",
+                               {"discretisation.cells=[" + std::to_string(cols) + "," + std::to_string(rows) + "]",
+                                "physics.backend=grid"})
+          .front());
+}
+
+// macro_states.auto (rooms) on the depot: 46,508 cells (the shipped lattice) and 344,400 cells.
+void BM_AutoPartition(benchmark::State& state) {
+  const auto layout = depot(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(discretisation::rooms_partition(layout->lattice(), layout->free_space(), 24));
+  }
+  state.counters["cells"] = layout->lattice().num_cells();
+}
+
+// Which cells are walls, world.occupancy any (overlap with positive area) against centre.
+void BM_Occupancy(benchmark::State& state) {
+  const auto layout = depot(820, 420);
+  scenario::WorldConfig world = layout->scenario().world;
+  world.occupancy = state.range(0) == 0 ? scenario::OccupancyRule::any : scenario::OccupancyRule::centre;
+  for (auto _ : state) benchmark::DoNotOptimize(discretisation::free_cells(layout->lattice(), world));
+}
+
+// The exact flow (Eq. 5's fixed point for the random policy) on the depot's 344,400 cells.
+void BM_ExactFlowLarge(benchmark::State& state) {
+  const auto layout = depot(820, 420);
+  core::Random random(1);
+  for (auto _ : state) benchmark::DoNotOptimize(learning::make_flow(layout, random));
+}
+
 BENCHMARK(BM_MinimalQLoop)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_GridQLearning)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_GridCoarseQ)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_GridCfq)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Box2DDecision)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_Box2DBareStep)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_AutoPartition)->Args({302, 154})->Args({820, 420})->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Occupancy)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ExactFlowLarge)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_RunnerThreads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 BENCHMARK_MAIN();
