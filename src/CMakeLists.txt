@@ -22,6 +22,7 @@ add_library(cfq
   world/layout.cpp
   world/sampling.cpp
   core/atomic_file.cpp
+  core/io_error.cpp
   core/read_file.cpp
   experiment/comparison.cpp
   experiment/flow_maps.cpp

@@ -2,6 +2,7 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 add_executable(cfq_tests
   main.cpp
+  core/atomic_file_test.cpp
   scenario/bad_corpus_test.cpp
   scenario/emit_test.cpp
   scenario/loader_test.cpp
@@ -42,12 +43,19 @@ cfq_cli_test(check.sample.grid 0 "C2 sampled \\(grid, 50000 random decisions.*ho
 cfq_cli_test(check.sample.square4 1 "C2 sampled \\(box2d.*violated"
              check ${SCENARIOS}/house.yaml --sample 20000 --set discretisation.lattice=square4)
 cfq_cli_test(check.violated 1 "split into 2 parts" check ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]")
-cfq_cli_test(check.bad 2 "^.*tests/data/bad/radius_negative.yaml:5:11: robot.radius: must be > 0, got -0.15$"
+cfq_cli_test(check.bad 2 "^.*tests/data/bad/radius_negative.yaml:5:11: robot.radius: must be in \\[0.001, 10\\], got -0.15$"
              check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/radius_negative.yaml)
 cfq_cli_test(check.bad_set 2 "^--set:1:1: learning.gamma: must be in \\(0, 1\\], got 7$"
              check ${SCENARIOS}/house.yaml --set learning.gamma=7)
 cfq_cli_test(check.missing_file 2 "cannot read file" check ${SCENARIOS}/no-such-file.yaml)
-cfq_cli_test(usage 2 "subcommand is required" frobnicate)
+cfq_cli_test(usage 2 "^cfq: A subcommand is required \\(cfq --help\\)$")
+cfq_cli_test(unknown_subcommand 2 "^cfq: unknown subcommand 'frobnicate' \\(one of run, compare, check, simulate, flow, map\\)$"
+             frobnicate)
+cfq_cli_test(version 0 "^cfq [0-9]+\\.[0-9]+\\.[0-9]+$" --version)
+cfq_cli_test(threads_cap 2 "^cfq: --threads: Value 100000 not in range 0 to 1024 \\(cfq --help\\)$"
+             run ${SCENARIOS}/house.yaml --threads 100000)
+cfq_cli_test(device_target 3 "cannot write '/dev/full': it exists and is not a regular file"
+             simulate ${SCENARIOS}/house.yaml --episodes 1 --trace /dev/full --set experiment.max_steps=20)
 # Maps cfq was not made for: the Nav2 depot (unknown space, keepout and speed masks), an office, a hall.
 cfq_cli_test(check.depot.json 0 "\"cut_off_states\":828,.*\"macro_states\":30,.*\"patch_states\":\\{\"slow-50\":2893,\"slow-75\":3784\\},.*\"reachable_starts\":34180"
              check ${SCENARIOS}/maps/depot.yaml --json)

@@ -1,5 +1,7 @@
 #include "cfq/experiment/runner.hpp"
 
+#include <exception>
+
 #include <omp.h>
 
 #include <chrono>
@@ -190,6 +192,8 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
   int threads =
       options.threads > 0 ? options.threads : (variants.empty() ? 0 : variants.front().experiment.threads);
   if (threads <= 0) threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  threads = std::min(threads,
+                     scenario::max_threads);  // the scenario key's cap holds for every caller of the library
   result.threads = threads;
 
   std::vector<Shared> shared;
@@ -279,7 +283,9 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
   };
   std::vector<double> job_seconds(jobs.size(), 0.0);
   std::vector<long long> job_decisions(jobs.size(), 0);
-  std::string failure;
+  std::exception_ptr
+      failure;  // of the lowest-numbered job that failed, so the same input gives the same error
+  std::size_t failed_job = jobs.size();
 
   world::Box2DWorld::prepare_for_threads();  // Box2D's lazily built contact table, before any worker starts
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
@@ -331,14 +337,18 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
       }
       ++runs_done;
       tick();
-    } catch (const std::exception& e) {
+    } catch (...) {
+      // A failure keeps its type (an I/O error stays one); the other jobs stop at their next start.
 #pragma omp critical(cfq_runner_failure)
-      failure = e.what();
+      if (j < failed_job) {
+        failure = std::current_exception();
+        failed_job = j;
+      }
       incomplete = true;
     }
     job_seconds[j] = std::chrono::duration<double>(Clock::now() - job_start).count();
   }
-  if (!failure.empty()) throw std::runtime_error(failure);
+  if (failure) std::rethrow_exception(failure);
   for (const Reference& reference : references) {
     for (const int v : reference.variants) result.variants[v].best_q_runs = reference.runs;
   }

@@ -18,9 +18,27 @@ Location location_of(const YAML::Mark& mark, const std::string& file) {
   return {file, std::max(mark.line, 0) + 1, std::max(mark.column, 0) + 1};
 }
 
-Node convert(const YAML::Node& yaml, const std::string& file, const std::string& path) {
+// Bounds on what one document may expand to: an alias makes yaml-cpp's tree a graph, so a recursive alias
+// (`a: &a [*a]`) would recurse for ever and nested aliases (an "alias bomb") grow exponentially.
+struct Budget {
+  int depth = 0;
+  long long nodes = 0;
+};
+
+Node convert(const YAML::Node& yaml, const std::string& file, const std::string& path, Budget& budget) {
   Node node;
   node.where = location_of(yaml.Mark(), file);
+  if (++budget.nodes > max_document_nodes) {
+    throw ScenarioError(node.where, path,
+                        "the document expands to more than " + std::to_string(max_document_nodes) +
+                            " nodes (aliases repeated in aliases?)");
+  }
+  if (budget.depth > max_document_depth) {
+    throw ScenarioError(node.where, path,
+                        "the document nests deeper than " + std::to_string(max_document_depth) +
+                            " levels (an alias that contains itself?)");
+  }
+  ++budget.depth;
   switch (yaml.Type()) {
     case YAML::NodeType::Scalar:
       node.kind = Node::Kind::scalar;
@@ -29,7 +47,8 @@ Node convert(const YAML::Node& yaml, const std::string& file, const std::string&
     case YAML::NodeType::Sequence:
       node.kind = Node::Kind::sequence;
       for (const YAML::Node& item : yaml) {
-        node.items.push_back(convert(item, file, path + "[" + std::to_string(node.items.size()) + "]"));
+        node.items.push_back(
+            convert(item, file, path + "[" + std::to_string(node.items.size()) + "]", budget));
       }
       break;
     case YAML::NodeType::Map:
@@ -40,13 +59,14 @@ Node convert(const YAML::Node& yaml, const std::string& file, const std::string&
         const std::string key = pair.first.Scalar();
         const std::string key_path = path.empty() ? key : path + "." + key;
         if (node.find(key) != nullptr) throw ScenarioError(key_where, key_path, "duplicate key");
-        node.entries.push_back({key, key_where, convert(pair.second, file, key_path)});
+        node.entries.push_back({key, key_where, convert(pair.second, file, key_path, budget)});
       }
       break;
     default:
       node.kind = Node::Kind::null;
       break;
   }
+  --budget.depth;
   return node;
 }
 
@@ -127,7 +147,8 @@ void Node::erase(std::string_view key) {
 
 Node parse_yaml(const std::string& text, const std::string& file) {
   try {
-    return convert(YAML::Load(text), file, "");
+    Budget budget;
+    return convert(YAML::Load(text), file, "", budget);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(location_of(e.mark, file), "", "malformed YAML: " + e.msg);
   }

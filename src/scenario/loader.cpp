@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <set>
+#include <sstream>
 
 #include "cfq/discretisation/free_space.hpp"
 #include "cfq/discretisation/lattice.hpp"
@@ -214,12 +215,19 @@ WorldParse read_world(const Node& node) {
     }
   }
 
-  if (const Node* bounds = reader.optional("bounds")) {
+  const Node* bounds = reader.optional("bounds");
+  if (bounds != nullptr) {
     world.bounds = as_rect(*bounds, "world.bounds");
   } else if (world.raster) {
     world.bounds = world.raster->extent();
   } else {
     fail(node, "world.bounds", "required key is missing (no map or ascii map gives the bounds)");
+  }
+  if (world.bounds.width() > max_world_extent || world.bounds.height() > max_world_extent) {
+    fail(bounds != nullptr ? *bounds : node, "world.bounds",
+         "the world is " + std::to_string(world.bounds.width()) + " m x " +
+             std::to_string(world.bounds.height()) + " m, above the limit of " +
+             std::to_string(static_cast<long long>(max_world_extent)) + " m a side");
   }
 
   if (const Node* walls = reader.optional("walls")) {
@@ -336,7 +344,7 @@ ExperimentConfig read_experiment(const Node* node) {
   e.block = static_cast<int>(reader.integer("block", 50, Range{1, 1e6}));
   e.max_steps = reader.integer("max_steps", 20'000, count);
   e.final_window = static_cast<int>(reader.integer("final_window", 500, Range{1, 1e9}));
-  e.threads = static_cast<int>(reader.integer("threads", 0, Range{0, 1024}));
+  e.threads = static_cast<int>(reader.integer("threads", 0, Range{0, max_threads}));
   if (const Node* reference = reader.optional("reference")) {
     MapReader r(*reference, "experiment.reference");
     e.reference.optimal = r.boolean("optimal", false);
@@ -389,12 +397,31 @@ void check_against_lattice(Scenario& s, const Node& document, const std::optiona
   }
   const std::vector<int> distance = map_space.distances_to(goal_cells);
 
+  // On Box2D the robot is a disc: a start needs room for it (world::Layout's start cells).
+  const bool disc = s.physics.backend == Backend::box2d;
+  const auto room_for_robot = [&](const Vec2& p) {
+    return !disc || s.world.has_clearance(p, s.robot.radius);
+  };
+  std::ostringstream radius_text;
+  radius_text << s.robot.radius;
+  const std::string no_room = "no room for the robot's disc (robot.radius " + radius_text.str() + " m)";
   if (s.start.random_free) {
     bool any = false;
-    for (int cell = 0; cell < lattice.num_cells() && !any; ++cell) any = distance[cell] > 0 && !in_goal[cell];
+    bool any_with_room = false;
+    for (int cell = 0; cell < lattice.num_cells() && !any_with_room; ++cell) {
+      if (distance[cell] <= 0 || in_goal[cell]) continue;
+      any = true;
+      any_with_room = room_for_robot(lattice.centre(cell));
+    }
     const Node* start = document.find("start");
     if (!any)
       fail(start != nullptr ? *start : document, "start", "no free cell outside the goal reaches the goal");
+    if (!any_with_room) {
+      const Node* robot = document.find("robot");
+      const Node* radius = robot != nullptr ? robot->find("radius") : nullptr;
+      fail(radius != nullptr ? *radius : document, "robot.radius",
+           no_room + " at any free cell that reaches the goal: the world is too narrow for it");
+    }
   } else {
     const Node* points = document.find("start") ? document.find("start")->find("points") : nullptr;
     for (std::size_t i = 0; i < s.start.points.size(); ++i) {
@@ -409,6 +436,7 @@ void check_against_lattice(Scenario& s, const Node& document, const std::optiona
       if (!map_space.is_free(cell)) fail(where, path, "the start point is inside a wall");
       if (in_goal[cell]) fail(where, path, "the start point is inside the goal");
       if (distance[cell] < 0) fail(where, path, "the goal cannot be reached from this start point");
+      if (!room_for_robot(s.start.points[i])) fail(where, path, no_room + " at this start point");
     }
   }
 
@@ -504,9 +532,9 @@ Scenario parse_scenario(const Node& document) {
 
   if (const Node* robot = top.optional("robot")) {
     MapReader r(*robot, "robot");
-    s.robot.radius = r.number("radius", 0.15, positive);
-    s.robot.mass = r.number("mass", 5.0, positive);
-    s.robot.speed = r.number("speed", 1.0, positive);
+    s.robot.radius = r.number("radius", s.robot.radius, robot_radius_range);
+    s.robot.mass = r.number("mass", s.robot.mass, robot_mass_range);
+    s.robot.speed = r.number("speed", s.robot.speed, robot_speed_range);
     s.robot.direction_noise = r.number("direction_noise", 0.0, non_negative);
     r.finish();
   }

@@ -28,7 +28,7 @@ std::vector<std::string> split_lines(const std::string& text) {
 AsciiMap parse_ascii_map(const Node& node, const std::string& key_path,
                          const std::vector<std::string>& patch_names) {
   MapReader reader(node, key_path);
-  const double cell = as_number(reader.required("cell"), reader.child_path("cell"), positive);
+  const double cell = as_number(reader.required("cell"), reader.child_path("cell"), map_cell_size);
   const Node& rows_node = reader.required("rows");
   const std::string rows_path = reader.child_path("rows");
   const std::string text = as_string(rows_node, rows_path);

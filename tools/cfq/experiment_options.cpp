@@ -61,11 +61,11 @@ std::function<void(const experiment::Progress&)> progress_reporter() {
 void add_experiment_options(CLI::App& command, ExperimentOptions& options) {
   command.add_option("--set", options.overrides, "override a scenario key: KEY.PATH=VALUE (repeatable)");
   command.add_option("--runs", options.runs, "runs per variant (experiment.runs)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1'000'000));
   command.add_option("--episodes", options.episodes, "episodes per run (experiment.episodes)")
       ->check(CLI::PositiveNumber);
   command.add_option("--threads", options.threads, "threads (0: experiment.threads; there 0 = all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, scenario::max_threads));
   command.add_flag("--resume", options.resume, "keep the completed runs already in the output directory");
   command.add_flag("--no-plots", options.no_plots, "do not draw the figures");
   command.add_flag("--quiet", options.quiet, "no progress on stderr");

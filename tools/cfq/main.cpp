@@ -1,8 +1,11 @@
 // The cfq command line: a thin layer over the library. Exit codes: 0 success, 1 a check failed, 2 invalid
-// input.
+// input, 3 an I/O failure, 4 an internal error, 130 stopped by a signal.
+#include <algorithm>
 #include <exception>
 #include <iostream>
+#include <string>
 
+#include "cfq/core/io_error.hpp"
 #include "cfq/scenario/error.hpp"
 #include "commands.hpp"
 
@@ -15,20 +18,43 @@ void add_scenario_options(CLI::App& command, ScenarioOptions& options) {
 
 }  // namespace cfq::cli
 
+namespace {
+
+// The exit codes, documented in the README: 0 success, 1 a check failed, 2 invalid input, 3 an I/O failure,
+// 4 an internal error, 130 stopped by a signal.
+constexpr int exit_invalid_input = 2;
+constexpr int exit_io_error = 3;
+constexpr int exit_internal_error = 4;
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"cfq: Compulsory Flow Q-Learning for robot navigation"};
   app.require_subcommand(1);
-  const std::vector<cfq::cli::Subcommand> commands{cfq::cli::add_run(app), cfq::cli::add_compare(app),
+  const std::vector<cfq::cli::Subcommand> commands{cfq::cli::add_run(app),   cfq::cli::add_compare(app),
                                                    cfq::cli::add_check(app), cfq::cli::add_simulate(app),
-                                                   cfq::cli::add_flow(app), cfq::cli::add_map(app)};
+                                                   cfq::cli::add_flow(app),  cfq::cli::add_map(app)};
 
+  app.set_version_flag("--version", "cfq " CFQ_VERSION);
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string name = argv[1];
+    const bool known = std::any_of(commands.begin(), commands.end(),
+                                   [&](const cfq::cli::Subcommand& c) { return c.app->get_name() == name; });
+    if (!known) {
+      std::string names;
+      for (const cfq::cli::Subcommand& c : commands) names += (names.empty() ? "" : ", ") + c.app->get_name();
+      std::cerr << "cfq: unknown subcommand '" << name << "' (one of " << names << ")\n";
+      return exit_invalid_input;
+    }
+  }
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
+    // One line, as every other error: what is wrong, and where to look.
+    std::cerr << "cfq: " << e.what() << " (cfq --help)\n";
+    return exit_invalid_input;
   }
 
   try {
@@ -37,10 +63,19 @@ int main(int argc, char** argv) {
     }
   } catch (const cfq::scenario::ScenarioError& e) {
     std::cerr << e.what() << "\n";
-    return 2;
+    return exit_invalid_input;
+  } catch (const cfq::core::IoError& e) {
+    std::cerr << "cfq: " << e.what() << "\n";
+    return exit_io_error;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "cfq: internal error: out of memory (a bug: an input should have been refused first)\n";
+    return exit_internal_error;
+  } catch (const std::logic_error& e) {
+    std::cerr << "cfq: internal error (a bug, please report it): " << e.what() << "\n";
+    return exit_internal_error;
   } catch (const std::exception& e) {
     std::cerr << "cfq: " << e.what() << "\n";
-    return 2;
+    return exit_invalid_input;
   }
   return 0;
 }

@@ -23,7 +23,8 @@ struct Progress {
 
 struct RunnerOptions {
   std::filesystem::path out;
-  int threads = 0;      // 0 = experiment.threads of the first variant, and 0 there = all cores
+  int threads = 0;      // 0 = experiment.threads of the first variant, and 0 there = all cores; at most
+                        // scenario::max_threads
   bool resume = false;  // keep the run records already in `out` (of the same configuration)
   std::function<void(const Progress&)> on_progress;  // called from one thread at a time, a few times a second
   const std::atomic<bool>* stop = nullptr;  // set (by a signal handler) to stop after the runs under way

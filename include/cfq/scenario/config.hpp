@@ -223,6 +223,9 @@ struct ReferenceConfig {
   std::optional<BestQConfig> best_q;
 };
 
+// The most threads a run uses: experiment.threads, --threads and the library's runner are capped alike.
+inline constexpr int max_threads = 1024;
+
 struct ExperimentConfig {
   int runs = 200;
   long long episodes = 10'000;

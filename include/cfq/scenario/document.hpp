@@ -16,6 +16,10 @@ namespace cfq::scenario {
 // The largest scenario or map YAML file read (16 MiB): far above any real scenario, far below what would
 // exhaust memory.
 inline constexpr long long max_document_bytes = 16LL * 1024 * 1024;
+// The most nodes one YAML text may expand to through its aliases, and the deepest nesting: a scenario has a
+// few thousand nodes and nests some 8 levels.
+inline constexpr long long max_document_nodes = 1'000'000;
+inline constexpr int max_document_depth = 64;
 
 class Node {
  public:

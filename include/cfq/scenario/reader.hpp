@@ -32,6 +32,13 @@ inline constexpr Range non_negative{0.0, 1e308, false, false};
 inline constexpr Range positive{0.0, 1e308, true, false};
 inline constexpr Range unit_interval{0.0, 1.0, false, false};  // [0, 1]
 inline constexpr Range half_open_unit{0.0, 1.0, true, false};  // (0, 1]
+// Ranges that make physical sense (docs/scenario-format.md): beyond them the physics never finishes or the
+// lattice arithmetic overflows.
+inline constexpr Range map_cell_size{1e-4, 1e4};        // m: an ASCII cell, a map pixel
+inline constexpr Range robot_radius_range{1e-3, 10.0};  // m
+inline constexpr Range robot_mass_range{1e-3, 1e6};     // kg
+inline constexpr Range robot_speed_range{1e-3, 100.0};  // m/s
+inline constexpr double max_world_extent = 1e5;         // m, each side of the bounds
 
 [[noreturn]] void fail(const Node& node, const std::string& path, const std::string& message);
 
