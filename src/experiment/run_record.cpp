@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "cfq/core/atomic_file.hpp"
+#include "cfq/core/checksum.hpp"
+#include "cfq/core/read_file.hpp"
 
 namespace cfq::experiment {
 
@@ -52,46 +54,88 @@ bool read_means(std::istream& in, EpisodeMeans& m) {
 
 }  // namespace
 
-void save_record(const RunRecord& record, std::uint64_t fingerprint, const std::filesystem::path& file) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "cfq-run 1 " << fingerprint << ' ' << record.decisions << ' ' << record.blocks.size() << '\n';
+void save_record(const RunRecord& record, std::uint64_t fingerprint, int run,
+                 const std::filesystem::path& file) {
+  std::ostringstream body;
+  body.precision(17);
   for (const BlockMeans& b : record.blocks) {
-    out << b.end_episode << ' ';
-    write_means(out, b.means);
-    out << '\n';
+    body << b.end_episode << ' ';
+    write_means(body, b.means);
+    body << '\n';
   }
-  out << "final ";
-  write_means(out, record.final_window);
-  out << '\n';
+  body << "final ";
+  write_means(body, record.final_window);
+  body << '\n';
+  const std::string text = body.str();
+  std::ostringstream out;
+  out << "cfq-run 2 " << fingerprint << ' ' << run << ' ' << record.decisions << ' ' << record.blocks.size()
+      << ' ' << core::fnv1a(text) << '\n'
+      << text;
   core::write_file_atomically(file, out.str());
 }
 
-std::optional<RunRecord> load_record(std::uint64_t fingerprint, const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) return std::nullopt;
+LoadedRecord load_record(std::uint64_t fingerprint, int run, const std::filesystem::path& file) {
+  LoadedRecord loaded;
+  std::error_code error;
+  if (!std::filesystem::exists(file, error)) return loaded;
+  std::string bytes;
+  try {
+    bytes = core::read_regular_file(file, max_record_bytes);
+  } catch (const std::runtime_error& e) {
+    loaded.problem = e.what();
+    return loaded;
+  }
+  const std::size_t header_end = bytes.find('\n');
+  std::istringstream header(bytes.substr(0, header_end));
   std::string magic;
   int version = 0;
   std::uint64_t saved = 0;
-  std::size_t blocks = 0;
-  RunRecord record;
-  in >> magic >> version >> saved >> record.decisions >> blocks;
-  if (magic != "cfq-run" || version != 1)
-    throw std::runtime_error("'" + file.string() + "' is not a cfq run record");
+  int saved_run = -1;
+  long long decisions = 0;
+  long long blocks = 0;
+  std::uint64_t checksum = 0;
+  header >> magic >> version >> saved >> saved_run >> decisions >> blocks >> checksum;
+  if (!header || magic != "cfq-run" || version != 2 || header_end == std::string::npos) {
+    loaded.problem = "not a cfq run record (version 2)";
+    return loaded;
+  }
+  // A foreign record is the user's to keep or remove: refused, not redone.
   if (saved != fingerprint) {
     throw std::runtime_error("'" + file.string() +
                              "' was written with another configuration; run without --resume to start over");
   }
-  record.blocks.resize(blocks);
+  if (saved_run != run) {
+    loaded.problem =
+        "it is the record of run " + std::to_string(saved_run) + ", not of run " + std::to_string(run);
+    return loaded;
+  }
+  const std::string body = bytes.substr(header_end + 1);
+  if (core::fnv1a(body) != checksum) {
+    loaded.problem = "its content does not match its checksum (edited or corrupt)";
+    return loaded;
+  }
+  // Each block takes at least a dozen bytes: a count beyond that is no count of this file.
+  if (blocks < 0 || static_cast<std::size_t>(blocks) > body.size() / 12 + 1 || decisions < 0) {
+    loaded.problem = "its block count does not fit its size";
+    return loaded;
+  }
+  RunRecord record;
+  record.decisions = decisions;
+  record.blocks.resize(static_cast<std::size_t>(blocks));
+  std::istringstream in(body);
   for (BlockMeans& b : record.blocks) {
-    if (!(in >> b.end_episode) || !read_means(in, b.means))
-      throw std::runtime_error("'" + file.string() + "' is truncated");
+    if (!(in >> b.end_episode) || !read_means(in, b.means)) {
+      loaded.problem = "it is truncated";
+      return loaded;
+    }
   }
   std::string word;
   if (!(in >> word) || word != "final" || !read_means(in, record.final_window)) {
-    throw std::runtime_error("'" + file.string() + "' is truncated");
+    loaded.problem = "it is truncated";
+    return loaded;
   }
-  return record;
+  loaded.record = std::move(record);
+  return loaded;
 }
 
 }  // namespace cfq::experiment

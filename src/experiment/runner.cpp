@@ -217,11 +217,18 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
     if (!options.resume) std::filesystem::remove_all(s.runs_dir);
     std::filesystem::create_directories(s.runs_dir);
     for (int r = 0; r < variant.experiment.runs; ++r) {
-      std::optional<RunRecord> record = load_record(s.fingerprint, s.runs_dir / numbered("run", r));
+      const auto load = [&](const std::filesystem::path& file) {
+        LoadedRecord loaded = load_record(s.fingerprint, r, file);
+        if (!loaded.problem.empty())
+          result.warnings.push_back("run record '" + file.string() + "' is unusable (" + loaded.problem +
+                                    "): run redone");
+        return std::move(loaded.record);
+      };
+      std::optional<RunRecord> record = load(s.runs_dir / numbered("run", r));
       if (!record && !s.cache_dir.empty()) {
         // Another output with the same configuration of this variant computed it already.
-        record = load_record(s.fingerprint, s.cache_dir / numbered("run", r));
-        if (record) save_record(*record, s.fingerprint, s.runs_dir / numbered("run", r));
+        record = load(s.cache_dir / numbered("run", r));
+        if (record) save_record(*record, s.fingerprint, r, s.runs_dir / numbered("run", r));
         if (record && r == 0)
           copy_first_run(s.cache_dir / "first-run", options.out, file_name(variant.variant));
       }
@@ -331,8 +338,9 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
         RunRecord record = recorder.finish();
         job_decisions[j] = record.decisions;
         if (job.run == 0) save_first_run(*agent, variant, s, options.out);
-        save_record(record, s.fingerprint, s.runs_dir / numbered("run", job.run));
-        if (!s.cache_dir.empty()) save_record(record, s.fingerprint, s.cache_dir / numbered("run", job.run));
+        save_record(record, s.fingerprint, job.run, s.runs_dir / numbered("run", job.run));
+        if (!s.cache_dir.empty())
+          save_record(record, s.fingerprint, job.run, s.cache_dir / numbered("run", job.run));
         result.variants[job.variant].runs[job.run] = std::move(record);
       }
       ++runs_done;

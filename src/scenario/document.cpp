@@ -34,7 +34,10 @@ Node convert(const YAML::Node& yaml, const std::string& file, const std::string&
                             " nodes (aliases repeated in aliases?)");
   }
   if (budget.depth > max_document_depth) {
-    throw ScenarioError(node.where, path,
+    // The path of a self-containing alias repeats for ever: name its first levels.
+    const std::string start = path.substr(0, 40);
+    const std::size_t last = start.find_last_of("].");
+    throw ScenarioError(node.where, (last == std::string::npos ? start : start.substr(0, last + 1)) + "...",
                         "the document nests deeper than " + std::to_string(max_document_depth) +
                             " levels (an alias that contains itself?)");
   }

@@ -18,6 +18,31 @@ namespace cfq::scenario {
 
 namespace {
 
+// A scenario's and a variant's name name output files and JSON fields: valid UTF-8, no control characters,
+// and short enough for a file name with its suffixes.
+void check_name(const Node& node, const std::string& path, const std::string& name) {
+  constexpr std::size_t max_name_bytes = 128;
+  if (name.empty()) fail(node, path, "must not be empty");
+  if (name.size() > max_name_bytes)
+    fail(node, path,
+         "has " + std::to_string(name.size()) + " bytes, above the limit of " +
+             std::to_string(max_name_bytes));
+  for (std::size_t i = 0; i < name.size();) {
+    const auto byte = static_cast<unsigned char>(name[i]);
+    if (byte < 0x20 || byte == 0x7f) fail(node, path, "must not contain control characters");
+    const std::size_t length = byte < 0x80            ? 1
+                               : (byte >> 5U) == 0x6  ? 2
+                               : (byte >> 4U) == 0xe  ? 3
+                               : (byte >> 3U) == 0x1e ? 4
+                                                      : 0;
+    bool valid = length > 0 && i + length <= name.size();
+    for (std::size_t k = 1; valid && k < length; ++k)
+      valid = (static_cast<unsigned char>(name[i + k]) >> 6U) == 0x2;
+    if (!valid) fail(node, path, "is not valid UTF-8 (byte " + std::to_string(i) + ")");
+    i += length;
+  }
+}
+
 Polygon as_polygon(const Node& node, const std::string& path) {
   if (!node.is_sequence() || node.items.size() < 3)
     fail(node, path, "expected a list of at least 3 [x, y] points");
@@ -524,6 +549,7 @@ Scenario parse_scenario(const Node& document) {
   Scenario s;
   s.source_file = document.where.file;
   s.name = as_string(top.required("name"), "name");
+  check_name(top.required("name"), "name", s.name);
   s.variant = top.string("variant", s.name);
   s.seed = static_cast<std::uint64_t>(top.integer("seed", 1, Range{0, 9.2e18}));
 
@@ -630,6 +656,7 @@ std::vector<Node> variant_documents(const std::filesystem::path& file,
       const Node* name = variant.find("name");
       if (name == nullptr) fail(variant, path + ".name", "required key is missing");
       const std::string variant_name = as_string(*name, path + ".name");
+      check_name(*name, path + ".name", variant_name);
       if (!names.insert(variant_name).second)
         fail(*name, path + ".name", "duplicate variant name '" + variant_name + "'");
       Node document = base;
@@ -643,6 +670,10 @@ std::vector<Node> variant_documents(const std::filesystem::path& file,
             std::filesystem::path(include->where.file).parent_path() / include->scalar;
         if (!std::filesystem::is_regular_file(included)) {
           fail(*include, path + ".include", "cannot read file '" + included.string() + "'");
+        }
+        std::error_code same_error;
+        if (std::filesystem::equivalent(included, file, same_error)) {
+          fail(*include, path + ".include", "include cycle: the variant includes the file that holds it");
         }
         Node layered = load_document(included);
         layered.erase("include");

@@ -143,3 +143,34 @@ TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
   CHECK(curves.rfind("variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions\n", 0) ==
         0);
 }
+
+TEST_CASE("a corrupt run record is reported and redone, and the outputs end as if it never was",
+          "[experiment][runner]") {
+  test::TempDir dir;
+  const auto variants = small_experiment();
+  (void)run(variants, dir.path() / "whole", 2);
+  const auto records = dir.path() / "whole" / "runs" / "cfq-16";
+  const std::string curves = read(dir.path() / "whole" / "curves.csv");
+  // One digit changed, a block deleted with its count fixed, a record truncated, two records swapped.
+  std::string text = read(records / "run-00001.txt");
+  const std::size_t digit = text.find_first_of("123456789", text.find('\n') + 1);
+  text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
+  std::ofstream(records / "run-00001.txt", std::ios::binary) << text;
+  text = read(records / "run-00002.txt");
+  const std::size_t line = text.find('\n') + 1;
+  text.erase(line, text.find('\n', line) + 1 - line);
+  std::ofstream(records / "run-00002.txt", std::ios::binary) << text;
+  text = read(records / "run-00003.txt");
+  std::ofstream(records / "run-00003.txt", std::ios::binary) << text.substr(0, text.size() / 2);
+  std::filesystem::rename(records / "run-00004.txt", records / "swap.txt");
+  std::filesystem::rename(records / "run-00005.txt", records / "run-00004.txt");
+  std::filesystem::rename(records / "swap.txt", records / "run-00005.txt");
+  const experiment::ExperimentResult resumed = run(variants, dir.path() / "whole", 2, true);
+  CHECK(resumed.complete);
+  REQUIRE(resumed.warnings.size() == 5);
+  for (const std::string& warning : resumed.warnings) CHECK_THAT(warning, Catch::Contains("run redone"));
+  CHECK_THAT(resumed.warnings[0], Catch::Contains("does not match its checksum"));
+  CHECK_THAT(resumed.warnings[3], Catch::Contains("it is the record of run 5, not of run 4"));
+  CHECK(resumed.runs_resumed == 4 * 6 - 5);
+  CHECK(read(dir.path() / "whole" / "curves.csv") == curves);
+}

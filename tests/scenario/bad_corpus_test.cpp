@@ -72,6 +72,18 @@ const Expected corpus[] = {
     {"epsilon_above_one.yaml", nullptr, 5, 22, "learning.epsilon.initial", "must be in [0, 1]"},
     {"duplicate_key.yaml", nullptr, 4, 22, "robot.radius", "duplicate key"},
     {"not_a_map.yaml", nullptr, 1, 1, "", "must be a YAML map"},
+    {"name_not_utf8.yaml", nullptr, 1, 7, "name", "is not valid UTF-8 (byte 1)"},
+    {"name_too_long.yaml", nullptr, 1, 7, "name", "has 251 bytes, above the limit of 128"},
+    {"value_with_newline.yaml", nullptr, 4, 17, "robot.radius", "expected a number, got 'x"},
+    {"variant_includes_itself.yaml", nullptr, 5, 24, "variants[0].include", "include cycle"},
+    {"include_directory.yaml", nullptr, 2, 10, "include", "not a regular file"},
+    {"alias_recursive.yaml", nullptr, 4, 11, "learning[0][0][0][0][0][0][0][0][0][0]...",
+     "nests deeper than 64 levels"},
+    {"world_narrower_than_robot.yaml", nullptr, 2, 16, "start.points[0]", "no room for the robot's disc"},
+    {"ascii_cell_denormal.yaml", nullptr, 2, 23, "world.ascii.cell",
+     "must be in [0.0001, 10000], got 5e-324"},
+    {"alias_bomb.yaml", nullptr, 4, 20, "f[0][6][8][8][7][6]", "expands to more than 200000 nodes"},
+    {"radius_tiny.yaml", nullptr, 4, 17, "robot.radius", "must be in [0.001, 10], got 1e-200"},
 };
 
 }  // namespace

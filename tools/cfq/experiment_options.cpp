@@ -95,6 +95,7 @@ std::optional<FileRun> run_file(const std::string& file, const std::filesystem::
   run.result = experiment::run_experiment(variants, runner);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  for (const std::string& warning : run.result.warnings) std::cerr << "cfq: " << warning << "\n";
   if (!run.result.complete) {
     std::cerr << "cfq: stopped; every completed run is kept in " << (run.out / "runs").string()
               << "; continue with --resume\n";

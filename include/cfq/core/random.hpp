@@ -8,6 +8,8 @@
 #include <numbers>
 #include <string_view>
 
+#include "cfq/core/checksum.hpp"
+
 namespace cfq::core {
 
 // SplitMix64: a good 64-bit mixer, used to expand seeds.
@@ -22,8 +24,7 @@ namespace cfq::core {
 // its own independent stream whatever order the runs are executed in.
 [[nodiscard]] constexpr std::uint64_t derive_seed(std::uint64_t root, std::string_view name,
                                                   std::uint64_t index) {
-  std::uint64_t hash = 0xCBF29CE484222325ULL;  // FNV-1a of the name
-  for (const char c : name) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001B3ULL;
+  const std::uint64_t hash = fnv1a(name);
   std::uint64_t state = root ^ (hash * 0x9E3779B97F4A7C15ULL);
   (void)splitmix64(state);
   state ^= index * 0xD1B54A32D192ED03ULL;

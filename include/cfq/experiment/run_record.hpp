@@ -54,10 +54,23 @@ class RunRecorder {
   RunRecord record_;
 };
 
-void save_record(const RunRecord& record, std::uint64_t fingerprint, const std::filesystem::path& file);
-// The record, or nothing when the file does not exist. Throws std::runtime_error when it is malformed or its
-// fingerprint differs (it belongs to another configuration).
-[[nodiscard]] std::optional<RunRecord> load_record(std::uint64_t fingerprint,
-                                                   const std::filesystem::path& file);
+void save_record(const RunRecord& record, std::uint64_t fingerprint, int run,
+                 const std::filesystem::path& file);
+// The largest run record read (64 MiB: a million blocks).
+inline constexpr long long max_record_bytes = 64LL * 1024 * 1024;
+
+// What load_record found: the record; or nothing when the file does not exist; or, when it exists but cannot
+// be used (unreadable, truncated, its checksum fails, its counts do not fit), nothing and the problem, so
+// that the run is reported and redone.
+struct LoadedRecord {
+  std::optional<RunRecord> record;
+  std::string problem;
+};
+
+// Records are text: a header `cfq-run 2 FINGERPRINT RUN DECISIONS BLOCKS CHECKSUM` (FNV-1a of the body), then
+// one line per block and the final window. A record of another run index (files swapped or copied) is
+// unusable. Throws std::runtime_error when the fingerprint differs (the record belongs to another
+// configuration: refused, never overwritten silently).
+[[nodiscard]] LoadedRecord load_record(std::uint64_t fingerprint, int run, const std::filesystem::path& file);
 
 }  // namespace cfq::experiment

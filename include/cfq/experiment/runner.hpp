@@ -49,6 +49,7 @@ struct ExperimentResult {
   int threads = 1;
   double wall_seconds = 0.0;
   int runs_resumed = 0;
+  std::vector<std::string> warnings;  // what a user should know: run records that were unusable and redone
 };
 
 // The seed of run `run` of a variant.

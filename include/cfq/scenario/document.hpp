@@ -18,7 +18,7 @@ namespace cfq::scenario {
 inline constexpr long long max_document_bytes = 16LL * 1024 * 1024;
 // The most nodes one YAML text may expand to through its aliases, and the deepest nesting: a scenario has a
 // few thousand nodes and nests some 8 levels.
-inline constexpr long long max_document_nodes = 1'000'000;
+inline constexpr long long max_document_nodes = 200'000;
 inline constexpr int max_document_depth = 64;
 
 class Node {

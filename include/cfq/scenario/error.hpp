@@ -13,7 +13,11 @@ struct Location {
   int column = 0;
 };
 
-// Formats as the one-line `FILE:LINE:COLUMN: KEY.PATH: what is wrong`.
+// The text with line breaks, tabs and other control characters escaped (\n, \r, \t, \xNN), so that what an
+// error echoes of the input stays on one line.
+[[nodiscard]] std::string escape_for_line(const std::string& text);
+
+// Formats as the one-line `FILE:LINE:COLUMN: KEY.PATH: what is wrong`, escaped by escape_for_line.
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(Location where, std::string key_path, std::string message);

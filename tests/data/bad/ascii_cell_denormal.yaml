@@ -1,0 +1,2 @@
+name: bad
+world: {ascii: {cell: 5e-324, rows: "G..S"}}
