@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cfq/core/atomic_file.hpp"
+#include "cfq/core/read_file.hpp"
 
 namespace cfq::learning {
 
@@ -95,6 +96,8 @@ void CompulsoryFlow::save(const std::filesystem::path& file) const {
 }
 
 void CompulsoryFlow::load_values(const std::filesystem::path& file) {
+  // A value is at most 25 characters with its separator: a file much larger is no flow of this lattice.
+  core::check_regular_file(file, 4096 + 32LL * num_states() * num_actions());
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read flow file '" + file.string() + "'");
   std::string magic;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cfq/core/atomic_file.hpp"
+#include "cfq/core/read_file.hpp"
 
 namespace cfq::learning {
 
@@ -23,6 +24,7 @@ void save_table(const QTable& table, std::string_view kind, const std::filesyste
 
 QTable load_table(std::string_view kind, Eigen::Index rows, Eigen::Index cols,
                   const std::filesystem::path& file) {
+  core::check_regular_file(file, 4096 + 32LL * rows * cols);  // 25 characters a value at most
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read table '" + file.string() + "'");
   std::string magic;

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <set>
 #include <sstream>
 
+#include "cfq/core/read_file.hpp"
 #include "cfq/discretisation/free_space.hpp"
 #include "cfq/discretisation/lattice.hpp"
 #include "cfq/discretisation/macro_states.hpp"
@@ -89,6 +91,30 @@ std::optional<Region> read_region(MapReader& reader) {
   return region;
 }
 
+// Box2D welds polygon vertices closer than its linear slop (0.005 m) and asserts on a hull that degenerates:
+// every wall must be at least twice that thick, along every edge.
+constexpr double min_wall_size = 0.01;  // m; the messages below say 0.01
+
+// The wall as Box2D will take it, or a located error naming what is too thin.
+Polygon checked_wall(Polygon wall, const Node& node, const std::string& path) {
+  const std::size_t n = wall.vertices.size();
+  double longest = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double edge = (wall.vertices[(i + 1) % n] - wall.vertices[i]).norm();
+    if (edge < min_wall_size) {
+      fail(node, path, "edge " + std::to_string(i) + " is shorter than 0.01 m (Box2D merges such vertices)");
+    }
+    longest = std::max(longest, edge);
+  }
+  // A convex polygon's width across its longest edge is at least 2 area / perimeter; a sliver has almost
+  // none.
+  const double width = 2.0 * std::abs(wall.signed_area()) / longest;
+  if (width < min_wall_size) {
+    fail(node, path, "the wall is thinner than 0.01 m (Box2D cannot hold it)");
+  }
+  return wall;
+}
+
 Polygon read_wall(const Node& node, const std::string& path) {
   MapReader reader(node, path);
   const Node* rect = reader.optional("rect");
@@ -104,7 +130,8 @@ Polygon read_wall(const Node& node, const std::string& path) {
   }
   if (rect != nullptr) {
     const Rect r = as_rect(*rect, path + ".rect");
-    return Polygon{{{r.xmin, r.ymin}, {r.xmax, r.ymin}, {r.xmax, r.ymax}, {r.xmin, r.ymax}}};
+    return checked_wall(Polygon{{{r.xmin, r.ymin}, {r.xmax, r.ymin}, {r.xmax, r.ymax}, {r.xmin, r.ymax}}},
+                        *rect, path + ".rect");
   }
   if (polygon != nullptr) {
     Polygon shape = as_polygon(*polygon, path + ".polygon");
@@ -112,7 +139,7 @@ Polygon read_wall(const Node& node, const std::string& path) {
       fail(*polygon, path + ".polygon",
            "a wall polygon must be convex with at most 8 vertices (split it into several)");
     }
-    return shape;
+    return checked_wall(std::move(shape), *polygon, path + ".polygon");
   }
   if (!segment->is_sequence() || segment->items.size() != 2) {
     fail(*segment, path + ".segment", "expected [[x0, y0], [x1, y1]]");
@@ -122,7 +149,7 @@ Polygon read_wall(const Node& node, const std::string& path) {
   if ((b - a).norm() <= 0.0) fail(*segment, path + ".segment", "the segment has zero length");
   const double thickness =
       thickness_node == nullptr ? 0.1 : as_number(*thickness_node, path + ".thickness", positive);
-  return thick_segment(a, b, thickness);
+  return checked_wall(thick_segment(a, b, thickness), *segment, path + ".segment");
 }
 
 // A ground patch from a Nav2 costmap filter mask: the pixels whose value (under the mask's own mode) lies in
@@ -341,6 +368,13 @@ LearningConfig read_learning(const Node* node) {
     f.finish();
     if (l.flow.source == FlowSource::file && l.flow.file.empty()) {
       fail(*flow, "learning.flow.file", "required when learning.flow.source is file");
+    }
+    if (l.flow.source == FlowSource::file) {
+      try {
+        core::check_regular_file(l.flow.file, std::numeric_limits<long long>::max());
+      } catch (const std::runtime_error& e) {
+        fail(*flow->find("file"), "learning.flow.file", e.what());
+      }
     }
   }
   if (const Node* cfq = reader.optional("cfq")) {

@@ -83,6 +83,9 @@ const Expected corpus[] = {
     {"ascii_cell_denormal.yaml", nullptr, 2, 23, "world.ascii.cell",
      "must be in [0.0001, 10000], got 5e-324"},
     {"alias_bomb.yaml", nullptr, 4, 20, "f[0][6][8][8][7][6]", "expands to more than 200000 nodes"},
+    {"wall_segment_too_thin.yaml", nullptr, 5, 17, "world.walls[0].segment", "edge 1 is shorter than 0.01 m"},
+    {"wall_rect_too_thin.yaml", nullptr, 5, 13, "world.walls[0].rect", "edge 0 is shorter than 0.01 m"},
+    {"wall_sliver_polygon.yaml", nullptr, 5, 16, "world.walls[0].polygon", "thinner than 0.01 m"},
     {"radius_tiny.yaml", nullptr, 4, 17, "robot.radius", "must be in [0.001, 10], got 1e-200"},
 };
 
