@@ -45,7 +45,7 @@ cfq_cli_test(check.sample.square4 1 "C2 sampled \\(box2d.*violated"
 cfq_cli_test(check.violated 1 "split into 2 parts" check ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]")
 cfq_cli_test(check.bad 2 "^.*tests/data/bad/radius_negative.yaml:5:11: robot.radius: must be in \\[0.001, 10\\], got -0.15$"
              check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/radius_negative.yaml)
-cfq_cli_test(check.bad_set 2 "^--set:1:1: learning.gamma: must be in \\(0, 1\\], got 7$"
+cfq_cli_test(check.bad_set 2 "^--set\\[1\\]:1:1: learning.gamma: must be in \\(0, 1\\], got 7$"
              check ${SCENARIOS}/house.yaml --set learning.gamma=7)
 cfq_cli_test(check.missing_file 2 "cannot read file" check ${SCENARIOS}/no-such-file.yaml)
 cfq_cli_test(usage 2 "^cfq: A subcommand is required \\(cfq --help\\)$")

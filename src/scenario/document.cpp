@@ -177,14 +177,15 @@ void merge_into(Node& base, const Node& over) {
   }
 }
 
-void apply_override(Node& document, std::string_view assignment) {
-  const Location where{"--set", 1, 1};
+void apply_override(Node& document, std::string_view assignment, int index) {
+  const std::string source = "--set[" + std::to_string(index) + "]";
+  const Location where{source, 1, 1};
   const std::size_t equals = assignment.find('=');
   if (equals == std::string_view::npos || equals == 0) {
     throw ScenarioError(where, std::string(assignment), "expected --set KEY.PATH=VALUE");
   }
   const std::string path(assignment.substr(0, equals));
-  Node value = parse_yaml(std::string(assignment.substr(equals + 1)), "--set");
+  Node value = parse_yaml(std::string(assignment.substr(equals + 1)), source);
   Node* node = &document;
   std::size_t start = 0;
   while (true) {

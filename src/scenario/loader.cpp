@@ -722,7 +722,8 @@ std::vector<Node> variant_documents(const std::filesystem::path& file,
     }
   }
   for (Node& document : documents) {
-    for (const std::string& assignment : overrides) apply_override(document, assignment);
+    for (std::size_t i = 0; i < overrides.size(); ++i)
+      apply_override(document, overrides[i], static_cast<int>(i) + 1);
   }
   return documents;
 }

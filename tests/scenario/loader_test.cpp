@@ -289,10 +289,10 @@ TEST_CASE("set overrides are validated like the file's, with a located error", "
   cfq::test::TempDir dir;
   const auto file = dir.write("tiny.yaml", minimal);
   try {
-    (void)load_scenarios(file, {"learning.gamma=2"});
+    (void)load_scenarios(file, {"seed=3", "learning.gamma=2"});
     FAIL("no error");
   } catch (const ScenarioError& e) {
-    CHECK(e.where().file == "--set");
+    CHECK(e.where().file == "--set[2]");
     CHECK(e.key_path() == "learning.gamma");
     CHECK_THAT(e.message(), Catch::Contains("(0, 1]"));
   }
