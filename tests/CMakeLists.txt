@@ -51,6 +51,11 @@ cfq_cli_test(check.missing_file 2 "cannot read file" check ${SCENARIOS}/no-such-
 cfq_cli_test(usage 2 "^cfq: A subcommand is required \\(cfq --help\\)$")
 cfq_cli_test(unknown_subcommand 2 "^cfq: unknown subcommand 'frobnicate' \\(one of run, compare, check, simulate, flow, map\\)$"
              frobnicate)
+cfq_cli_test(run.warns_on_constraints 0 "cfq: warning: variant cfq-16: its macro-states violate C1 \\(m7: its free cells are split into 2 parts\\)"
+             run ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]" --set physics.backend=grid --runs 1 --episodes 2
+             --no-plots --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/run-warns)
+cfq_cli_test(run.strict 2 "^cfq: --strict: variant coarse-q-16: its macro-states violate C1"
+             run ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]" --strict --out ${CMAKE_CURRENT_BINARY_DIR}/run-strict)
 cfq_cli_test(version 0 "^cfq [0-9]+\\.[0-9]+\\.[0-9]+$" --version)
 cfq_cli_test(threads_cap 2 "^cfq: --threads: Value 100000 not in range 0 to 1024 \\(cfq --help\\)$"
              run ${SCENARIOS}/house.yaml --threads 100000)

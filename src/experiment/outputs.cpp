@@ -186,8 +186,7 @@ std::string summary_table(const ExperimentResult& result) {
     std::snprintf(steps_text, sizeof steps_text, "%.1f +- %.1f", steps.mean, steps.error);
     std::snprintf(collisions_text, sizeof collisions_text, "%.2f +- %.2f", collisions.mean, collisions.error);
     // Q-learning learns on S: its macro-states are not used.
-    const bool on_cells = v.scenario.learning.algorithm == scenario::Algorithm::q ||
-                          v.scenario.learning.algorithm == scenario::Algorithm::planner;
+    const bool on_cells = !scenario::algorithm_traits(v.scenario.learning.algorithm).tables_on_macro_states;
     const std::string macro = on_cells ? "-" : std::to_string(v.macro_states);
     std::snprintf(line, sizeof line, "%-24s %-10s %6d %6s %16s %14s %12s\n", v.scenario.variant.c_str(),
                   algorithm_of(v.scenario).c_str(), v.states, macro.c_str(), steps_text, collisions_text,

@@ -67,7 +67,7 @@ Shared prepare(const scenario::Scenario& variant, const std::filesystem::path& o
   Shared shared;
   shared.layout = std::make_shared<const world::Layout>(variant);
   shared.macro_states = learning::make_macro_states(*shared.layout);
-  if (variant.learning.algorithm == scenario::Algorithm::cfq) {
+  if (scenario::algorithm_traits(variant.learning.algorithm).needs_precomputed_flow) {
     core::Random random(core::derive_seed(variant.seed, variant.variant + "/flow", 0));
     shared.flow =
         std::make_shared<const learning::CompulsoryFlow>(learning::make_flow(shared.layout, random));
@@ -127,8 +127,7 @@ void save_first_run(learning::Agent& agent, const scenario::Scenario& variant, c
   std::filesystem::create_directories(dir);
   agent.save_tables(dir);
   core::write_file_atomically(dir / "scenario.yaml", scenario::to_yaml(variant));
-  const bool on_cells = variant.learning.algorithm == scenario::Algorithm::q ||
-                        variant.learning.algorithm == scenario::Algorithm::planner;
+  const bool on_cells = !scenario::algorithm_traits(variant.learning.algorithm).tables_on_macro_states;
   const auto& lattice = shared.layout->lattice();
   const learning::QTable q =
       learning::load_table("q", on_cells ? lattice.num_cells() : shared.macro_states->count(),

@@ -21,9 +21,10 @@ struct ExperimentOptions {
   bool resume = false;
   bool no_plots = false;
   bool quiet = false;
+  bool strict = false;  // refuse variants whose macro-states violate C1-C3
 };
 
-// --set, --runs, --episodes, --threads, --resume, --no-plots, --quiet.
+// --set, --runs, --episodes, --threads, --resume, --no-plots, --quiet, --strict.
 void add_experiment_options(CLI::App& command, ExperimentOptions& options);
 
 struct FileRun {

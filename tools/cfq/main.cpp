@@ -70,6 +70,9 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     std::cerr << "cfq: internal error: out of memory (a bug: an input should have been refused first)\n";
     return exit_internal_error;
+  } catch (const std::invalid_argument& e) {  // the library's refusal of an input it was handed
+    std::cerr << "cfq: " << e.what() << "\n";
+    return exit_invalid_input;
   } catch (const std::logic_error& e) {
     std::cerr << "cfq: internal error (a bug, please report it): " << e.what() << "\n";
     return exit_internal_error;

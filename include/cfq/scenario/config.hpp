@@ -177,6 +177,22 @@ inline constexpr std::array<std::string_view, 5> algorithm_names{"q", "coarse-q"
 [[nodiscard]] constexpr std::string_view algorithm_name(Algorithm algorithm) {
   return algorithm_names[static_cast<std::size_t>(algorithm)];
 }
+// What the layers around a learner need to know of it, so that they ask instead of comparing names.
+struct AlgorithmTraits {
+  bool tables_on_macro_states;  // its Q table is over M (else over S, or it has none)
+  bool needs_precomputed_flow;  // it is given N_TF before it starts (learning.flow.source)
+};
+// In the enum's order, beside algorithm_names.
+inline constexpr std::array<AlgorithmTraits, 5> algorithm_traits_table{{
+    {false, false},  // q
+    {true, false},   // coarse-q
+    {true, true},    // cfq
+    {true, false},   // cfq-online: learns its flow itself
+    {false, false},  // planner
+}};
+[[nodiscard]] constexpr const AlgorithmTraits& algorithm_traits(Algorithm algorithm) {
+  return algorithm_traits_table[static_cast<std::size_t>(algorithm)];
+}
 enum class FlowSource { exact, learn, file };
 
 struct FlowConfig {
