@@ -56,6 +56,11 @@ cfq_cli_test(run.warns_on_constraints 0 "cfq: warning: variant cfq-16: its macro
              --no-plots --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/run-warns)
 cfq_cli_test(run.strict 2 "^cfq: --strict: variant coarse-q-16: its macro-states violate C1"
              run ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]" --strict --out ${CMAKE_CURRENT_BINARY_DIR}/run-strict)
+cfq_cli_test(run.progress_counts_best_q 0 "cfq run: 100%  runs 5/5 "
+             run ${SCENARIOS}/house.yaml --runs 1 --episodes 30 --set physics.backend=grid --no-plots
+             --set "experiment.reference.best_q={episodes: 20, eval_episodes: 10}" --out ${CMAKE_CURRENT_BINARY_DIR}/run-progress)
+cfq_cli_test(simulate.bad_constant 2 "^cfq: --policy constant:abc: the action must be in \\[0, 8\\)$"
+             simulate ${SCENARIOS}/house.yaml --policy constant:abc --episodes 1)
 cfq_cli_test(version 0 "^cfq [0-9]+\\.[0-9]+\\.[0-9]+$" --version)
 cfq_cli_test(threads_cap 2 "^cfq: --threads: Value 100000 not in range 0 to 1024 \\(cfq --help\\)$"
              run ${SCENARIOS}/house.yaml --threads 100000)

@@ -259,6 +259,7 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
           } else {
             jobs.push_back({v, r, static_cast<int>(references.size())});
             progress.episodes_total += best_q->episodes + best_q->eval_episodes;
+            ++progress.runs_total;  // a Best-Q run is a job of its own, counted when done
           }
         }
         references.push_back(std::move(reference));

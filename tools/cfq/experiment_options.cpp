@@ -35,7 +35,9 @@ std::function<void(const experiment::Progress&)> progress_reporter() {
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
   auto last_line = start;
-  return [terminal, start, last_line](const experiment::Progress& p) mutable {
+  bool finished = false;  // the last line is printed once, though the runner may report the end twice
+  return [terminal, start, last_line, finished](const experiment::Progress& p) mutable {
+    if (finished) return;
     const auto now = std::chrono::steady_clock::now();
     const double elapsed = std::chrono::duration<double>(now - start).count();
     const double fraction =
@@ -46,6 +48,7 @@ std::function<void(const experiment::Progress&)> progress_reporter() {
     std::snprintf(text, sizeof text, "%3.0f%%  runs %d/%d  %.0f episodes/s  %s left", 100.0 * fraction,
                   p.runs_done, p.runs_total, rate, clock_text(left).c_str());
     const bool done = p.episodes_done >= p.episodes_total;
+    finished = done;
     if (terminal) {
       const int width = 30;
       const int filled = static_cast<int>(fraction * width);

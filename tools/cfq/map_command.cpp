@@ -1,5 +1,6 @@
-// cfq map FILE --out DIR: pictures of each variant's scenario as cfq sees it (walls and unknown space, patches,
-// goal, reachable starts, cut-off pockets, macro-states), drawn by tools/plot.py from DIR/VARIANT/cells.csv.
+// cfq map FILE --out DIR: pictures of each variant's scenario as cfq sees it (walls and unknown space,
+// patches, goal, reachable starts, cut-off pockets, macro-states), drawn by tools/plot.py from
+// DIR/VARIANT/cells.csv.
 #include <iostream>
 #include <memory>
 
@@ -45,7 +46,8 @@ int run(const MapOptions& options) {
 
 Subcommand add_map(CLI::App& app) {
   auto options = std::make_shared<MapOptions>();
-  CLI::App* command = app.add_subcommand("map", "Draw each variant's scenario and macro-states as cfq sees them");
+  CLI::App* command =
+      app.add_subcommand("map", "Draw each variant's scenario and macro-states as cfq sees them");
   add_scenario_options(*command, options->scenario);
   command->add_option("--out", options->out, "output directory");
   command->add_flag("--quiet", options->quiet, "print only the figures' paths");

@@ -1,6 +1,7 @@
 // cfq simulate FILE --policy P --episodes N --trace trace.csv: run a policy and write its trajectory.
 // P is random, constant:A (always action A), or a learnt policy: the tables directory of an output
 // (OUT/tables/VARIANT), replayed greedily.
+#include <charconv>
 #include <iostream>
 #include <memory>
 
@@ -36,8 +37,10 @@ void run_rule(world::Environment& environment, const std::string& rule, long lon
               core::Random& random) {
   int constant = -1;
   if (rule.rfind("constant:", 0) == 0) {
-    constant = std::stoi(rule.substr(9));
-    if (constant < 0 || constant >= environment.num_actions()) {
+    const std::string number = rule.substr(9);
+    const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), constant);
+    if (error != std::errc() || end != number.data() + number.size() || constant < 0 ||
+        constant >= environment.num_actions()) {
       throw std::invalid_argument("--policy " + rule + ": the action must be in [0, " +
                                   std::to_string(environment.num_actions()) + ")");
     }
