@@ -67,61 +67,26 @@ class Partitioner {
   }
 
   [[nodiscard]] std::vector<Block> partition() const {
-    std::vector<Block> pending{shrink({0, lattice_.cols() - 1, 0, lattice_.rows() - 1})};
-    std::vector<Block> leaves;
-    while (!pending.empty()) {
-      const Block block = pending.back();
-      pending.pop_back();
-      if (block.empty()) continue;
-      const std::optional<Cut> cut = cut_needed(block);
-      if (!cut) {
-        leaves.push_back(block);
-        continue;
-      }
-      const auto [a, b] = halves(block, *cut);
-      pending.push_back(shrink(b));
-      pending.push_back(shrink(a));
-    }
-    return leaves;
+    return cut_while(shrink({0, lattice_.cols() - 1, 0, lattice_.rows() - 1}),
+                     [this](const Block& b) { return cut_needed(b); });
   }
 
-  // Cuts a block in two at its best line regardless of its size (C3 repair); the block itself when it is a
-  // single cell.
+  // Cuts a block in two at its best line regardless of its size (C3 repair), each half then until its free
+  // cells are connected; the block itself when it is a single cell.
   [[nodiscard]] std::vector<Block> split(const Block& block) const {
     const std::optional<Cut> cut = best_cut(block, false);
     if (!cut) return {block};
     const auto [a, b] = halves(block, *cut);
-    std::vector<Block> parts;
-    for (const Block& part : {shrink(a), shrink(b)}) {
-      if (part.empty()) continue;
-      if (components(part) == 1) {
-        parts.push_back(part);
-        continue;
-      }
-      for (const Block& piece : separate(part)) parts.push_back(piece);
-    }
+    std::vector<Block> parts = separate(shrink(a));
+    for (const Block& piece : separate(shrink(b))) parts.push_back(piece);
     return parts;
   }
 
   // A block cut until each piece's free cells are connected.
   [[nodiscard]] std::vector<Block> separate(const Block& block) const {
-    std::vector<Block> pending{block};
-    std::vector<Block> pieces;
-    while (!pending.empty()) {
-      const Block b = pending.back();
-      pending.pop_back();
-      if (b.empty()) continue;
-      std::optional<Cut> cut;
-      if (components(b) > 1) cut = best_cut(b, false);
-      if (!cut) {
-        pieces.push_back(b);
-        continue;
-      }
-      const auto [x, y] = halves(b, *cut);
-      pending.push_back(shrink(y));
-      pending.push_back(shrink(x));
-    }
-    return pieces;
+    return cut_while(block, [this](const Block& b) {
+      return components(b) > 1 ? best_cut(b, false) : std::optional<Cut>();
+    });
   }
 
   [[nodiscard]] long long covered_count(const Block& b) const {
@@ -183,6 +148,27 @@ class Partitioner {
 
  private:
   [[nodiscard]] int covered(int col, int row) const { return cover_[lattice_.index(col, row)]; }
+
+  // Cuts `start` and its pieces, depth first, while `needs_cut` names a cut; the pieces it no longer cuts.
+  template <typename NeedsCut>
+  [[nodiscard]] std::vector<Block> cut_while(const Block& start, NeedsCut needs_cut) const {
+    std::vector<Block> pending{start};
+    std::vector<Block> leaves;
+    while (!pending.empty()) {
+      const Block block = pending.back();
+      pending.pop_back();
+      if (block.empty()) continue;
+      const std::optional<Cut> cut = needs_cut(block);
+      if (!cut) {
+        leaves.push_back(block);
+        continue;
+      }
+      const auto [a, b] = halves(block, *cut);
+      pending.push_back(shrink(b));
+      pending.push_back(shrink(a));
+    }
+    return leaves;
+  }
 
   [[nodiscard]] static std::pair<Block, Block> halves(const Block& b, const Cut& cut) {
     if (cut.vertical) return {{b.c0, cut.at - 1, b.r0, b.r1}, {cut.at, b.c1, b.r0, b.r1}};
