@@ -4,6 +4,7 @@
     plot.py OUT [--quiet]
     plot.py --compare DIR OUT_A OUT_B ... [--quiet]     DIR/figures/compare.png: time to goal and collisions of
                                                         each variant on each ground (one output per ground)
+    plot.py --flow DIR ... [--quiet]                    DIR/flow.png from the n_tf_mean.csv and r_tf.csv of cfq flow
     plot.py --map DIR ... [--quiet]                     DIR/scenario.png and DIR/macro-states.png from the
                                                         DIR/cells.csv of cfq map
 
@@ -141,8 +142,29 @@ def draw_floor(ax, rows, extent, cols_count, rows_count):
     ax.imshow(layer, extent=extent, cmap=cmap, vmin=0, vmax=3, interpolation="nearest", origin="upper")
 
 
-def plot_flow(out, name, written):
-    flow_dir = os.path.join(out, "flow", name)
+def paper_figure(scenario, number):
+    """" (Figure N)" on the paper's own scenarios (fig9, fig10, fig11 and their Box2D twins), else nothing."""
+    return f" (Figure {number})" if scenario.startswith("fig") else ""
+
+
+def scenario_name(out):
+    """The scenario's name from an output's config.yaml."""
+    try:
+        with open(os.path.join(out, "config.yaml")) as f:
+            for line in f:
+                if line.startswith("name:"):
+                    return line.split(":", 1)[1].strip().strip('"')
+    except OSError:
+        pass
+    return ""
+
+
+def plot_flow(out, name, written, scenario=""):
+    draw_flow(os.path.join(out, "flow", name), name, os.path.join(out, "figures", f"flow-{name}.png"), written,
+              scenario)
+
+
+def draw_flow(flow_dir, name, path, written, scenario=""):
     mean_path = os.path.join(flow_dir, "n_tf_mean.csv")
     if not os.path.exists(mean_path):
         return
@@ -153,13 +175,13 @@ def plot_flow(out, name, written):
     gray.set_bad("#9c2a2a")  # walls, which have no N_TF
     image = a.imshow(mean, cmap=gray, interpolation="nearest")
     fig.colorbar(image, ax=a, fraction=0.046, label="mean N_TF")
-    a.set_title(f"{name}: mean_a N_TF(s, a), walls red (Figure 5)")
+    a.set_title(f"{name}: mean_a N_TF(s, a), walls red" + paper_figure(scenario, 5))
     b.imshow(region, cmap=ListedColormap(["black", "white", "#7a7a7a"]), vmin=-1, vmax=1, interpolation="nearest")
-    b.set_title("R_TF in grey (Figure 6)")
+    b.set_title("R_TF in grey" + paper_figure(scenario, 6))
     for ax in (a, b):
         ax.set_xticks([])
         ax.set_yticks([])
-    save(fig, os.path.join(out, "figures", f"flow-{name}.png"), written)
+    save(fig, path, written)
 
 
 def macro_image(rows, cols_count, rows_count, is_free):
@@ -177,13 +199,13 @@ def figure_size(extent, width=7.0):
     return (width, max(2.5, min(12.0, width * aspect + 0.8)))
 
 
-def plot_macro(out, name, rows, written):
+def plot_macro(out, name, rows, written, scenario=""):
     extent, cols_count, rows_count = extent_of(rows)
     fig, ax = plt.subplots(figsize=figure_size(extent, 6))
     ax.imshow(macro_image(rows, cols_count, rows_count, lambda r: r["free"] == "1"), extent=extent,
               interpolation="nearest", origin="upper")
     count = len({r["macro_state"] for r in rows if r["macro_state"] != "-1"})
-    ax.set_title(f"{name}: {count} macro-states" + (" (Figure 8)" if name.startswith("fig") else ""))
+    ax.set_title(f"{name}: {count} macro-states" + paper_figure(scenario, 8))
     save(fig, os.path.join(out, "figures", f"macro-{name}.png"), written)
 
 
@@ -248,13 +270,28 @@ def plot_policy(out, name, rows, written):
         vs.append(directions[a][1])
     ax.quiver(xs, ys, us, vs, color="#1f4e9c", scale=45, width=0.002)
     trace = os.path.join(out, "traces", f"{name}.csv")
+    truncated = 0
     if os.path.exists(trace):
         episodes = {}
         for r in read_rows(trace):
             episodes.setdefault(r["episode"], []).append((float(r["x"]), float(r["y"])))
+        half = 0.5 * (extent[1] - extent[0]) / cols_count
+        goals = [(float(r["x"]), float(r["y"])) for r in rows if r["goal"] == "1"]
         for points in episodes.values():
             ax.plot([p[0] for p in points], [p[1] for p in points], color="#c0392b", linewidth=1.2)
             ax.plot(points[0][0], points[0][1], "o", color="#c0392b", markersize=4)
+            end = points[-1]
+            if not any(abs(end[0] - g[0]) <= 1.5 * half and abs(end[1] - g[1]) <= 1.5 * half for g in goals):
+                truncated += 1
+                ax.plot(end[0], end[1], "x", color="black", markersize=8, markeredgewidth=2)
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    legend = [Patch(facecolor="black", label="wall"), Patch(facecolor="#8fd18f", label="goal"),
+              Patch(facecolor="#f3d9a4", label="ground patch"),
+              Line2D([], [], color="#1f4e9c", marker=r"$\rightarrow$", linestyle="", label="greedy action"),
+              Line2D([], [], color="#c0392b", marker="o", label="greedy episode from its start"),
+              Line2D([], [], color="black", marker="x", linestyle="", label=f"truncated episode's end ({truncated})")]
+    ax.legend(handles=legend, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
     ax.set_xlim(extent[0], extent[1])
     ax.set_ylim(extent[2], extent[3])
     ax.set_aspect("equal")
@@ -282,7 +319,7 @@ def plot_comparison(dir_, outs, written):
             ax.bar(xs, values, width, yerr=errors, label=ground, capsize=3)
             ax.set_ylabel(label)
     for ax in axes:
-        ax.set_yscale("symlog", linthresh=1.0)  # the learners span three orders of magnitude
+        ax.set_ylim(bottom=0)
         ax.set_xticks(range(len(names)))
         ax.set_xticklabels(names, rotation=30, ha="right")
         ax.grid(True, axis="y", alpha=0.3)
@@ -295,6 +332,13 @@ def plot_comparison(dir_, outs, written):
 def main(argv):
     args = [a for a in argv[1:] if not a.startswith("--")]
     quiet = "--quiet" in argv
+    if "--flow" in argv:
+        written = []
+        for dir_ in args:
+            draw_flow(dir_, os.path.basename(os.path.normpath(dir_)), os.path.join(dir_, "flow.png"), written)
+        for path in written:
+            print("  " + path)
+        return
     if "--map" in argv:
         written = []
         for dir_ in args:
@@ -316,16 +360,17 @@ def main(argv):
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
     written = []
+    scenario = scenario_name(out)
     plot_curves(out, summary, written)
     for variant in summary["variants"]:
         name = "".join(c if (c.isascii() and c.isalnum()) or c in "-_." else "_" for c in variant["name"])
         if not name or name[0] == ".":
             name = "_" + name  # as the runner names its files
-        plot_flow(out, name, written)
+        plot_flow(out, name, written, scenario)
         map_path = os.path.join(out, "maps", f"{name}.csv")
         if os.path.exists(map_path):
             rows = read_rows(map_path)
-            plot_macro(out, name, rows, written)
+            plot_macro(out, name, rows, written, scenario)
             plot_policy(out, name, rows, written)
     if not quiet:
         print("figures:")

@@ -1,4 +1,5 @@
-// cfq flow FILE --out DIR: compute the compulsory flow once for an environment and write it with its maps.
+// cfq flow FILE --out DIR: compute the compulsory flow once for an environment and write it with its maps
+// (flow.txt, n_tf_mean.csv, r_tf.csv, and flow.png when a Python with matplotlib is there).
 #include <iostream>
 #include <memory>
 
@@ -6,6 +7,7 @@
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "commands.hpp"
+#include "plots.hpp"
 
 namespace cfq::cli {
 
@@ -29,6 +31,7 @@ int run(const FlowOptions& options) {
   }
   std::cout << "wrote " << options.out << "/flow.txt, n_tf_mean.csv, r_tf.csv: " << in_rtf << " of "
             << layout->free_space().free_count() << " free cells in R_TF (n_min " << flow.n_min() << ")\n";
+  draw_plots({"--flow", options.out}, false);  // flow.png: mean N_TF (Figure 5) and R_TF (Figure 6)
   return 0;
 }
 
