@@ -22,7 +22,10 @@ int run(const CompareOptions& options) {
   std::vector<experiment::GroundResult> grounds;
   std::vector<std::string> plot_arguments{"--compare", options.out};
   bool plots = true;
-  for (const std::string& file : options.files) {
+  for (std::size_t i = 0; i < options.files.size(); ++i) {
+    const std::string& file = options.files[i];
+    if (!options.experiment.quiet)
+      std::cerr << "cfq compare: ground " << i + 1 << " of " << options.files.size() << ": " << file << "\n";
     // Each scenario's outputs go to OUT/NAME, the comparison's table and figure to OUT.
     const std::optional<FileRun> run = run_file(file, options.out, options.experiment, true);
     if (!run) return 130;
