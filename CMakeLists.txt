@@ -8,6 +8,7 @@ endif()
 option(CFQ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CFQ_BUILD_TESTS "Build the test suite" ON)
 option(CFQ_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+option(CFQ_FUZZ "Build the libFuzzer target tests/fuzz (needs clang and libFuzzer; docs/reliability.md)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -23,10 +24,14 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_library(cfq_options INTERFACE)
 target_compile_features(cfq_options INTERFACE cxx_std_20)
 target_compile_options(cfq_options INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:$ENV{CI}>:-Werror>)
-if(CFQ_SANITIZE)
+if(CFQ_SANITIZE OR CFQ_FUZZ)
   target_compile_options(cfq_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                -fno-sanitize-recover=undefined)
   target_link_options(cfq_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(CFQ_FUZZ)
+  # Coverage instrumentation for the whole library, so that libFuzzer sees the readers' branches.
+  target_compile_options(cfq_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(src)
@@ -42,6 +47,13 @@ endif()
 if(CFQ_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(CFQ_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CFQ_FUZZ needs clang (CC=clang-14 CXX=clang++-14)")
+  endif()
+  add_subdirectory(tests/fuzz)
 endif()
 
 # An exported package so that another project can find_package(cfq) and link cfq::cfq.

@@ -5,6 +5,9 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config libbox2d-dev libeigen3-dev libyaml-cpp-dev catch2 libcli11-dev
           nlohmann-json3-dev libbenchmark-dev python3 python3-matplotlib time libstb-dev)
 
+# The fuzzing toolchain, only when asked (tools/fuzz.sh): CFQ_FUZZ=1 bash tools/setup.sh
+[ "${CFQ_FUZZ:-0}" = 1 ] && packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

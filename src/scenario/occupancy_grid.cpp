@@ -55,12 +55,20 @@ OccupancyGrid load_ros_map(const Node& node, const std::string& key_path) {
   thresholds.negate = reader.integer("negate", 0, Range{0, 1}) != 0;
   thresholds.occupied_thresh = reader.number("occupied_thresh", 0.65, unit_interval);
   thresholds.free_thresh = reader.number("free_thresh", 0.196, unit_interval);
+  // A threshold error points at the threshold the map gives (either may be left at its default).
+  const Node* free_node = map_document.find("free_thresh");
+  const Node* occupied_node = map_document.find("occupied_thresh");
+  const Node& threshold_where = free_node != nullptr       ? *free_node
+                                : occupied_node != nullptr ? *occupied_node
+                                                           : map_document;
+  const std::string threshold_key =
+      free_node != nullptr || occupied_node == nullptr ? "free_thresh" : "occupied_thresh";
   if (thresholds.free_thresh > thresholds.occupied_thresh) {
-    fail(*map_document.find("free_thresh"), "free_thresh", "must not exceed occupied_thresh");
+    fail(threshold_where, threshold_key, "free_thresh must not exceed occupied_thresh");
   }
   thresholds.mode = static_cast<MapMode>(reader.choice("mode", 0, {"trinary", "scale", "raw"}));
   if (thresholds.mode == MapMode::scale && thresholds.free_thresh == thresholds.occupied_thresh) {
-    fail(*map_document.find("free_thresh"), "free_thresh", "mode scale needs free_thresh < occupied_thresh");
+    fail(threshold_where, threshold_key, "mode scale needs free_thresh < occupied_thresh");
   }
   reader.finish();
 

@@ -86,6 +86,9 @@ const Expected corpus[] = {
     {"wall_segment_too_thin.yaml", nullptr, 5, 17, "world.walls[0].segment", "edge 1 is shorter than 0.01 m"},
     {"wall_rect_too_thin.yaml", nullptr, 5, 13, "world.walls[0].rect", "edge 0 is shorter than 0.01 m"},
     {"wall_sliver_polygon.yaml", nullptr, 5, 16, "world.walls[0].polygon", "thinner than 0.01 m"},
+    // Found by the fuzzer: free_thresh left at its default above the map's occupied_thresh.
+    {"map_default_free_above_occupied.yaml", "support/map_default_free_above_occupied.yaml", 4, 18,
+     "occupied_thresh", "free_thresh must not exceed occupied_thresh"},
     {"radius_tiny.yaml", nullptr, 4, 17, "robot.radius", "must be in [0.001, 10], got 1e-200"},
 };
 

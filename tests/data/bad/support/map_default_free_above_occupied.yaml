@@ -1,0 +1,4 @@
+image: tiny.pgm
+resolution: 0.5
+origin: [0.0, 0.0, 0.0]
+occupied_thresh: 0.1
