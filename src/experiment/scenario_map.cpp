@@ -56,8 +56,8 @@ void write_scenario_cells(const world::Layout& layout, const discretisation::Mac
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {
     const int m = macro_states.of(cell);
     const auto centre = lattice.centre(cell);
-    csv << lattice.col_of(cell) << ',' << lattice.row_of(cell) << ',' << centre.x() << ',' << centre.y() << ','
-        << cell_kind_name(cell_kind(layout, cell)) << ',' << (layout.is_goal_cell(cell) ? 1 : 0) << ','
+    csv << lattice.col_of(cell) << ',' << lattice.row_of(cell) << ',' << centre.x() << ',' << centre.y()
+        << ',' << cell_kind_name(cell_kind(layout, cell)) << ',' << (layout.is_goal_cell(cell) ? 1 : 0) << ','
         << int{start[cell]} << ',' << layout.patch_of_cell(cell) << ',' << m << ','
         << (m >= 0 ? colours[m] : -1) << '\n';
   }

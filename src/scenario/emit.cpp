@@ -172,8 +172,8 @@ void body(std::ostringstream& out, const Scenario& s) {
       << "\n    online_epsilon: " << number(f.online_epsilon) << "\n";
   out << "  cfq:\n    pi_tf: " << rule_names[static_cast<int>(l.cfq.pi_tf)]
       << "\n    check_entry: " << boolean(l.cfq.check_entry)
-      << "\n    flow_only_in_rtf: " << boolean(l.cfq.flow_only_in_rtf) << "\n    guard: " << boolean(l.cfq.guard)
-      << "\n    macro_timeout: "
+      << "\n    flow_only_in_rtf: " << boolean(l.cfq.flow_only_in_rtf)
+      << "\n    guard: " << boolean(l.cfq.guard) << "\n    macro_timeout: "
       << (l.cfq.macro_timeout ? std::to_string(*l.cfq.macro_timeout) : std::string("auto")) << "\n";
   const ExperimentConfig& e = s.experiment;
   out << "experiment:\n  runs: " << e.runs << "\n  episodes: " << e.episodes << "\n  block: " << e.block

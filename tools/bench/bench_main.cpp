@@ -195,9 +195,10 @@ void BM_RunnerThreads(benchmark::State& state) {
 // The Nav2 depot on a lattice of `cols` x `rows` cells: the map-derived stages of a large map.
 std::shared_ptr<const world::Layout> depot(int cols, int rows) {
   return std::make_shared<const world::Layout>(
-      scenario::load_scenarios(std::filesystem::path(CFQ_SOURCE_DIR) / "scenarios/maps/depot.yaml",
-                               {"discretisation.cells=[" + std::to_string(cols) + "," + std::to_string(rows) + "]",
-                                "physics.backend=grid"})
+      scenario::load_scenarios(
+          std::filesystem::path(CFQ_SOURCE_DIR) / "scenarios/maps/depot.yaml",
+          {"discretisation.cells=[" + std::to_string(cols) + "," + std::to_string(rows) + "]",
+           "physics.backend=grid"})
           .front());
 }
 

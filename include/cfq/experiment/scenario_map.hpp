@@ -1,5 +1,6 @@
 // The scenario as cfq sees it, cell by cell, for pictures (`cfq map`, and the macro-state figures of `cfq
-// run`): what each lattice cell is, and a colour for each macro-state that no neighbouring macro-state shares.
+// run`): what each lattice cell is, and a colour for each macro-state that no neighbouring macro-state
+// shares.
 #pragma once
 
 #include <filesystem>

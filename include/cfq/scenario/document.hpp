@@ -59,8 +59,9 @@ struct Node::Entry {
 // Deep merge: maps merge key by key, anything else in `over` replaces what is in `base`.
 void merge_into(Node& base, const Node& over);
 
-// Applies `KEY.PATH=VALUE` (VALUE parsed as YAML) to the document, creating maps on the way. Errors are located
-// in `--set[INDEX]` (INDEX 1-based, the option's place on the command line), the column counted in VALUE.
+// Applies `KEY.PATH=VALUE` (VALUE parsed as YAML) to the document, creating maps on the way. Errors are
+// located in `--set[INDEX]` (INDEX 1-based, the option's place on the command line), the column counted in
+// VALUE.
 void apply_override(Node& document, std::string_view assignment, int index);
 
 }  // namespace cfq::scenario
