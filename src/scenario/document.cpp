@@ -5,9 +5,7 @@
 #include "cfq/core/read_file.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 namespace cfq::scenario {
 
