@@ -56,9 +56,11 @@ cfq_cli_test(run.warns_on_constraints 0 "cfq: warning: variant cfq-16: its macro
              --no-plots --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/run-warns)
 cfq_cli_test(run.strict 2 "^cfq: --strict: variant coarse-q-16: its macro-states violate C1"
              run ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]" --strict --out ${CMAKE_CURRENT_BINARY_DIR}/run-strict)
-cfq_cli_test(run.progress_counts_best_q 0 "cfq run: 100%  runs 5/5 "
-             run ${SCENARIOS}/house.yaml --runs 1 --episodes 30 --set physics.backend=grid --no-plots
-             --set "experiment.reference.best_q={episodes: 20, eval_episodes: 10}" --out ${CMAKE_CURRENT_BINARY_DIR}/run-progress)
+# From an empty output folder, so that the Best-Q run is computed (a kept one is reused and not counted).
+add_test(NAME cli.run.progress_counts_best_q
+         COMMAND bash ${EXPECT} 0 "cfq run: 100%  runs 5/5 " bash -c
+                 "rm -rf \"$1\" && exec \"$0\" run \"$2\" --runs 1 --episodes 30 --set physics.backend=grid --no-plots --set 'experiment.reference.best_q={episodes: 20, eval_episodes: 10}' --out \"$1\""
+                 ${CFQ} ${CMAKE_CURRENT_BINARY_DIR}/run-progress ${SCENARIOS}/house.yaml)
 cfq_cli_test(simulate.bad_constant 2 "^cfq: --policy constant:abc: the action must be in \\[0, 8\\)$"
              simulate ${SCENARIOS}/house.yaml --policy constant:abc --episodes 1)
 cfq_cli_test(version 0 "^cfq [0-9]+\\.[0-9]+\\.[0-9]+$" --version)

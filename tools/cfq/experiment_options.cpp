@@ -47,7 +47,8 @@ std::function<void(const experiment::Progress&)> progress_reporter() {
     char text[160];
     std::snprintf(text, sizeof text, "%3.0f%%  runs %d/%d  %.0f episodes/s  %s left", 100.0 * fraction,
                   p.runs_done, p.runs_total, rate, clock_text(left).c_str());
-    const bool done = p.episodes_done >= p.episodes_total;
+    // Done when every job is: the last episodes are counted a moment before their run is.
+    const bool done = p.episodes_done >= p.episodes_total && p.runs_done >= p.runs_total;
     finished = done;
     if (terminal) {
       const int width = 30;
