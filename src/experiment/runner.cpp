@@ -1,5 +1,7 @@
 #include "cfq/experiment/runner.hpp"
 
+#include "cfq/discretisation/constraints.hpp"
+
 #include <exception>
 
 #include <omp.h>
@@ -63,10 +65,35 @@ struct Reference {
   std::vector<int> variants;
 };
 
-Shared prepare(const scenario::Scenario& variant, const std::filesystem::path& out) {
+// The variant's space: its layout and macro-states (cheap; built for every variant before anything is
+// written).
+Shared prepare_space(const scenario::Scenario& variant) {
   Shared shared;
   shared.layout = std::make_shared<const world::Layout>(variant);
   shared.macro_states = learning::make_macro_states(*shared.layout);
+  return shared;
+}
+
+// Section 2.2's C1-C3 for the macro-states of a variant that learns on them: one warning per violated
+// constraint, or a refusal (std::invalid_argument) when `strict`.
+template <typename Warn>
+void check_macro_constraints(const scenario::Scenario& variant, const Shared& shared, bool strict,
+                             Warn warn) {
+  if (!scenario::algorithm_traits(variant.learning.algorithm).tables_on_macro_states) return;
+  const discretisation::LevelReport m = discretisation::check_macro_level(
+      shared.layout->lattice(), shared.layout->free_space(), *shared.macro_states);
+  for (const auto& [name, check] : {std::pair{"C1", &m.c1}, std::pair{"C2", &m.c2}, std::pair{"C3", &m.c3}}) {
+    if (check->holds) continue;
+    const std::string line = "variant " + variant.variant + ": its macro-states violate " + name + " (" +
+                             (check->offenders.empty() ? check->summary : check->offenders.front()) +
+                             "); cfq check " + variant.source_file + " lists them";
+    if (strict) throw std::invalid_argument("--strict: " + line);
+    warn(line);
+  }
+}
+
+// What the variant's runs share beyond its space: the precomputed flow, the fingerprint and the folders.
+void prepare_runs(const scenario::Scenario& variant, const std::filesystem::path& out, Shared& shared) {
   if (scenario::algorithm_traits(variant.learning.algorithm).needs_precomputed_flow) {
     core::Random random(core::derive_seed(variant.seed, variant.variant + "/flow", 0));
     shared.flow =
@@ -79,7 +106,6 @@ Shared prepare(const scenario::Scenario& variant, const std::filesystem::path& o
     shared.cache_dir = std::filesystem::path(variant.output.cache) / "runs" / hex(shared.fingerprint);
     std::filesystem::create_directories(shared.cache_dir);
   }
-  return shared;
 }
 
 void save_best_q(double mean_steps, std::uint64_t fingerprint, const std::filesystem::path& file) {
@@ -199,10 +225,20 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
   std::vector<Reference> references;
   std::vector<Job> jobs;
   Progress progress;
+  // Warnings are said as they arise and kept in the result.
+  const auto warn = [&](std::string line) {
+    if (options.on_warning) options.on_warning(line);
+    result.warnings.push_back(std::move(line));
+  };
+  // Every variant's space first, and its constraints, before anything is computed or written.
+  for (const scenario::Scenario& variant : variants) {
+    shared.push_back(prepare_space(variant));
+    check_macro_constraints(variant, shared.back(), options.strict, warn);
+  }
   for (int v = 0; v < static_cast<int>(variants.size()); ++v) {
     const scenario::Scenario& variant = variants[v];
-    shared.push_back(prepare(variant, options.out));
-    const Shared& s = shared.back();
+    prepare_runs(variant, options.out, shared[v]);
+    const Shared& s = shared[v];
     VariantResult vr;
     vr.scenario = variant;
     vr.states = s.layout->lattice().num_cells();
@@ -219,8 +255,7 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
       const auto load = [&](const std::filesystem::path& file) {
         LoadedRecord loaded = load_record(s.fingerprint, r, file);
         if (!loaded.problem.empty())
-          result.warnings.push_back("run record '" + file.string() + "' is unusable (" + loaded.problem +
-                                    "): run redone");
+          warn("run record '" + file.string() + "' is unusable (" + loaded.problem + "): run redone");
         return std::move(loaded.record);
       };
       std::optional<RunRecord> record = load(s.runs_dir / numbered("run", r));

@@ -7,9 +7,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "cfq/discretisation/constraints.hpp"
 #include "cfq/experiment/outputs.hpp"
-#include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
 
 namespace cfq::cli {
@@ -79,31 +77,6 @@ void add_experiment_options(CLI::App& command, ExperimentOptions& options) {
                    "refuse macro-states that violate C1-C3 (cfq check shows them)");
 }
 
-namespace {
-
-// Section 2.2's C1-C3 for the macro-states of every variant that learns on them: one line on stderr per
-// violated constraint before anything runs, or a refusal with --strict.
-void check_macro_constraints(const std::string& file, const std::vector<scenario::Scenario>& variants,
-                             bool strict) {
-  for (const scenario::Scenario& variant : variants) {
-    if (!scenario::algorithm_traits(variant.learning.algorithm).tables_on_macro_states) continue;
-    const world::Layout layout(variant);
-    const discretisation::LevelReport m = discretisation::check_macro_level(
-        layout.lattice(), layout.free_space(), *learning::make_macro_states(layout));
-    for (const auto& [name, check] :
-         {std::pair{"C1", &m.c1}, std::pair{"C2", &m.c2}, std::pair{"C3", &m.c3}}) {
-      if (check->holds) continue;
-      const std::string line = "variant " + variant.variant + ": its macro-states violate " + name + " (" +
-                               (check->offenders.empty() ? check->summary : check->offenders.front()) +
-                               "); cfq check " + file + " lists them";
-      if (strict) throw std::invalid_argument("--strict: " + line);
-      std::cerr << "cfq: warning: " << line << "\n";
-    }
-  }
-}
-
-}  // namespace
-
 std::optional<FileRun> run_file(const std::string& file, const std::filesystem::path& out,
                                 const ExperimentOptions& options, bool below_out) {
   std::vector<std::string> overrides = options.overrides;
@@ -111,7 +84,6 @@ std::optional<FileRun> run_file(const std::string& file, const std::filesystem::
   if (options.episodes > 0) overrides.push_back("experiment.episodes=" + std::to_string(options.episodes));
   if (options.no_plots) overrides.push_back("output.plots=false");
   const std::vector<scenario::Scenario> variants = scenario::load_scenarios(file, overrides);
-  check_macro_constraints(file, variants, options.strict);
 
   FileRun run;
   run.name = variants.front().name;
@@ -123,13 +95,14 @@ std::optional<FileRun> run_file(const std::string& file, const std::filesystem::
   runner.threads = options.threads;
   runner.resume = options.resume;
   runner.stop = &stop_requested;
+  runner.strict = options.strict;
+  runner.on_warning = [](const std::string& warning) { std::cerr << "cfq: warning: " << warning << "\n"; };
   if (!options.quiet) runner.on_progress = progress_reporter();
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   run.result = experiment::run_experiment(variants, runner);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  for (const std::string& warning : run.result.warnings) std::cerr << "cfq: " << warning << "\n";
   if (!run.result.complete) {
     std::cerr << "cfq: stopped; every completed run is kept in " << (run.out / "runs").string()
               << "; continue with --resume\n";

@@ -27,6 +27,8 @@ struct RunnerOptions {
                         // scenario::max_threads
   bool resume = false;  // keep the run records already in `out` (of the same configuration)
   std::function<void(const Progress&)> on_progress;  // called from one thread at a time, a few times a second
+  std::function<void(const std::string&)> on_warning;  // called as a warning arises (also kept in the result)
+  bool strict = false;  // refuse (std::invalid_argument) macro-states that violate C1-C3, before any work
   const std::atomic<bool>* stop = nullptr;  // set (by a signal handler) to stop after the runs under way
 };
 
@@ -49,7 +51,8 @@ struct ExperimentResult {
   int threads = 1;
   double wall_seconds = 0.0;
   int runs_resumed = 0;
-  std::vector<std::string> warnings;  // what a user should know: run records that were unusable and redone
+  std::vector<std::string> warnings;  // what a user should know: macro-states that violate C1-C3, run records
+                                      // that were unusable and redone
 };
 
 // The seed of run `run` of a variant.
