@@ -63,6 +63,9 @@ add_test(NAME cli.run.progress_counts_best_q
                  ${CFQ} ${CMAKE_CURRENT_BINARY_DIR}/run-progress ${SCENARIOS}/house.yaml)
 cfq_cli_test(simulate.bad_constant 2 "^cfq: --policy constant:abc: the action must be in \\[0, 8\\)$"
              simulate ${SCENARIOS}/house.yaml --policy constant:abc --episodes 1)
+cfq_cli_test(run.unwritable_out 3 "^cfq: cannot use '/proc/cfq-no-such-folder/runs/q-100x100': No such file or directory$"
+             run ${SCENARIOS}/house.yaml --runs 1 --episodes 2 --no-plots --quiet --set physics.backend=grid
+             --out /proc/cfq-no-such-folder)
 cfq_cli_test(version 0 "^cfq [0-9]+\\.[0-9]+\\.[0-9]+$" --version)
 cfq_cli_test(threads_cap 2 "^cfq: --threads: Value 100000 not in range 0 to 1024 \\(cfq --help\\)$"
              run ${SCENARIOS}/house.yaml --threads 100000)

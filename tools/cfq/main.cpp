@@ -2,6 +2,7 @@
 // input, 3 an I/O failure, 4 an internal error, 130 stopped by a signal.
 #include <algorithm>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -66,6 +67,9 @@ int main(int argc, char** argv) {
     return exit_invalid_input;
   } catch (const cfq::core::IoError& e) {
     std::cerr << "cfq: " << e.what() << "\n";
+    return exit_io_error;
+  } catch (const std::filesystem::filesystem_error& e) {  // a folder that cannot be made or listed
+    std::cerr << "cfq: cannot use '" << e.path1().string() << "': " << e.code().message() << "\n";
     return exit_io_error;
   } catch (const std::bad_alloc&) {
     std::cerr << "cfq: internal error: out of memory (a bug: an input should have been refused first)\n";
