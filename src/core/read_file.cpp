@@ -5,7 +5,7 @@
 
 namespace cfq::core {
 
-void check_regular_file(const std::filesystem::path& file, long long max_bytes) {
+std::uintmax_t check_regular_file(const std::filesystem::path& file, long long max_bytes) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error))
     throw std::runtime_error("cannot read '" + file.string() + "': not a regular file");
@@ -15,12 +15,11 @@ void check_regular_file(const std::filesystem::path& file, long long max_bytes) 
     throw std::runtime_error("'" + file.string() + "' has " + std::to_string(size) +
                              " bytes, above the limit of " + std::to_string(max_bytes));
   }
+  return size;
 }
 
 std::string read_regular_file(const std::filesystem::path& file, long long max_bytes) {
-  check_regular_file(file, max_bytes);
-  std::error_code error;
-  const auto size = std::filesystem::file_size(file, error);
+  const auto size = check_regular_file(file, max_bytes);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open '" + file.string() + "'");
   std::string bytes(static_cast<std::size_t>(size), '\0');

@@ -21,6 +21,20 @@ macro_states: {uniform: [1, 1]}
 learning: {flow: {gamma: 0.9}}
 )";
 
+// One state with the literal and the safe rule over the same N_TF values (square8, n_min 17).
+struct TwoRules {
+  discretisation::Lattice lattice{scenario::LatticeKind::square8, scenario::Rect{0, 0, 1, 1}, 1, 1};
+  CompulsoryFlow literal{lattice, 17.0, PiTfRule::literal};
+  CompulsoryFlow safe{lattice, 17.0, PiTfRule::safe};
+
+  explicit TwoRules(const double (&n)[8]) {
+    for (int a = 0; a < 8; ++a) {
+      literal.set(0, a, n[a]);
+      safe.set(0, a, n[a]);
+    }
+  }
+};
+
 }  // namespace
 
 TEST_CASE("R_TF and the release test follow Definition 1 and Table 1", "[learning][flow]") {
@@ -66,34 +80,22 @@ TEST_CASE("pi_TF never turns by more than 90 degrees but to leave a dead end", "
 TEST_CASE("pi_TF literal can choose the wall, the safe rule does not", "[learning][flow]") {
   // NOTES trap 1: beside a thin wall the colliding action (N = 0) is at distance exactly n_min, the others
   // far above.
-  const discretisation::Lattice lattice(scenario::LatticeKind::square8, scenario::Rect{0, 0, 1, 1}, 1, 1);
-  CompulsoryFlow literal(lattice, 17.0, PiTfRule::literal);
-  CompulsoryFlow safe(lattice, 17.0, PiTfRule::safe);
   const double n[8] = {0.0, 40.0, 45.0, 50.0, 60.0, 50.0, 45.0, 40.0};
-  for (int a = 0; a < 8; ++a) {
-    literal.set(0, a, n[a]);
-    safe.set(0, a, n[a]);
-  }
+  TwoRules flows(n);
   core::Random random(1);
-  CHECK(literal.pi_tf(0, 0, random) == 0);  // |0 - 17| = 17 < |40 - 17| = 23: into the wall
-  const int a = safe.pi_tf(0, 0, random);
+  CHECK(flows.literal.pi_tf(0, 0, random) == 0);  // |0 - 17| = 17 < |40 - 17| = 23: into the wall
+  const int a = flows.safe.pi_tf(0, 0, random);
   CHECK((a == 1 || a == 7));  // the nearest non-colliding actions within 90 degrees
 }
 
 TEST_CASE("pi_TF safe turns back in a dead end instead of colliding", "[learning][flow]") {
   // Heading east into a dead end: every action within 90 degrees of east collides (N = 0); west, south-west
   // and north-west are free.
-  const discretisation::Lattice lattice(scenario::LatticeKind::square8, scenario::Rect{0, 0, 1, 1}, 1, 1);
-  CompulsoryFlow literal(lattice, 17.0, PiTfRule::literal);
-  CompulsoryFlow safe(lattice, 17.0, PiTfRule::safe);
   const double n[8] = {0.0, 0.0, 0.0, 12.0, 20.0, 12.0, 0.0, 0.0};
-  for (int a = 0; a < 8; ++a) {
-    literal.set(0, a, n[a]);
-    safe.set(0, a, n[a]);
-  }
+  TwoRules flows(n);
   core::Random random(1);
-  CHECK(safe.pi_tf(0, 0, random) == 4);  // west: |20 - 17| = 3 is the nearest of the free actions
-  const int a = literal.pi_tf(0, 0, random);
+  CHECK(flows.safe.pi_tf(0, 0, random) == 4);  // west: |20 - 17| = 3 is the nearest of the free actions
+  const int a = flows.literal.pi_tf(0, 0, random);
   CHECK(n[a] == 0.0);  // the literal rule keeps the direction, into the wall
 }
 

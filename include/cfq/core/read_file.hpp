@@ -2,6 +2,7 @@
 // or a directory), and a file larger than the bound is refused before anything is allocated for it.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -10,7 +11,7 @@ namespace cfq::core {
 // Throws std::runtime_error naming the file when it is not a regular file, cannot be opened or read, or has
 // more than max_bytes bytes.
 [[nodiscard]] std::string read_regular_file(const std::filesystem::path& file, long long max_bytes);
-// The same checks, for a file then read as a stream.
-void check_regular_file(const std::filesystem::path& file, long long max_bytes);
+// The same checks, for a file then read as a stream; returns its size.
+std::uintmax_t check_regular_file(const std::filesystem::path& file, long long max_bytes);
 
 }  // namespace cfq::core
