@@ -10,6 +10,7 @@ add_library(cfq
   scenario/occupancy_grid.cpp
   scenario/pgm.cpp
   scenario/reader.cpp
+  scenario/referenced_files.cpp
   discretisation/auto_partition.cpp
   discretisation/constraints.cpp
   discretisation/free_space.cpp

@@ -5,6 +5,7 @@ add_executable(cfq_tests
   core/atomic_file_test.cpp
   scenario/bad_corpus_test.cpp
   scenario/emit_test.cpp
+  scenario/keys_test.cpp
   scenario/loader_test.cpp
   scenario/occupancy_grid_test.cpp
   discretisation/auto_partition_test.cpp

@@ -20,6 +20,7 @@
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/learning/value_iteration.hpp"
 #include "cfq/scenario/emit.hpp"
+#include "cfq/scenario/referenced_files.hpp"
 #include "cfq/world/box2d_world.hpp"
 
 namespace cfq::experiment {
@@ -186,7 +187,7 @@ std::uint64_t best_q_key(const scenario::Scenario& variant) {
   key.experiment.max_steps = variant.experiment.max_steps;
   key.experiment.reference.best_q = variant.experiment.reference.best_q;
   key.output = {};
-  return core::derive_seed(0, scenario::to_yaml(key), 1);
+  return core::derive_seed(0, scenario::to_yaml(key) + scenario::referenced_content(key), 1);
 }
 
 std::uint64_t fingerprint(const scenario::Scenario& variant) {
@@ -197,7 +198,8 @@ std::uint64_t fingerprint(const scenario::Scenario& variant) {
   key.experiment.runs = 0;
   key.experiment.threads = 0;
   key.output = {};
-  return core::derive_seed(0, scenario::to_yaml(key) + "\nvariant: " + variant.variant, 0);
+  return core::derive_seed(
+      0, scenario::to_yaml(key) + scenario::referenced_content(key) + "\nvariant: " + variant.variant, 0);
 }
 
 std::string file_name(const std::string& variant) {

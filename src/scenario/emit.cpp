@@ -1,7 +1,8 @@
 #include "cfq/scenario/emit.hpp"
 
-#include <cstdio>
-#include <sstream>
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
 #include <string_view>
 #include <vector>
 
@@ -9,221 +10,425 @@ namespace cfq::scenario {
 
 namespace {
 
+// The shortest text that reads back as the same double (0.1, not 0.10000000000000001), with a decimal point
+// or an exponent so that it reads as a real number, not an integer.
 std::string number(double v) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  std::string text(buffer);
-  // Keep a decimal point or exponent so the value reads back as the same double, not as an integer.
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  std::string text(buffer, result.ptr);
   if (text.find_first_of(".eEni") == std::string::npos) text += ".0";
   return text;
 }
 
-std::string quoted(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+// A thin layer over yaml-cpp's emitter for the shapes of the format: keys in the order the format documents
+// them, points and rects in flow style as users write them, strings quoted so that no name or path reads back
+// as a number, a boolean or null.
+class Writer {
+ public:
+  Writer() { out_.SetIndent(2); }
+
+  void begin_map() { out_ << YAML::BeginMap; }
+  void begin_flow_map() { out_ << YAML::Flow << YAML::BeginMap; }
+  void end_map() { out_ << YAML::EndMap; }
+  void begin_list() { out_ << YAML::BeginSeq; }
+  // A list of `count` entries: "[]" when there are none, else one entry a line.
+  void begin_list(std::size_t count) {
+    if (count == 0) out_ << YAML::Flow;
+    out_ << YAML::BeginSeq;
   }
-  return out + "\"";
-}
+  void begin_flow_list() { out_ << YAML::Flow << YAML::BeginSeq; }
+  void end_list() { out_ << YAML::EndSeq; }
+  void key(std::string_view name) { out_ << YAML::Key << std::string(name) << YAML::Value; }
 
-// "[a, b, ...]", appended piece by piece (GCC 12 warns falsely, -Wrestrict, on "[" + std::string).
-std::string list(const std::vector<std::string>& items) {
-  std::string out(1, '[');
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) out += ", ";
-    out += items[i];
+  void value(double v) { out_ << number(v); }
+  void value(long long v) { out_ << std::to_string(v); }
+  void value(int v) { out_ << std::to_string(v); }
+  void value(std::uint64_t v) { out_ << std::to_string(v); }
+  void value(bool v) { out_ << (v ? "true" : "false"); }
+  void value(std::string_view name) { out_ << std::string(name); }  // a name of the format, plain
+  void text(const std::string& v) { out_ << YAML::DoubleQuoted << v; }
+  void literal(const std::string& v) { out_ << YAML::Literal << v; }
+  void null() { out_ << YAML::Null; }
+
+  template <typename T>
+  void entry(std::string_view name, const T& v) {
+    key(name);
+    value(v);
   }
-  out += ']';
-  return out;
+
+  void point(const Vec2& p) {
+    begin_flow_list();
+    value(p.x());
+    value(p.y());
+    end_list();
+  }
+  void rect(const Rect& r) {
+    begin_flow_list();
+    for (const double v : {r.xmin, r.ymin, r.xmax, r.ymax}) value(v);
+    end_list();
+  }
+  void polygon(const Polygon& p) {
+    begin_flow_list();
+    for (const Vec2& v : p.vertices) point(v);
+    end_list();
+  }
+  void schedule(const ScheduleConfig& s) {
+    begin_flow_map();
+    entry("initial", s.initial);
+    entry("decay", s.decay);
+    end_map();
+  }
+
+  [[nodiscard]] std::string str() const { return std::string(out_.c_str()) + "\n"; }
+
+ private:
+  YAML::Emitter out_;
+};
+
+// The axis-aligned box a wall polygon is, when it is one (a rect, or a segment along an axis): written as the
+// user wrote it, `rect: [...]`, with its numbers exactly.
+std::optional<Rect> as_box(const Polygon& p) {
+  if (p.vertices.size() != 4) return std::nullopt;
+  const Vec2& a = p.vertices[0];
+  const Vec2& c = p.vertices[2];
+  const Rect box{std::min(a.x(), c.x()), std::min(a.y(), c.y()), std::max(a.x(), c.x()),
+                 std::max(a.y(), c.y())};
+  const Polygon again{
+      {{box.xmin, box.ymin}, {box.xmax, box.ymin}, {box.xmax, box.ymax}, {box.xmin, box.ymax}}};
+  if (again.vertices != p.vertices) return std::nullopt;
+  return box;
 }
 
-std::string point(const Vec2& p) {
-  return list({number(p.x()), number(p.y())});
-}
-std::string rect(const Rect& r) {
-  return list({number(r.xmin), number(r.ymin), number(r.xmax), number(r.ymax)});
-}
-std::string polygon(const Polygon& p) {
-  std::vector<std::string> vertices;
-  for (const Vec2& v : p.vertices) vertices.push_back(point(v));
-  return list(vertices);
-}
-std::string boolean(bool b) {
-  return b ? "true" : "false";
-}
-std::string schedule(const ScheduleConfig& s) {
-  return "{initial: " + number(s.initial) + ", decay: " + number(s.decay) + "}";
-}
-
-void region(std::ostringstream& out, const Region& r, const std::string& indent) {
+void region(Writer& w, const Region& r) {
   if (!r.rects.empty()) {
-    out << indent << "rects:\n";
-    for (const Rect& x : r.rects) out << indent << "  - " << rect(x) << "\n";
+    w.key("rects");
+    w.begin_list();
+    for (const Rect& x : r.rects) w.rect(x);
+    w.end_list();
   }
   if (!r.polygons.empty()) {
-    out << indent << "polygons:\n";
-    for (const Polygon& x : r.polygons) out << indent << "  - " << polygon(x) << "\n";
+    w.key("polygons");
+    w.begin_list();
+    for (const Polygon& x : r.polygons) w.polygon(x);
+    w.end_list();
   }
   if (!r.circles.empty()) {
-    out << indent << "circles:\n";
+    w.key("circles");
+    w.begin_list();
     for (const Circle& c : r.circles) {
-      out << indent << "  - {center: " << point(c.center) << ", radius: " << number(c.radius) << "}\n";
+      w.begin_flow_map();
+      w.key("center");
+      w.point(c.center);
+      w.entry("radius", c.radius);
+      w.end_map();
     }
+    w.end_list();
   }
 }
 
-void world(std::ostringstream& out, const WorldConfig& w) {
-  out << "world:\n  bounds: " << rect(w.bounds) << "\n";
-  if (!w.map_file.empty()) {
-    out << "  map: " << quoted(w.map_file) << "\n";
-  } else if (w.raster) {
-    const Raster& r = *w.raster;
-    out << "  ascii:\n    cell: " << number(r.resolution) << "\n    origin: " << point(r.origin)
-        << "\n    rows: |\n";
-    for (int row = r.height - 1; row >= 0; --row) {
-      out << "      ";
-      for (int col = 0; col < r.width; ++col)
-        out << (r.occupied[static_cast<std::size_t>(row) * r.width + col] ? '#' : '.');
-      out << "\n";
-    }
+std::string ascii_rows(const Raster& r) {
+  std::string rows;
+  for (int row = r.height - 1; row >= 0; --row) {
+    for (int col = 0; col < r.width; ++col)
+      rows += r.occupied[static_cast<std::size_t>(row) * r.width + col] ? '#' : '.';
+    rows += '\n';
   }
-  out << "  unknown: " << (w.unknown == UnknownPolicy::wall ? "wall" : "free") << "\n";
-  out << "  occupancy: " << (w.occupancy == OccupancyRule::any ? "any" : "centre") << "\n";
-  if (!w.keepout_file.empty()) out << "  keepout: " << quoted(w.keepout_file) << "\n";
-  out << "  walls:" << (w.walls.empty() ? " []\n" : "\n");
-  for (const Polygon& p : w.walls) out << "    - polygon: " << polygon(p) << "\n";
-  out << "  ground:\n    friction: " << number(w.ground.friction)
-      << "\n    patches:" << (w.ground.patches.empty() ? " []\n" : "\n");
-  for (const Patch& p : w.ground.patches) {
-    out << "      - name: " << quoted(p.name) << "\n";
-    region(out, p.region, "        ");
-    if (p.mask) {
-      out << "        mask: {map: " << quoted(p.mask->file) << ", values: [" << p.mask->low << ", "
-          << p.mask->high << "]}\n";
-    }
-    out << "        friction: " << number(p.friction) << "\n        cost_rate: " << number(p.cost_rate)
-        << "\n";
-    if (p.slip) out << "        slip: " << number(*p.slip) << "\n";
-    out << "        entry_cost: " << number(p.entry_cost)
-        << "\n        reset_to_start: " << boolean(p.reset_to_start) << "\n";
-  }
+  return rows;
 }
 
-constexpr std::string_view backend_names[] = {"box2d", "grid"};
-constexpr std::string_view lattice_names[] = {"square8", "square4", "hex6"};
-constexpr std::string_view hold_names[] = {"until_transition", "fixed"};
-constexpr std::string_view source_names[] = {"exact", "learn", "file"};
-constexpr std::string_view rule_names[] = {"safe", "literal"};
+void patch(Writer& w, const Patch& p) {
+  w.begin_map();
+  w.key("name");
+  w.text(p.name);
+  region(w, p.region);
+  if (p.mask) {
+    w.key("mask");
+    w.begin_flow_map();
+    w.key("map");
+    w.text(p.mask->file);
+    w.key("values");
+    w.begin_flow_list();
+    w.value(p.mask->low);
+    w.value(p.mask->high);
+    w.end_list();
+    w.end_map();
+  }
+  w.entry("friction", p.friction);
+  w.entry("cost_rate", p.cost_rate);
+  if (p.slip) w.entry("slip", *p.slip);
+  w.entry("entry_cost", p.entry_cost);
+  w.entry("reset_to_start", p.reset_to_start);
+  w.end_map();
+}
 
-void body(std::ostringstream& out, const Scenario& s) {
-  world(out, s.world);
-  out << "goal:\n";
-  region(out, s.goal, "  ");
-  out << "start:\n";
-  if (s.start.random_free) {
-    out << "  random: free\n";
+void world(Writer& w, const WorldConfig& world) {
+  w.key("world");
+  w.begin_map();
+  w.key("bounds");
+  w.rect(world.bounds);
+  if (!world.map_file.empty()) {
+    w.key("map");
+    w.text(world.map_file);
+  } else if (world.raster) {
+    w.key("ascii");
+    w.begin_map();
+    w.entry("cell", world.raster->resolution);
+    w.key("origin");
+    w.point(world.raster->origin);
+    w.key("rows");
+    w.literal(ascii_rows(*world.raster));
+    w.end_map();
+  }
+  w.entry("unknown", name_of(unknown_policy_names, world.unknown));
+  w.entry("occupancy", name_of(occupancy_rule_names, world.occupancy));
+  if (!world.keepout_file.empty()) {
+    w.key("keepout");
+    w.text(world.keepout_file);
+  }
+  w.key("walls");
+  w.begin_list(world.walls.size());
+  for (const Polygon& p : world.walls) {
+    w.begin_flow_map();
+    if (const std::optional<Rect> box = as_box(p)) {
+      w.key("rect");
+      w.rect(*box);
+    } else {
+      w.key("polygon");
+      w.polygon(p);
+    }
+    w.end_map();
+  }
+  w.end_list();
+  w.key("ground");
+  w.begin_map();
+  w.entry("friction", world.ground.friction);
+  w.key("patches");
+  w.begin_list(world.ground.patches.size());
+  for (const Patch& p : world.ground.patches) patch(w, p);
+  w.end_list();
+  w.end_map();
+  w.end_map();
+}
+
+void start(Writer& w, const StartConfig& s) {
+  w.key("start");
+  w.begin_map();
+  if (s.random_free) {
+    w.entry("random", std::string_view("free"));
   } else {
-    out << "  points:\n";
-    for (const Vec2& p : s.start.points) out << "    - " << point(p) << "\n";
+    w.key("points");
+    w.begin_list();
+    for (const Vec2& p : s.points) w.point(p);
+    w.end_list();
   }
-  const RobotConfig& r = s.robot;
-  out << "robot: {radius: " << number(r.radius) << ", mass: " << number(r.mass)
-      << ", speed: " << number(r.speed) << ", direction_noise: " << number(r.direction_noise) << "}\n";
-  const PhysicsConfig& p = s.physics;
-  out << "physics:\n  backend: " << backend_names[static_cast<int>(p.backend)] << "\n  dt: " << number(p.dt)
-      << "\n  velocity_iterations: " << p.velocity_iterations
-      << "\n  position_iterations: " << p.position_iterations << "\n  slip: " << number(p.slip)
-      << "\n  gravity: " << number(p.gravity) << "\n";
-  const DiscretisationConfig& d = s.discretisation;
-  out << "discretisation:\n  lattice: " << lattice_names[static_cast<int>(d.lattice)] << "\n  cells: ["
-      << d.cols << ", " << d.rows << "]\n  hold: " << hold_names[static_cast<int>(d.hold)]
-      << "\n  interval: " << number(d.interval) << "\n  max_interval: " << number(d.max_interval) << "\n";
-  const MacroStatesConfig& m = s.macro_states;
-  out << "macro_states:\n";
+  w.end_map();
+}
+
+void robot_and_physics(Writer& w, const RobotConfig& r, const PhysicsConfig& p) {
+  w.key("robot");
+  w.begin_flow_map();
+  w.entry("radius", r.radius);
+  w.entry("mass", r.mass);
+  w.entry("speed", r.speed);
+  w.entry("direction_noise", r.direction_noise);
+  w.end_map();
+  w.key("physics");
+  w.begin_map();
+  w.entry("backend", name_of(backend_names, p.backend));
+  w.entry("dt", p.dt);
+  w.entry("velocity_iterations", p.velocity_iterations);
+  w.entry("position_iterations", p.position_iterations);
+  w.entry("slip", p.slip);
+  w.entry("gravity", p.gravity);
+  w.end_map();
+}
+
+void discretisation(Writer& w, const DiscretisationConfig& d, const MacroStatesConfig& m) {
+  w.key("discretisation");
+  w.begin_map();
+  w.entry("lattice", name_of(lattice_names, d.lattice));
+  w.key("cells");
+  w.begin_flow_list();
+  w.value(d.cols);
+  w.value(d.rows);
+  w.end_list();
+  w.entry("hold", name_of(hold_names, d.hold));
+  w.entry("interval", d.interval);
+  w.entry("max_interval", d.max_interval);
+  w.end_map();
+  w.key("macro_states");
+  w.begin_map();
   switch (m.kind) {
     case MacroKind::uniform:
-      out << "  uniform: [" << m.blocks_x << ", " << m.blocks_y << "]\n";
+      w.key("uniform");
+      w.begin_flow_list();
+      w.value(m.blocks_x);
+      w.value(m.blocks_y);
+      w.end_list();
       break;
     case MacroKind::rects:
-      out << "  rects:\n";
-      for (const Rect& x : m.rects) out << "    - " << rect(x) << "\n";
+      w.key("rects");
+      w.begin_list();
+      for (const Rect& x : m.rects) w.rect(x);
+      w.end_list();
       break;
     case MacroKind::labels:
-      out << "  labels: " << quoted(m.labels_file) << "\n";
+      w.key("labels");
+      w.text(m.labels_file);
       break;
     case MacroKind::automatic:
-      out << "  auto: {target: " << m.auto_target << ", method: rooms}\n";
+      w.key("auto");
+      w.begin_flow_map();
+      w.entry("target", m.auto_target);
+      w.entry("method", name_of(auto_method_names, m.auto_method));
+      w.end_map();
       break;
   }
-  const RewardConfig& w = s.reward;
-  out << "reward: {time_cost: " << number(w.time_cost) << ", collision_cost: " << number(w.collision_cost)
-      << ", goal_reward: " << number(w.goal_reward) << "}\n";
-  const LearningConfig& l = s.learning;
-  out << "learning:\n  algorithm: " << algorithm_name(l.algorithm) << "\n  gamma: " << number(l.gamma)
-      << "\n  time_unit: " << (l.time_unit ? number(*l.time_unit) : std::string("auto"))
-      << "\n  alpha: " << schedule(l.alpha) << "\n  epsilon: " << schedule(l.epsilon) << "\n";
-  const FlowConfig& f = l.flow;
-  out << "  flow:\n    n_min: " << number(f.n_min)
-      << "\n    source: " << source_names[static_cast<int>(f.source)]
-      << "\n    learn_steps: " << f.learn_steps
-      << "\n    file: " << (f.file.empty() ? "null" : quoted(f.file)) << "\n    gamma: " << number(f.gamma)
-      << "\n    alpha: " << (f.alpha ? schedule(*f.alpha) : std::string("visits"))
-      << "\n    online_epsilon: " << number(f.online_epsilon) << "\n";
-  out << "  cfq:\n    pi_tf: " << rule_names[static_cast<int>(l.cfq.pi_tf)]
-      << "\n    check_entry: " << boolean(l.cfq.check_entry)
-      << "\n    flow_only_in_rtf: " << boolean(l.cfq.flow_only_in_rtf)
-      << "\n    guard: " << boolean(l.cfq.guard) << "\n    macro_timeout: "
-      << (l.cfq.macro_timeout ? std::to_string(*l.cfq.macro_timeout) : std::string("auto")) << "\n";
-  const ExperimentConfig& e = s.experiment;
-  out << "experiment:\n  runs: " << e.runs << "\n  episodes: " << e.episodes << "\n  block: " << e.block
-      << "\n  max_steps: " << e.max_steps << "\n  final_window: " << e.final_window
-      << "\n  threads: " << e.threads << "\n  reference:\n    optimal: " << boolean(e.reference.optimal)
-      << "\n    best_q: ";
-  if (e.reference.best_q) {
-    out << "{episodes: " << e.reference.best_q->episodes
-        << ", eval_episodes: " << e.reference.best_q->eval_episodes << "}\n";
-  } else {
-    out << "false\n";
-  }
-  out << "output: {dir: " << quoted(s.output.dir) << ", plots: " << boolean(s.output.plots)
-      << ", cache: " << quoted(s.output.cache) << "}\n";
+  w.end_map();
 }
 
-std::string indented(const std::string& text, const std::string& first, const std::string& rest) {
-  std::ostringstream out;
-  std::istringstream in(text);
-  std::string line;
-  bool is_first = true;
-  while (std::getline(in, line)) {
-    out << (is_first ? first : rest) << line << "\n";
-    is_first = false;
+void flow(Writer& w, const FlowConfig& f) {
+  w.key("flow");
+  w.begin_map();
+  w.entry("n_min", f.n_min);
+  w.entry("source", name_of(flow_source_names, f.source));
+  w.entry("learn_steps", f.learn_steps);
+  w.key("file");
+  if (f.file.empty()) {
+    w.null();
+  } else {
+    w.text(f.file);
   }
-  return out.str();
+  w.entry("gamma", f.gamma);
+  w.key("alpha");
+  if (f.alpha) {
+    w.schedule(*f.alpha);
+  } else {
+    w.value(std::string_view("visits"));
+  }
+  w.entry("online_epsilon", f.online_epsilon);
+  w.end_map();
+}
+
+void learning(Writer& w, const LearningConfig& l) {
+  w.key("learning");
+  w.begin_map();
+  w.entry("algorithm", algorithm_name(l.algorithm));
+  w.entry("gamma", l.gamma);
+  w.key("time_unit");
+  if (l.time_unit) {
+    w.value(*l.time_unit);
+  } else {
+    w.value(std::string_view("auto"));
+  }
+  w.key("alpha");
+  w.schedule(l.alpha);
+  w.key("epsilon");
+  w.schedule(l.epsilon);
+  flow(w, l.flow);
+  w.key("cfq");
+  w.begin_map();
+  w.entry("pi_tf", name_of(pi_tf_rule_names, l.cfq.pi_tf));
+  w.entry("check_entry", l.cfq.check_entry);
+  w.entry("flow_only_in_rtf", l.cfq.flow_only_in_rtf);
+  w.entry("guard", l.cfq.guard);
+  w.key("macro_timeout");
+  if (l.cfq.macro_timeout) {
+    w.value(*l.cfq.macro_timeout);
+  } else {
+    w.value(std::string_view("auto"));
+  }
+  w.end_map();
+  w.end_map();
+}
+
+void experiment(Writer& w, const ExperimentConfig& e) {
+  w.key("experiment");
+  w.begin_map();
+  w.entry("runs", e.runs);
+  w.entry("episodes", e.episodes);
+  w.entry("block", e.block);
+  w.entry("max_steps", e.max_steps);
+  w.entry("final_window", e.final_window);
+  w.entry("threads", e.threads);
+  w.key("reference");
+  w.begin_map();
+  w.entry("optimal", e.reference.optimal);
+  w.key("best_q");
+  if (e.reference.best_q) {
+    w.begin_flow_map();
+    w.entry("episodes", e.reference.best_q->episodes);
+    w.entry("eval_episodes", e.reference.best_q->eval_episodes);
+    w.end_map();
+  } else {
+    w.value(false);
+  }
+  w.end_map();
+  w.end_map();
+}
+
+// Every key of the scenario under one name (the scenario's or, in a variants list, the variant's), in the
+// order docs/scenario-format.md documents them.
+void scenario(Writer& w, const Scenario& s, const std::string& name) {
+  w.key("name");
+  w.text(name);
+  w.entry("seed", s.seed);
+  world(w, s.world);
+  w.key("goal");
+  w.begin_map();
+  region(w, s.goal);
+  w.end_map();
+  start(w, s.start);
+  robot_and_physics(w, s.robot, s.physics);
+  discretisation(w, s.discretisation, s.macro_states);
+  w.key("reward");
+  w.begin_flow_map();
+  w.entry("time_cost", s.reward.time_cost);
+  w.entry("collision_cost", s.reward.collision_cost);
+  w.entry("goal_reward", s.reward.goal_reward);
+  w.end_map();
+  learning(w, s.learning);
+  experiment(w, s.experiment);
+  w.key("output");
+  w.begin_flow_map();
+  w.key("dir");
+  w.text(s.output.dir);
+  w.entry("plots", s.output.plots);
+  w.key("cache");
+  w.text(s.output.cache);
+  w.end_map();
 }
 
 }  // namespace
 
-std::string to_yaml(const Scenario& scenario) {
-  std::ostringstream out;
-  out << "name: " << quoted(scenario.name) << "\nseed: " << scenario.seed << "\n";
-  body(out, scenario);
-  return out.str();
+std::string to_yaml(const Scenario& s) {
+  Writer w;
+  w.begin_map();
+  scenario(w, s, s.name);
+  w.end_map();
+  return w.str();
 }
 
 std::string to_yaml(const std::vector<Scenario>& variants) {
   if (variants.empty()) return "";
-  std::ostringstream out;
-  out << to_yaml(variants.front());
-  if (variants.size() == 1 && variants.front().variant == variants.front().name) return out.str();
-  out << "variants:\n";
+  if (variants.size() == 1 && variants.front().variant == variants.front().name)
+    return to_yaml(variants.front());
+  // The variants carry every key themselves: a key at the top would merge into each variant's own (two
+  // kinds of macro_states in one map, say).
+  Writer w;
+  w.begin_map();
+  w.key("name");
+  w.text(variants.front().name);
+  w.key("variants");
+  w.begin_list();
   for (const Scenario& v : variants) {
-    std::ostringstream full;
-    full << "name: " << quoted(v.variant) << "\nseed: " << v.seed << "\n";
-    body(full, v);
-    out << indented(full.str(), "  - ", "    ");
+    w.begin_map();
+    scenario(w, v, v.variant);
+    w.end_map();
   }
-  return out.str();
+  w.end_list();
+  w.end_map();
+  return w.str();
 }
 
 }  // namespace cfq::scenario

@@ -147,8 +147,9 @@ Polygon read_wall(const Node& node, const std::string& path) {
   const Vec2 a = as_point(segment->items[0], path + ".segment[0]");
   const Vec2 b = as_point(segment->items[1], path + ".segment[1]");
   if ((b - a).norm() <= 0.0) fail(*segment, path + ".segment", "the segment has zero length");
-  const double thickness =
-      thickness_node == nullptr ? 0.1 : as_number(*thickness_node, path + ".thickness", positive);
+  const double thickness = thickness_node == nullptr
+                               ? default_wall_thickness
+                               : as_number(*thickness_node, path + ".thickness", positive);
   return checked_wall(thick_segment(a, b, thickness), *segment, path + ".segment");
 }
 
@@ -195,11 +196,11 @@ std::vector<Patch> read_patches(const Node& node, const std::string& path, doubl
     if (const Node* mask = reader.optional("mask"))
       patch.mask = read_patch_mask(*mask, reader.child_path("mask"));
     patch.friction = reader.number("friction", floor_friction, non_negative);
-    patch.cost_rate = reader.number("cost_rate", 0.0, non_negative);
+    patch.cost_rate = reader.number("cost_rate", patch.cost_rate, non_negative);
     if (const Node* slip = reader.optional("slip"))
       patch.slip = as_number(*slip, reader.child_path("slip"), unit_interval);
-    patch.entry_cost = reader.number("entry_cost", 0.0, non_negative);
-    patch.reset_to_start = reader.boolean("reset_to_start", false);
+    patch.entry_cost = reader.number("entry_cost", patch.entry_cost, non_negative);
+    patch.reset_to_start = reader.boolean("reset_to_start", patch.reset_to_start);
     reader.finish();
     patches.push_back(std::move(patch));
   }
@@ -218,7 +219,7 @@ WorldParse read_world(const Node& node) {
 
   if (const Node* ground = reader.optional("ground")) {
     MapReader ground_reader(*ground, "world.ground");
-    world.ground.friction = ground_reader.number("friction", 0.8, non_negative);
+    world.ground.friction = ground_reader.number("friction", world.ground.friction, non_negative);
     if (const Node* patches = ground_reader.optional("patches")) {
       world.ground.patches = read_patches(*patches, "world.ground.patches", world.ground.friction);
     }
@@ -229,8 +230,8 @@ WorldParse read_world(const Node& node) {
   const Node* ascii = reader.optional("ascii");
   if (map != nullptr && ascii != nullptr)
     fail(*ascii, "world.ascii", "give either world.map or world.ascii, not both");
-  world.unknown = static_cast<UnknownPolicy>(reader.choice("unknown", 0, {"wall", "free"}));
-  world.occupancy = static_cast<OccupancyRule>(reader.choice("occupancy", 0, {"any", "centre"}));
+  world.unknown = reader.choice("unknown", world.unknown, unknown_policy_names);
+  world.occupancy = reader.choice("occupancy", world.occupancy, occupancy_rule_names);
   if (map != nullptr) {
     const OccupancyGrid grid = load_ros_map(*map, "world.map");
     const bool unknown_is_wall = world.unknown == UnknownPolicy::wall;
@@ -296,7 +297,7 @@ DiscretisationConfig read_discretisation(const Node* node, const PhysicsConfig& 
   DiscretisationConfig d;
   if (node == nullptr) return d;
   MapReader reader(*node, "discretisation");
-  d.lattice = static_cast<LatticeKind>(reader.choice("lattice", 0, {"square8", "square4", "hex6"}));
+  d.lattice = reader.choice("lattice", d.lattice, lattice_names);
   if (const Node* cells = reader.optional("cells")) {
     if (!cells->is_sequence() || cells->items.size() != 2) {
       fail(*cells, "discretisation.cells", "expected [columns, rows]");
@@ -313,10 +314,10 @@ DiscretisationConfig read_discretisation(const Node* node, const PhysicsConfig& 
                std::to_string(bytes_per_lattice_cell) + " bytes per cell)");
     }
   }
-  d.hold = static_cast<Hold>(reader.choice("hold", 0, {"until_transition", "fixed"}));
+  d.hold = reader.choice("hold", d.hold, hold_names);
   const Range at_least_dt{physics.dt, 1e308};
-  d.interval = reader.number("interval", 0.1, at_least_dt);
-  d.max_interval = reader.number("max_interval", 1.0, at_least_dt);
+  d.interval = reader.number("interval", d.interval, at_least_dt);
+  d.max_interval = reader.number("max_interval", d.max_interval, at_least_dt);
   reader.finish();
   return d;
 }
@@ -336,9 +337,8 @@ LearningConfig read_learning(const Node* node) {
   LearningConfig l;
   if (node == nullptr) return l;
   MapReader reader(*node, "learning");
-  l.algorithm =
-      static_cast<Algorithm>(reader.choice("algorithm", 2, {algorithm_names.begin(), algorithm_names.end()}));
-  l.gamma = reader.number("gamma", 0.99, half_open_unit);
+  l.algorithm = reader.choice("algorithm", l.algorithm, algorithm_names);
+  l.gamma = reader.number("gamma", l.gamma, half_open_unit);
   if (const Node* unit = reader.optional("time_unit");
       unit != nullptr && !(unit->is_scalar() && unit->scalar == "auto")) {
     l.time_unit = as_number(*unit, "learning.time_unit", positive);
@@ -347,8 +347,8 @@ LearningConfig read_learning(const Node* node) {
   l.epsilon = read_schedule(reader.optional("epsilon"), "learning.epsilon", l.epsilon, unit_interval);
   if (const Node* flow = reader.optional("flow")) {
     MapReader f(*flow, "learning.flow");
-    l.flow.n_min = f.number("n_min", 17.0, positive);
-    l.flow.source = static_cast<FlowSource>(f.choice("source", 0, {"exact", "learn", "file"}));
+    l.flow.n_min = f.number("n_min", l.flow.n_min, positive);
+    l.flow.source = f.choice("source", l.flow.source, flow_source_names);
     l.flow.learn_steps = f.integer("learn_steps", l.flow.learn_steps, Range{1, 1e12});
     l.flow.file = f.string("file", "");
     if (const Node* file = flow->find("file"); file != nullptr && file->is_scalar() && !l.flow.file.empty()) {
@@ -364,7 +364,7 @@ LearningConfig read_learning(const Node* node) {
         l.flow.alpha = read_schedule(alpha, "learning.flow.alpha", *l.flow.alpha, half_open_unit);
       }
     }
-    l.flow.online_epsilon = f.number("online_epsilon", 1e-3, positive);
+    l.flow.online_epsilon = f.number("online_epsilon", l.flow.online_epsilon, positive);
     f.finish();
     if (l.flow.source == FlowSource::file && l.flow.file.empty()) {
       fail(*flow, "learning.flow.file", "required when learning.flow.source is file");
@@ -379,8 +379,8 @@ LearningConfig read_learning(const Node* node) {
   }
   if (const Node* cfq = reader.optional("cfq")) {
     MapReader c(*cfq, "learning.cfq");
-    l.cfq.pi_tf = static_cast<PiTfRule>(c.choice("pi_tf", 0, {"safe", "literal"}));
-    l.cfq.check_entry = c.boolean("check_entry", true);
+    l.cfq.pi_tf = c.choice("pi_tf", l.cfq.pi_tf, pi_tf_rule_names);
+    l.cfq.check_entry = c.boolean("check_entry", l.cfq.check_entry);
     l.cfq.flow_only_in_rtf = c.boolean("flow_only_in_rtf", l.cfq.flow_only_in_rtf);
     l.cfq.guard = c.boolean("guard", l.cfq.guard);
     if (const Node* timeout = c.optional("macro_timeout");
@@ -398,15 +398,15 @@ ExperimentConfig read_experiment(const Node* node) {
   if (node == nullptr) return e;
   MapReader reader(*node, "experiment");
   const Range count{1, 1e12};
-  e.runs = static_cast<int>(reader.integer("runs", 200, Range{1, 1e6}));
-  e.episodes = reader.integer("episodes", 10'000, count);
-  e.block = static_cast<int>(reader.integer("block", 50, Range{1, 1e6}));
-  e.max_steps = reader.integer("max_steps", 20'000, count);
-  e.final_window = static_cast<int>(reader.integer("final_window", 500, Range{1, 1e9}));
-  e.threads = static_cast<int>(reader.integer("threads", 0, Range{0, max_threads}));
+  e.runs = static_cast<int>(reader.integer("runs", e.runs, Range{1, 1e6}));
+  e.episodes = reader.integer("episodes", e.episodes, count);
+  e.block = static_cast<int>(reader.integer("block", e.block, Range{1, 1e6}));
+  e.max_steps = reader.integer("max_steps", e.max_steps, count);
+  e.final_window = static_cast<int>(reader.integer("final_window", e.final_window, Range{1, 1e9}));
+  e.threads = static_cast<int>(reader.integer("threads", e.threads, Range{0, max_threads}));
   if (const Node* reference = reader.optional("reference")) {
     MapReader r(*reference, "experiment.reference");
-    e.reference.optimal = r.boolean("optimal", false);
+    e.reference.optimal = r.boolean("optimal", e.reference.optimal);
     if (const Node* best_q = r.optional("best_q");
         best_q != nullptr && !(best_q->is_scalar() && best_q->scalar == "false")) {
       MapReader b(*best_q, "experiment.reference.best_q");
@@ -536,7 +536,7 @@ MacroStatesConfig read_macro_states(const Node* node, const std::string& base_fi
     m.kind = MacroKind::automatic;
     MapReader a(*automatic, "macro_states.auto");
     m.auto_target = static_cast<int>(a.integer("target", m.auto_target, Range{1, 1e6}));
-    m.auto_method = static_cast<AutoMethod>(a.choice("method", 0, {"rooms"}));
+    m.auto_method = a.choice("method", m.auto_method, auto_method_names);
     a.finish();
     return m;
   }
@@ -585,7 +585,7 @@ Scenario parse_scenario(const Node& document) {
   s.name = as_string(top.required("name"), "name");
   check_name(top.required("name"), "name", s.name);
   s.variant = top.string("variant", s.name);
-  s.seed = static_cast<std::uint64_t>(top.integer("seed", 1, Range{0, 9.2e18}));
+  s.seed = static_cast<std::uint64_t>(top.integer("seed", static_cast<long long>(s.seed), Range{0, 9.2e18}));
 
   WorldParse world = read_world(top.required("world"));
   s.world = std::move(world.world);
@@ -595,17 +595,21 @@ Scenario parse_scenario(const Node& document) {
     s.robot.radius = r.number("radius", s.robot.radius, robot_radius_range);
     s.robot.mass = r.number("mass", s.robot.mass, robot_mass_range);
     s.robot.speed = r.number("speed", s.robot.speed, robot_speed_range);
-    s.robot.direction_noise = r.number("direction_noise", 0.0, non_negative);
+    s.robot.direction_noise = r.number("direction_noise", s.robot.direction_noise, non_negative);
     r.finish();
   }
   if (const Node* physics = top.optional("physics")) {
     MapReader p(*physics, "physics");
-    s.physics.backend = static_cast<Backend>(p.choice("backend", 0, {"box2d", "grid"}));
-    s.physics.dt = p.number("dt", 1.0 / 60.0, Range{0.0, 0.1, true, false});
-    s.physics.velocity_iterations = static_cast<int>(p.integer("velocity_iterations", 8, Range{1, 100}));
-    s.physics.position_iterations = static_cast<int>(p.integer("position_iterations", 3, Range{1, 100}));
-    s.physics.slip = p.number("slip", 0.0, unit_interval);
-    s.physics.gravity = p.number("gravity", 9.81, positive);
+    PhysicsConfig& physics_config = s.physics;
+    physics_config.backend = p.choice("backend", physics_config.backend, backend_names);
+    physics_config.dt = p.number("dt", physics_config.dt, Range{0.0, 0.1, true, false});
+    const Range iterations{1, 100};
+    physics_config.velocity_iterations =
+        static_cast<int>(p.integer("velocity_iterations", physics_config.velocity_iterations, iterations));
+    physics_config.position_iterations =
+        static_cast<int>(p.integer("position_iterations", physics_config.position_iterations, iterations));
+    physics_config.slip = p.number("slip", physics_config.slip, unit_interval);
+    physics_config.gravity = p.number("gravity", physics_config.gravity, positive);
     p.finish();
   }
   s.discretisation = read_discretisation(top.optional("discretisation"), s.physics);
@@ -646,21 +650,21 @@ Scenario parse_scenario(const Node& document) {
 
   if (const Node* reward = top.optional("reward")) {
     MapReader r(*reward, "reward");
-    s.reward.time_cost = r.number("time_cost", 1.0, non_negative);
-    s.reward.collision_cost = r.number("collision_cost", 0.0, non_negative);
-    s.reward.goal_reward = r.number("goal_reward", 0.0, any_number);
+    s.reward.time_cost = r.number("time_cost", s.reward.time_cost, non_negative);
+    s.reward.collision_cost = r.number("collision_cost", s.reward.collision_cost, non_negative);
+    s.reward.goal_reward = r.number("goal_reward", s.reward.goal_reward, any_number);
     r.finish();
   }
   s.learning = read_learning(top.optional("learning"));
   s.experiment = read_experiment(top.optional("experiment"));
   if (const Node* output = top.optional("output")) {
     MapReader o(*output, "output");
-    s.output.dir = o.string("dir", "results/" + s.name);
-    s.output.plots = o.boolean("plots", true);
-    s.output.cache = o.string("cache", "");
+    s.output.dir = o.string("dir", default_output_dir(s.name));
+    s.output.plots = o.boolean("plots", s.output.plots);
+    s.output.cache = o.string("cache", s.output.cache);
     o.finish();
   } else {
-    s.output.dir = "results/" + s.name;
+    s.output.dir = default_output_dir(s.name);
   }
   (void)top.optional("variants");  // expanded before parsing
   top.finish();

@@ -156,6 +156,35 @@ std::string nearest(std::string_view word, const std::vector<std::string>& candi
   return best;
 }
 
+namespace {
+thread_local KeyRecorder* current_recorder = nullptr;
+}  // namespace
+
+KeyRecorder::KeyRecorder() : outer_(current_recorder) {
+  current_recorder = this;
+}
+
+KeyRecorder::~KeyRecorder() {
+  current_recorder = outer_;
+}
+
+void KeyRecorder::record(const std::string& path) {
+  if (current_recorder == nullptr) return;
+  std::string normal;
+  bool in_index = false;
+  for (const char c : path) {
+    if (c == '[') {
+      normal += "[]";
+      in_index = true;
+    } else if (c == ']') {
+      in_index = false;
+    } else if (!in_index) {
+      normal += c;
+    }
+  }
+  current_recorder->keys_.insert(std::move(normal));
+}
+
 MapReader::MapReader(const Node& node, std::string path) : node_(node), path_(std::move(path)) {
   if (!node.is_map() && !node.is_null()) fail(node, path_, "expected a map, got " + kind_name(node));
 }
@@ -166,6 +195,7 @@ std::string MapReader::child_path(std::string_view key) const {
 
 const Node* MapReader::optional(std::string_view key) {
   known_.emplace_back(key);
+  KeyRecorder::record(child_path(key));
   const Node* child = node_.find(key);
   return child == nullptr || child->is_null() ? nullptr : child;
 }

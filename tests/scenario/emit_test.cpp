@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
+#include "cfq/scenario/document.hpp"
 #include "cfq/scenario/emit.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "support/temp_dir.hpp"
@@ -53,4 +56,19 @@ variants:
   CHECK(again[0].start.points == original[0].start.points);
   CHECK(again[0].world.raster->occupied == original[0].world.raster->occupied);
   CHECK(again[0].goal.contains(Vec2(0.75, 1.25)));
+}
+
+TEST_CASE("every shipped scenario's config.yaml reads back as itself", "[scenario][emit]") {
+  cfq::test::TempDir dir;
+  int checked = 0;
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(cfq::test::source_dir() / "scenarios")) {
+    if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "depot") continue;
+    if (load_document(entry.path()).find("name") == nullptr) continue;  // a fragment others include
+    INFO(entry.path());
+    const std::string text = to_yaml(load_scenarios(entry.path()));
+    CHECK(to_yaml(load_scenarios(dir.write("config.yaml", text))) == text);
+    ++checked;
+  }
+  CHECK(checked >= 15);
 }

@@ -7,10 +7,14 @@
 
 namespace cfq::core {
 
-[[nodiscard]] constexpr std::uint64_t fnv1a(std::string_view text) {
-  std::uint64_t hash = 0xCBF29CE484222325ULL;
+// The hash of `text` continued from `hash`: fnv1a_continue(fnv1a(a), b) == fnv1a(a + b), for data in pieces.
+[[nodiscard]] constexpr std::uint64_t fnv1a_continue(std::uint64_t hash, std::string_view text) {
   for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001B3ULL;
   return hash;
+}
+
+[[nodiscard]] constexpr std::uint64_t fnv1a(std::string_view text) {
+  return fnv1a_continue(0xCBF29CE484222325ULL, text);
 }
 
 }  // namespace cfq::core

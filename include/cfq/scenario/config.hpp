@@ -14,6 +14,13 @@
 
 namespace cfq::scenario {
 
+// Each enum's names in the format, in the enum's order: the loader reads them and the emitter writes them
+// from these arrays alone.
+template <typename Enum, std::size_t N>
+[[nodiscard]] constexpr std::string_view name_of(const std::array<std::string_view, N>& names, Enum value) {
+  return names[static_cast<std::size_t>(value)];
+}
+
 // An occupancy raster in world coordinates: cell (col, row) covers
 // [origin.x + col * resolution, +resolution) x [origin.y + row * resolution, +resolution); row 0 is at the
 // bottom. `outside_set` is what every point beyond the raster's extent counts as.
@@ -67,9 +74,14 @@ struct GroundConfig {
 
 // What an unknown map pixel (and the part of the bounds outside the map image) is.
 enum class UnknownPolicy { wall, free };
+inline constexpr std::array<std::string_view, 2> unknown_policy_names{"wall", "free"};
 // When a lattice cell is a wall: when any obstacle overlaps it with positive area (a costmap's conservative
 // rule), or when its centre lies on an obstacle.
 enum class OccupancyRule { any, centre };
+inline constexpr std::array<std::string_view, 2> occupancy_rule_names{"any", "centre"};
+
+// A wall given as a segment is this thick unless it says (world.walls[].thickness).
+inline constexpr double default_wall_thickness = 0.1;  // m
 
 struct WorldConfig {
   Rect bounds;
@@ -108,6 +120,7 @@ struct RobotConfig {
 };
 
 enum class Backend { box2d, grid };
+inline constexpr std::array<std::string_view, 2> backend_names{"box2d", "grid"};
 
 struct PhysicsConfig {
   Backend backend = Backend::box2d;
@@ -119,7 +132,9 @@ struct PhysicsConfig {
 };
 
 enum class LatticeKind { square8, square4, hex6 };
+inline constexpr std::array<std::string_view, 3> lattice_names{"square8", "square4", "hex6"};
 enum class Hold { until_transition, fixed };
+inline constexpr std::array<std::string_view, 2> hold_names{"until_transition", "fixed"};
 
 // The largest lattice cfq builds, and what a cell costs at most (moves, neighbours, the flow and a Q table on
 // S, the learners' and outputs' per-cell data; measured ~400 bytes on a 344,400-cell map, docs/maps.md): the
@@ -146,6 +161,7 @@ struct LabelImage {
 enum class MacroKind { uniform, rects, labels, automatic };
 // How macro_states.auto derives the partition from the map (discretisation/auto_partition.hpp).
 enum class AutoMethod { rooms };
+inline constexpr std::array<std::string_view, 1> auto_method_names{"rooms"};
 
 struct MacroStatesConfig {
   MacroKind kind = MacroKind::uniform;
@@ -175,7 +191,7 @@ enum class Algorithm { q, coarse_q, cfq, cfq_online, planner };
 inline constexpr std::array<std::string_view, 5> algorithm_names{"q", "coarse-q", "cfq", "cfq-online",
                                                                  "planner"};
 [[nodiscard]] constexpr std::string_view algorithm_name(Algorithm algorithm) {
-  return algorithm_names[static_cast<std::size_t>(algorithm)];
+  return name_of(algorithm_names, algorithm);
 }
 // What the layers around a learner need to know of it, so that they ask instead of comparing names.
 struct AlgorithmTraits {
@@ -194,6 +210,7 @@ inline constexpr std::array<AlgorithmTraits, 5> algorithm_traits_table{{
   return algorithm_traits_table[static_cast<std::size_t>(algorithm)];
 }
 enum class FlowSource { exact, learn, file };
+inline constexpr std::array<std::string_view, 3> flow_source_names{"exact", "learn", "file"};
 
 struct FlowConfig {
   double n_min = 17.0;  // N_TF^min of Definition 1
@@ -209,6 +226,7 @@ struct FlowConfig {
 
 // Readings of Table 1 where the literal text does not work (docs/algorithms.md, ../NOTES traps 1-3).
 enum class PiTfRule { safe, literal };
+inline constexpr std::array<std::string_view, 2> pi_tf_rule_names{"safe", "literal"};
 
 struct CfqConfig {
   PiTfRule pi_tf = PiTfRule::safe;  // safe: pi_TF never picks an action that collides at once (N_TF < 1)
@@ -252,8 +270,13 @@ struct ExperimentConfig {
   ReferenceConfig reference;
 };
 
+// Where a scenario's outputs go unless output.dir says: results/NAME, relative to the working directory.
+[[nodiscard]] inline std::string default_output_dir(const std::string& scenario_name) {
+  return "results/" + scenario_name;
+}
+
 struct OutputConfig {
-  std::string dir = "results";
+  std::string dir;  // empty until loaded: default_output_dir(name)
   bool plots = true;
   std::string cache;  // where Best-Q runs are kept for reuse by other outputs; empty = inside dir
 };

@@ -3,9 +3,11 @@
 // node.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -58,6 +60,27 @@ inline constexpr double max_world_extent = 1e5;         // m, each side of the b
 // The closest of `candidates` to `word` by edit distance, or empty when none is near.
 [[nodiscard]] std::string nearest(std::string_view word, const std::vector<std::string>& candidates);
 
+// While one is alive on a thread, every key path that a MapReader on that thread looks up, present in the
+// document or not, is recorded with its list indices as "[]" ("world.walls[].rect"): the keys the format
+// accepts on the branches a parse takes. It lets a test prove that every accepted key is emitted and reaches
+// the fingerprint (tests/scenario/emit_test.cpp) without a second list of keys to keep in step. Scoped to
+// its thread and its lifetime: parses anywhere else record nothing.
+class KeyRecorder {
+ public:
+  KeyRecorder();
+  ~KeyRecorder();
+  KeyRecorder(const KeyRecorder&) = delete;
+  KeyRecorder& operator=(const KeyRecorder&) = delete;
+
+  [[nodiscard]] const std::set<std::string>& keys() const { return keys_; }
+  // Records `path` in the innermost recorder of this thread, if any.
+  static void record(const std::string& path);
+
+ private:
+  std::set<std::string> keys_;
+  KeyRecorder* outer_;
+};
+
 class MapReader {
  public:
   // `node` must be a map (or null, read as an empty map); `path` is its dotted key path ("" at the top).
@@ -75,6 +98,12 @@ class MapReader {
   [[nodiscard]] std::string string(std::string_view key, std::string fallback);
   [[nodiscard]] std::size_t choice(std::string_view key, std::size_t fallback,
                                    const std::vector<std::string_view>& choices);
+  // One of an enum's names (config.hpp keeps each enum's names once, beside it).
+  template <typename Enum, std::size_t N>
+  [[nodiscard]] Enum choice(std::string_view key, Enum fallback,
+                            const std::array<std::string_view, N>& names) {
+    return static_cast<Enum>(choice(key, static_cast<std::size_t>(fallback), {names.begin(), names.end()}));
+  }
 
   // Errors on the first key that was never looked up.
   void finish() const;
