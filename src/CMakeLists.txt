@@ -25,6 +25,7 @@ add_library(cfq
   core/atomic_file.cpp
   core/io_error.cpp
   core/read_file.cpp
+  experiment/best_q_record.cpp
   experiment/comparison.cpp
   experiment/flow_maps.cpp
   experiment/outputs.cpp

@@ -1,5 +1,7 @@
 #include "cfq/experiment/runner.hpp"
 
+#include "cfq/experiment/best_q_record.hpp"
+
 #include "cfq/discretisation/constraints.hpp"
 
 #include <exception>
@@ -12,6 +14,7 @@
 #include <thread>
 
 #include "cfq/core/atomic_file.hpp"
+#include "cfq/experiment/best_q_record.hpp"
 #include "cfq/experiment/flow_maps.hpp"
 #include "cfq/experiment/outputs.hpp"
 #include "cfq/experiment/recording_environment.hpp"
@@ -107,28 +110,6 @@ void prepare_runs(const scenario::Scenario& variant, const std::filesystem::path
     shared.cache_dir = std::filesystem::path(variant.output.cache) / "runs" / hex(shared.fingerprint);
     std::filesystem::create_directories(shared.cache_dir);
   }
-}
-
-void save_best_q(double mean_steps, std::uint64_t fingerprint, const std::filesystem::path& file) {
-  char text[96];
-  std::snprintf(text, sizeof text, "cfq-best-q 1 %llu %.17g\n", static_cast<unsigned long long>(fingerprint),
-                mean_steps);
-  core::write_file_atomically(file, text);
-}
-
-std::optional<double> load_best_q(std::uint64_t fingerprint, const std::filesystem::path& file) {
-  std::FILE* f = std::fopen(file.c_str(), "r");
-  if (f == nullptr) return std::nullopt;
-  unsigned long long saved = 0;
-  double value = 0.0;
-  const int read = std::fscanf(f, "cfq-best-q 1 %llu %lf", &saved, &value);
-  std::fclose(f);
-  if (read != 2) throw std::runtime_error("'" + file.string() + "' is not a cfq Best-Q record");
-  if (saved != fingerprint) {
-    throw std::runtime_error("'" + file.string() +
-                             "' was written with another configuration; run without --resume");
-  }
-  return value;
 }
 
 // The files save_first_run writes for a variant, from one output (or cache) directory to another.
@@ -291,8 +272,12 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
         std::filesystem::create_directories(reference.dir);
         reference.runs.resize(variant.experiment.runs);
         for (int r = 0; r < variant.experiment.runs; ++r) {
-          if (const auto value = load_best_q(key, reference.dir / numbered("best-q", r))) {
-            reference.runs[r] = *value;
+          const std::filesystem::path file = reference.dir / numbered("best-q", r);
+          const LoadedBestQ loaded = load_best_q_record(key, r, file);
+          if (!loaded.problem.empty())
+            warn("Best-Q record '" + file.string() + "' is unusable (" + loaded.problem + "): run redone");
+          if (loaded.mean_steps) {
+            reference.runs[r] = *loaded.mean_steps;
           } else {
             jobs.push_back({v, r, static_cast<int>(references.size())});
             progress.episodes_total += best_q->episodes + best_q->eval_episodes;
@@ -348,7 +333,8 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
         const auto& config = *variant.experiment.reference.best_q;
         const learning::BestQRun run =
             learning::best_q_run(s.layout, config, core::derive_seed(variant.seed, "best-q", job.run));
-        save_best_q(run.mean_steps, reference.key, reference.dir / numbered("best-q", job.run));
+        save_best_q_record(run.mean_steps, reference.key, job.run,
+                           reference.dir / numbered("best-q", job.run));
         reference.runs[job.run] = run.mean_steps;
         episodes_done += config.episodes + config.eval_episodes;
       } else {

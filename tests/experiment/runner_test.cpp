@@ -174,3 +174,31 @@ TEST_CASE("a corrupt run record is reported and redone, and the outputs end as i
   CHECK(resumed.runs_resumed == 4 * 6 - 5);
   CHECK(read(dir.path() / "whole" / "curves.csv") == curves);
 }
+
+TEST_CASE("a corrupt Best-Q record is reported and redone, and the outputs end as if it never was",
+          "[experiment][runner]") {
+  test::TempDir dir;
+  const auto variants = small_experiment(
+      {"experiment.runs=3", "experiment.reference.best_q={episodes: 200, eval_episodes: 20}"});
+  (void)run(variants, dir.path() / "whole", 2);
+  const std::string summary = untimed_summary(dir.path() / "whole").dump();
+  std::filesystem::path folder;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path() / "whole" / "best-q"))
+    folder = entry.path();
+  REQUIRE(std::filesystem::exists(folder / "best-q-00000.txt"));
+  // One digit of the mean changed; two records swapped.
+  std::string text = read(folder / "best-q-00000.txt");
+  const std::size_t digit = text.find_first_of("123456789", text.rfind(' ', text.rfind(' ') - 1) + 1);
+  text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
+  std::ofstream(folder / "best-q-00000.txt", std::ios::binary) << text;
+  std::filesystem::rename(folder / "best-q-00001.txt", folder / "swap.txt");
+  std::filesystem::rename(folder / "best-q-00002.txt", folder / "best-q-00001.txt");
+  std::filesystem::rename(folder / "swap.txt", folder / "best-q-00002.txt");
+  const experiment::ExperimentResult resumed = run(variants, dir.path() / "whole", 2, true);
+  CHECK(resumed.complete);
+  REQUIRE(resumed.warnings.size() == 3);
+  CHECK_THAT(resumed.warnings[0],
+             Catch::Contains("Best-Q record") && Catch::Contains("does not match its checksum"));
+  CHECK_THAT(resumed.warnings[1], Catch::Contains("it is the record of run 2, not of run 1"));
+  CHECK(untimed_summary(dir.path() / "whole").dump() == summary);
+}
