@@ -9,6 +9,14 @@ option(CFQ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(CFQ_BUILD_TESTS "Build the test suite" ON)
 option(CFQ_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 option(CFQ_FUZZ "Build the libFuzzer target tests/fuzz (needs clang and libFuzzer; docs/reliability.md)" OFF)
+# CI asks for a 60-second fuzz run as part of the suite by setting CFQ_FUZZ=1 (.ci/run), which also makes
+# tools/setup.sh install clang-14 and libFuzzer.
+set(cfq_fuzz_smoke_default OFF)
+if("$ENV{CFQ_FUZZ}" STREQUAL "1")
+  set(cfq_fuzz_smoke_default ON)
+endif()
+option(CFQ_FUZZ_SMOKE "Add a CTest test that builds the fuzz target with clang-14 and fuzzes for 60 s"
+       ${cfq_fuzz_smoke_default})
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

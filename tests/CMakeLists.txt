@@ -102,3 +102,14 @@ set_tests_properties(cli.simulate.learnt PROPERTIES DEPENDS cli.run.small)
 add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check.sh ${PROJECT_BINARY_DIR}
                                            ${PROJECT_SOURCE_DIR})
 set_tests_properties(install.find_package PROPERTIES PASS_REGULAR_EXPRESSION "cells 10000")
+
+# 60 s of libFuzzer over the input readers, in its own clang build below this one (docs/reliability.md).
+if(CFQ_FUZZ_SMOKE)
+  find_program(CFQ_CLANG clang++-14)
+  if(CFQ_CLANG)
+    add_test(NAME fuzz.readers_60s COMMAND bash ${PROJECT_SOURCE_DIR}/tools/fuzz.sh 60 ${PROJECT_BINARY_DIR}/fuzz)
+    set_tests_properties(fuzz.readers_60s PROPERTIES TIMEOUT 1800 LABELS fuzz)
+  else()
+    message(WARNING "CFQ_FUZZ_SMOKE: clang++-14 not found (CFQ_FUZZ=1 bash tools/setup.sh); no fuzz test")
+  endif()
+endif()

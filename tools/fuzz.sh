@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Builds the fuzz target with clang-14 (CFQ_FUZZ=ON) and fuzzes cfq's input readers for SECONDS (default 60),
 # from a seed corpus made of the shipped scenarios, the bad corpus, the map images and a run record.
-#   tools/fuzz.sh [SECONDS]          (needs clang-14 and libfuzzer-14-dev: CFQ_FUZZ=1 bash tools/setup.sh)
+#   tools/fuzz.sh [SECONDS [BUILD_DIR]]   (needs clang-14 and libfuzzer-14-dev: CFQ_FUZZ=1 bash tools/setup.sh)
+# Exits non-zero on a finding (libFuzzer saves the input as crash-* or leak-* in the working directory).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
-build=build-fuzz
+build=${2:-build-fuzz}
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -DCFQ_FUZZ=ON -DCFQ_BUILD_TESTS=OFF -DCFQ_BUILD_BENCHMARKS=OFF \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build "$build" -j2 --target cfq_fuzz >/dev/null
@@ -22,5 +23,7 @@ for f in tests/data/bad/support/*.pgm scenarios/maps/depot/depot_speed.pgm; do s
 for f in scenarios/maps/depot/*.yaml tests/data/bad/support/*map*.yaml; do seed 3 "$f"; done
 printf 'cfq-run 2 0 0 10 1 1\n1 1 2 3 -4 0\nfinal 1 2 3 -4 0\n' > "$build/record.txt"
 seed 4 "$build/record.txt"
+printf 'cfq-best-q 2 0 0 12.5 0\n' > "$build/best-q.txt"
+seed 5 "$build/best-q.txt"
 "$build/tests/fuzz/cfq_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -dict=tests/fuzz/yaml.dict \
   -print_final_stats=1 "$corpus" "$seeds"

@@ -58,12 +58,18 @@ std::string_view lattice_name(LatticeKind kind) {
 
 Lattice::Lattice(LatticeKind kind, const Rect& bounds, int cols, int rows)
     : kind_(kind), bounds_(bounds), cols_(cols), rows_(rows), num_actions_(actions_of(kind)) {
-  if (cols <= 0 || rows <= 0)
-    throw std::invalid_argument("lattice cells must be positive in both directions");
+  // The loader refuses all of these at their keys with a location; a program that builds its own config
+  // structs gets the keys' names, there being no file to point into.
+  if (cols <= 0 || rows <= 0) {
+    throw std::invalid_argument("discretisation.cells: must be positive in both directions, got [" +
+                                std::to_string(cols) + ", " + std::to_string(rows) + "]");
+  }
   if (!(bounds.width() > 0.0) || !(bounds.height() > 0.0))
-    throw std::invalid_argument("lattice bounds are empty");
-  if (static_cast<long long>(cols) * rows > 50'000'000)
-    throw std::invalid_argument("lattice has too many cells");
+    throw std::invalid_argument("world.bounds: empty (xmax must exceed xmin and ymax ymin)");
+  if (static_cast<long long>(cols) * rows > scenario::max_lattice_cells) {
+    throw std::invalid_argument("discretisation.cells: " + std::to_string(static_cast<long long>(cols) * rows) +
+                                " cells exceed the limit of " + std::to_string(scenario::max_lattice_cells));
+  }
   // A hex row is half a pitch wider than its cells because odd rows are shifted east.
   pitch_x_ = kind == LatticeKind::hex6 ? bounds.width() / (cols + 0.5) : bounds.width() / cols;
   pitch_y_ = bounds.height() / rows;

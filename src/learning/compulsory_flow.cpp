@@ -95,26 +95,47 @@ void CompulsoryFlow::save(const std::filesystem::path& file) const {
   out.commit();
 }
 
-void CompulsoryFlow::load_values(const std::filesystem::path& file) {
-  // A value is at most 25 characters with its separator: a file much larger is no flow of this lattice.
-  core::check_regular_file(file, 4096 + 32LL * num_states() * num_actions());
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read flow file '" + file.string() + "'");
+namespace {
+
+// Reads the header `cfq-flow 1 KIND COLS ROWS ACTIONS N_MIN` from `in`; "" or what is wrong with it.
+std::string read_header(std::istream& in, const std::filesystem::path& file, const std::string& lattice_tag) {
   std::string magic;
   int version = 0;
   std::string kind;
   int cols = 0, rows = 0, actions = 0;
   double saved_n_min = 0.0;
   in >> magic >> version >> kind >> cols >> rows >> actions >> saved_n_min;
-  CompulsoryFlow& flow = *this;
+  std::ostringstream problem;  // a stream: GCC 12 warns falsely (-Wrestrict) on "'" + std::string
+  if (!in || magic != "cfq-flow" || version != 1) {
+    problem << '\'' << file.string() << "' is not a cfq flow file";
+    return problem.str();
+  }
   std::ostringstream tag;
   tag << kind << ' ' << cols << ' ' << rows << ' ' << actions;
-  if (magic != "cfq-flow" || version != 1)
-    throw std::runtime_error("'" + file.string() + "' is not a cfq flow file");
-  if (tag.str() != flow.lattice_tag_) {
-    throw std::runtime_error("flow file '" + file.string() + "' is for a " + tag.str() +
-                             " lattice, the scenario has " + flow.lattice_tag_);
+  if (tag.str() != lattice_tag) {
+    problem << "flow file '" << file.string() << "' is for a " << tag.str() << " lattice, the scenario has "
+            << lattice_tag;
   }
+  return problem.str();
+}
+
+}  // namespace
+
+std::string CompulsoryFlow::header_problem(const std::filesystem::path& file,
+                                           const discretisation::Lattice& lattice) {
+  std::ifstream in(file);
+  if (!in) return "cannot read flow file '" + file.string() + "'";
+  return read_header(in, file, tag_of(lattice));
+}
+
+void CompulsoryFlow::load_values(const std::filesystem::path& file) {
+  // A value is at most 25 characters with its separator: a file much larger is no flow of this lattice.
+  core::check_regular_file(file, 4096 + 32LL * num_states() * num_actions());
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read flow file '" + file.string() + "'");
+  if (const std::string problem = read_header(in, file, lattice_tag_); !problem.empty())
+    throw std::runtime_error(problem);
+  CompulsoryFlow& flow = *this;
   for (int s = 0; s < flow.num_states(); ++s) {
     for (int a = 0; a < flow.num_actions(); ++a) {
       double value = 0.0;

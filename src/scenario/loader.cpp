@@ -11,6 +11,7 @@
 #include "cfq/discretisation/free_space.hpp"
 #include "cfq/discretisation/lattice.hpp"
 #include "cfq/discretisation/macro_states.hpp"
+#include "cfq/learning/compulsory_flow.hpp"
 #include "cfq/scenario/maps.hpp"
 #include "cfq/scenario/occupancy_grid.hpp"
 #include "cfq/scenario/pgm.hpp"
@@ -497,6 +498,12 @@ void check_against_lattice(Scenario& s, const Node& document, const std::optiona
       if (distance[cell] < 0) fail(where, path, "the goal cannot be reached from this start point");
       if (!room_for_robot(s.start.points[i])) fail(where, path, no_room + " at this start point");
     }
+  }
+
+  if (s.learning.flow.source == FlowSource::file) {
+    const std::string problem = learning::CompulsoryFlow::header_problem(s.learning.flow.file, lattice);
+    if (!problem.empty())
+      fail(*document.find("learning")->find("flow")->find("file"), "learning.flow.file", problem);
   }
 
   // Macro-states partition the task's space, as world::Layout has it.

@@ -3,7 +3,7 @@
 //   0  a scenario file (YAML, includes, variants, validation against the lattice)
 //   1  a PGM image, 2  a PNG image (both through the map-image reader)
 //   3  a ROS map YAML naming a small image
-//   4  a run record
+//   4  a run record, 5  a Best-Q record
 // An input error (a ScenarioError or std::runtime_error with a message) is the expected answer; a crash, a
 // sanitizer report, a hang or an unbounded allocation is a finding.
 #include <unistd.h>
@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cfq/experiment/best_q_record.hpp"
 #include "cfq/experiment/run_record.hpp"
 #include "cfq/scenario/error.hpp"
 #include "cfq/scenario/image.hpp"
@@ -40,7 +41,7 @@ std::filesystem::path write(const std::string& name, const std::string& bytes) {
 }
 
 void read(std::uint8_t reader, const std::string& input) {
-  switch (reader % 5) {
+  switch (reader % 6) {
     case 0:
       (void)cfq::scenario::load_scenarios(write("scenario.yaml", input));
       break;
@@ -56,8 +57,11 @@ void read(std::uint8_t reader, const std::string& input) {
                                                 "name: m\nworld: {map: map.yaml}\n"
                                                 "goal: {rect: [0, 0, 0.5, 0.5]}\n"));
       break;
-    default:
+    case 4:
       (void)cfq::experiment::load_record(0, 0, write("run-00000.txt", input));
+      break;
+    default:
+      (void)cfq::experiment::load_best_q_record(0, 0, write("best-q-00000.txt", input));
       break;
   }
 }

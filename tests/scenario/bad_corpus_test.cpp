@@ -45,6 +45,8 @@ const Expected corpus[] = {
     {"map_image_not_an_image.yaml", "support/map_not_an_image.yaml", 1, 8, "image",
      "is neither a PGM (P2, P5) nor a PNG"},
     {"mask_unreadable.yaml", nullptr, 7, 21, "world.ground.patches[0].mask.map", "cannot read map file"},
+    {"flow_other_lattice.yaml", nullptr, 7, 30, "learning.flow.file",
+     "is for a square8 2 2 8 lattice, the scenario has square8 4 4 8"},
     {"mask_values_range.yaml", nullptr, 7, 57, "world.ground.patches[0].mask.values[1]",
      "must be in [-1, 100], got 160"},
     {"goal_in_unknown.yaml", nullptr, 4, 7, "goal", "lies in unknown space of the map"},

@@ -40,8 +40,9 @@ struct Fixture {
     (void)dir.write("corner-shifted.yaml", "image: corner.pgm\nresolution: 0.5\norigin: [0.5, 0.0, 0.0]\n");
     (void)dir.write("labels.pgm", "P2\n2 1\n255\n10 200\n");
     (void)dir.write("labels-swapped.pgm", "P2\n2 1\n255\n200 10\n");
-    (void)dir.write("flow-a.txt", "a flow file\n");
-    (void)dir.write("flow-b.txt", "another flow file\n");
+    // Flow files over the base's lattice (the loader reads their headers; these tests never run them).
+    (void)dir.write("flow-a.txt", "cfq-flow 1 square8 12 8 8 17\n1\n");
+    (void)dir.write("flow-b.txt", "cfq-flow 1 square8 12 8 8 17\n2\n");
     base = dir.write("keys.yaml", R"(name: keys
 seed: 3
 world:
@@ -355,7 +356,7 @@ TEST_CASE("a map, mask, label image or flow file edited in place changes the fin
     (void)f.dir.write("labels.pgm", "P2\n2 1\n255\n10 201\n");
   }
   SECTION("the flow file") {
-    (void)f.dir.write("flow-a.txt", "a flow file, edited\n");
+    (void)f.dir.write("flow-a.txt", "cfq-flow 1 square8 12 8 8 17\n3\n");
   }
   CHECK(fingerprint_of(f, files) != before);
 }

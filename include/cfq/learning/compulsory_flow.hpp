@@ -59,6 +59,10 @@ class CompulsoryFlow {
   void load_values(const std::filesystem::path& file);
   static CompulsoryFlow load(const std::filesystem::path& file, const discretisation::Lattice& lattice,
                              double n_min, scenario::PiTfRule rule);
+  // What makes `file` unusable as a flow over `lattice`, from its header alone ("" when nothing does): the
+  // loader says it at learning.flow.file before any work, the same words load_values throws.
+  [[nodiscard]] static std::string header_problem(const std::filesystem::path& file,
+                                                  const discretisation::Lattice& lattice);
 
  private:
   QTable n_;
