@@ -8,6 +8,7 @@ endif()
 option(CFQ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CFQ_BUILD_TESTS "Build the test suite" ON)
 option(CFQ_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+option(CFQ_PYTHON "Build the Python module (pybind11, Debian's python3; docs/python.md) when found" ON)
 option(CFQ_FUZZ "Build the libFuzzer target tests/fuzz (needs clang and libFuzzer; docs/reliability.md)" OFF)
 # CI asks for a 60-second fuzz run as part of the suite by setting CFQ_FUZZ=1 (.ci/run), which also makes
 # tools/setup.sh install clang-14 and libFuzzer.
@@ -44,6 +45,25 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(tools/cfq)
+
+# The Python module is built for Debian's interpreter (/usr/bin/python3, which sees python3-numpy), not for
+# whichever python3 comes first on PATH; -DPython_EXECUTABLE=... chooses another.
+if(CFQ_PYTHON)
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python COMPONENTS Interpreter Development.Module QUIET)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    set(CFQ_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/cfq)
+    set(CFQ_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Where cmake --install puts the cfq package")
+    add_subdirectory(python)
+    set(CFQ_PYTHON_BUILT ON)
+  else()
+    message(STATUS "cfq: the Python module is not built (needs pybind11-dev and python3-dev: bash tools/setup.sh)")
+  endif()
+endif()
 
 if(CFQ_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)

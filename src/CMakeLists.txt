@@ -22,6 +22,7 @@ add_library(cfq
   world/grid_world.cpp
   world/layout.cpp
   world/sampling.cpp
+  world/vector_environment.cpp
   core/atomic_file.cpp
   core/io_error.cpp
   core/read_file.cpp
@@ -46,6 +47,8 @@ add_library(cfq
   learning/value_iteration.cpp
 )
 add_library(cfq::cfq ALIAS cfq)
+# Position-independent, so that the Python extension (a shared object) can link the static library.
+set_target_properties(cfq PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(cfq PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cfq PUBLIC cfq_options Eigen3::Eigen box2d::box2d nlohmann_json::nlohmann_json

@@ -18,7 +18,8 @@ namespace cfq::learning {
 
 // The exact random-policy values on the grid model of the lattice. With V(s) = mean_a N(s, a) and P(e | a)
 // the slip model,  N(s, a) = sum_e P(e | a) [move e from s is free] (1 + gamma V(s_e)),  a sparse symmetric
-// positive-definite system in V, solved directly (Eigen's SimplicialLDLT). Exact for the grid world; on Box2D
+// positive-definite system in V, solved by conjugate gradients to a relative residual of 1e-13 (Eigen's
+// ConjugateGradient: memory for the matrix only). Exact for the grid world; on Box2D
 // it is the flow of the same lattice's grid model (docs/algorithms.md, reading F2).
 [[nodiscard]] CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfig& config,
                                         scenario::PiTfRule rule);

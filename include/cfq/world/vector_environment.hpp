@@ -1,0 +1,64 @@
+// N environments of one layout stepped together, as Gymnasium 1.x's vector environments do, for the Python
+// module's make_vec_env and for anyone batching decisions: one call steps every environment, over threads,
+// into flat arrays. Each environment has its own engine, so the results are the same whatever the thread
+// count.
+//
+// Autoreset is Gymnasium's NEXT_STEP mode (its default): the step that ends an episode returns the final
+// observation with terminated or truncated set; the next step() of that environment ignores its action,
+// starts a new episode and returns the new episode's first observation with reward 0 and neither flag set.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "cfq/world/environment.hpp"
+
+namespace cfq::world {
+
+// One batch of outcomes, an entry per environment (structure of arrays, so that each can be handed out as one
+// array).
+struct StepBatch {
+  std::vector<double> position;  // 2 per environment: x, y
+  std::vector<double> velocity;  // 2 per environment: vx, vy
+  std::vector<int> cell;
+  std::vector<int> patch;
+  std::vector<double> reward;
+  std::vector<double> discount;
+  std::vector<double> tau;
+  std::vector<std::uint8_t> terminated;
+  std::vector<std::uint8_t> truncated;
+  std::vector<std::uint8_t> collided;
+  std::vector<int> contacts;
+  std::vector<std::uint8_t> restarted;
+  std::vector<std::uint8_t> reset;  // this entry is the first observation of a new episode (autoreset)
+
+  void resize(int count);
+};
+
+class VectorEnvironment {
+ public:
+  // `threads` 0 = all cores; at most scenario::max_threads.
+  VectorEnvironment(std::shared_ptr<const Layout> layout, int count, int threads = 0);
+
+  [[nodiscard]] int count() const { return static_cast<int>(environments_.size()); }
+  [[nodiscard]] const Layout& layout() const { return *layout_; }
+
+  // Starts an episode in every environment; with a seed, environment i is reseeded with seed + i first (as
+  // Gymnasium's vector reset(seed=...)); the first reset without one seeds environment i from the scenario's
+  // seed and i, later ones continue each stream. Fills `out` with the first observations (reset set, flags clear).
+  void reset(std::optional<std::uint64_t> seed, StepBatch& out);
+  // One decision in every environment; actions has count() entries. Throws std::out_of_range, before any
+  // environment moves, when an action is outside [0, |A|).
+  void step(const int* actions, StepBatch& out);
+
+ private:
+  std::shared_ptr<const Layout> layout_;
+  std::vector<std::unique_ptr<Environment>> environments_;
+  std::vector<std::uint8_t> ended_;  // the last step ended the episode: the next one resets
+  int threads_;
+  bool seeded_ = false;
+};
+
+}  // namespace cfq::world

@@ -1,0 +1,199 @@
+"""cfq's worlds as Gymnasium environments: make_env(path) gives an environment with Gymnasium's API exactly
+(reset, step, spaces, render, close), over the Box2D world or the grid world of a scenario file."""
+
+import collections
+
+import numpy as np
+
+from . import _cfq, spaces
+
+try:  # pragma: no cover - which branch runs depends on the machine
+    import gymnasium as _gym
+    _EnvBase = _gym.Env
+except ImportError:
+    _gym = None
+
+    class _EnvBase:
+        """The part of gymnasium.Env that cfq's environments use when gymnasium is not installed."""
+
+        metadata = {"render_modes": []}
+        render_mode = None
+        spec = None
+        _np_random = None
+
+        def reset(self, *, seed=None, options=None):
+            if seed is not None:
+                self._np_random = np.random.default_rng(seed)
+
+        @property
+        def np_random(self):
+            if self._np_random is None:
+                self._np_random = np.random.default_rng()
+            return self._np_random
+
+        @property
+        def unwrapped(self):
+            return self
+
+        def close(self):
+            pass
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *args):
+            self.close()
+            return False
+
+
+OBSERVATIONS = ("position", "cell", "macro")
+
+
+def overrides_list(overrides):
+    """--set style overrides from a dict {"robot.radius": 0.2} or a list of "KEY=VALUE" strings."""
+    if overrides is None:
+        return []
+    if isinstance(overrides, dict):
+        import json
+        return [f"{k}={v if isinstance(v, str) else json.dumps(v)}" for k, v in overrides.items()]
+    return [str(o) for o in overrides]
+
+
+def load_scenario(path, variant=None, overrides=None):
+    """The scenario of `path` (its first variant, or the one named), validated as cfq check does; a bad file
+    raises ValueError with the located message the CLI prints."""
+    variants = _cfq.load_scenarios(str(path), overrides_list(overrides))
+    if variant is None:
+        return variants[0]
+    for v in variants:
+        if v.variant == variant:
+            return v
+    names = ", ".join(v.variant for v in variants)
+    raise ValueError(f"{path}: no variant '{variant}' (there are: {names})")
+
+
+# Colours of render(): floor, wall, cut-off pocket, goal, robot, path; patches take the patch palette.
+_FLOOR = (245, 245, 240)
+_WALL = (40, 40, 48)
+_CUT_OFF = (150, 150, 150)
+_GOAL = (90, 190, 90)
+_ROBOT = (210, 40, 40)
+_PATH = (240, 150, 40)
+_PATCHES = ((120, 160, 230), (200, 170, 110), (170, 120, 200), (110, 200, 200))
+
+
+class CfqEnv(_EnvBase):
+    """One robot in one scenario's world. An action is a lattice direction held for one S-level step (the
+    paper's velocity command); the reward is Eq. 4's, integrated over the step. The episode terminates at the
+    goal and is truncated at experiment.max_steps."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    def __init__(self, scenario, observation="position", render_mode=None, path_length=200):
+        if observation not in OBSERVATIONS:
+            raise ValueError(f"observation must be one of {', '.join(OBSERVATIONS)}, got {observation!r}")
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
+        self.scenario = scenario
+        self.observation = observation
+        self.render_mode = render_mode
+        self._world = _cfq.World(scenario)
+        self.description = self._world.describe()
+        d = self.description
+        self.action_space = spaces.discrete(d["actions"])
+        self.observation_space = observation_space(d, observation)
+        self._cells = None
+        self._path = collections.deque(maxlen=path_length)
+        self._position = None
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        position, velocity, cell, patch, time = self._world.reset(seed)
+        self._path.clear()
+        self._path.append(position)
+        self._position = position
+        info = {"cell": cell, "macro_state": self._world.macro_state_of(cell), "patch": patch, "tau": 0.0,
+                "discount": 1.0, "collided": False, "contacts": 0, "restarted": False, "time": time}
+        return self._observe(position, velocity, cell), info
+
+    def step(self, action):
+        if not self.action_space.contains(action):
+            raise ValueError(f"action {action!r} is outside the action space {self.action_space}")
+        (position, velocity, cell, patch, time, reward, discount, tau, terminated, truncated, collided, contacts,
+         restarted) = self._world.step(int(action))
+        self._path.append(position)
+        self._position = position
+        info = {"cell": cell, "macro_state": self._world.macro_state_of(cell), "patch": patch, "tau": tau,
+                "discount": discount, "collided": collided, "contacts": contacts, "restarted": restarted,
+                "time": time}
+        return self._observe(position, velocity, cell), float(reward), bool(terminated), bool(truncated), info
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        return draw(self.description, self._cell_layers(), list(self._path), self._position)
+
+    def close(self):
+        self._world = None
+
+    def _cell_layers(self):
+        if self._cells is None:
+            self._cells = self._world.cells()
+        return self._cells
+
+    def _observe(self, position, velocity, cell):
+        if self.observation == "position":
+            return np.array([position[0], position[1], velocity[0], velocity[1]], dtype=np.float32)
+        if self.observation == "cell":
+            return np.int64(cell)
+        return np.int64(self._world.macro_state_of(cell))
+
+
+def observation_space(description, observation):
+    d = description
+    if observation == "cell":
+        return spaces.discrete(d["states"])
+    if observation == "macro":
+        return spaces.discrete(d["macro_states"])
+    xmin, ymin, xmax, ymax = d["bounds"]
+    # The robot's velocity tracks a command of at most robot.speed, but a collision or a slide can exceed it
+    # for a moment: the velocity components are unbounded.
+    return spaces.box([xmin, ymin, -np.inf, -np.inf], [xmax, ymax, np.inf, np.inf])
+
+
+def draw(description, cells, path, position, pixels_per_cell=None):
+    """An H x W x 3 uint8 picture: walls, patches, goal, the robot's disc and its recent path."""
+    d = description
+    cols, rows = d["cols"], d["rows"]
+    k = pixels_per_cell or max(1, 480 // max(cols, rows))
+    colour = np.empty((d["states"], 3), dtype=np.uint8)
+    colour[:] = _FLOOR
+    patch = cells["patch"]
+    for p in range(len(d["patches"])):
+        colour[patch == p] = _PATCHES[p % len(_PATCHES)]
+    colour[cells["goal"]] = _GOAL
+    colour[cells["wall"] == 1] = _WALL
+    colour[cells["wall"] == 2] = _CUT_OFF
+    grid = colour.reshape(rows, cols, 3)[::-1]  # row 0 of the lattice is at the bottom
+    image = np.repeat(np.repeat(grid, k, axis=0), k, axis=1)
+    xmin, ymin, xmax, ymax = d["bounds"]
+    scale_x, scale_y = image.shape[1] / (xmax - xmin), image.shape[0] / (ymax - ymin)
+
+    def pixel(p):
+        return (image.shape[0] - 1 - (p[1] - ymin) * scale_y, (p[0] - xmin) * scale_x)
+
+    for p in path:
+        r, c = pixel(p)
+        image[int(np.clip(r, 0, image.shape[0] - 1)), int(np.clip(c, 0, image.shape[1] - 1))] = _PATH
+    if position is not None:
+        r, c = pixel(position)
+        radius = max(1.5, d["robot_radius"] * scale_x)
+        rr, cc = np.ogrid[:image.shape[0], :image.shape[1]]
+        image[(rr - r) ** 2 + (cc - c) ** 2 <= radius ** 2] = _ROBOT
+    return image
+
+
+def make_env(path, variant=None, overrides=None, observation="position", render_mode=None):
+    """The environment of scenario file `path` (its first variant, or `variant`), with `overrides` applied as
+    cfq's --set does (a dict or "KEY=VALUE" strings)."""
+    return CfqEnv(load_scenario(path, variant, overrides), observation=observation, render_mode=render_mode)

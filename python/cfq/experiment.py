@@ -1,0 +1,31 @@
+"""cfq's experiments, flows and optima from Python, as numpy arrays and dicts."""
+
+import os
+
+from . import _cfq
+from .env import load_scenario, overrides_list
+
+
+def run(path, runs=None, episodes=None, threads=None, overrides=None, out=None, resume=False):
+    """Runs the experiment of scenario file `path` as `cfq run` does (with `out`, the same files in `out`) and
+    returns {"curves": {variant: {"block_end_episode", "steps", "time_s", "return", "collisions"}},
+    "summary": {variant: final means and standard errors, optimum}, "warnings", "threads", "wall_seconds",
+    "out"}; a curve array is runs x blocks."""
+    return _cfq.run(str(path), runs, episodes, threads, overrides_list(overrides),
+                    None if out is None else os.fspath(out), bool(resume))
+
+
+def exact_flow(scenario):
+    """N_TF of the scenario's lattice as an |S| x |A| float array, and R_TF as an |S| bool mask (Section 3;
+    exact on the grid model, docs/algorithms.md reading F2). `scenario`: a path or a loaded scenario."""
+    return _cfq.exact_flow(_scenario(scenario))
+
+
+def optimum(scenario):
+    """Value iteration on the grid model: {"steps": per cell, "policy": per cell, "mean_from_starts",
+    "sweeps"}."""
+    return _cfq.optimum(_scenario(scenario))
+
+
+def _scenario(scenario):
+    return load_scenario(scenario) if isinstance(scenario, (str, os.PathLike)) else scenario

@@ -1,0 +1,383 @@
+// The `cfq._cfq` extension: a thin layer over the library for the Python package in python/cfq (docs/python.md).
+// Plain data crosses it: scenarios, one environment's step as a tuple, a vector environment's steps as numpy
+// arrays, experiment results as arrays and dicts. The GIL is released around every call that runs C++ for
+// long: a vector step, a run, an exact flow, value iteration.
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <chrono>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cfq/core/io_error.hpp"
+#include "cfq/discretisation/macro_states.hpp"
+#include "cfq/experiment/outputs.hpp"
+#include "cfq/experiment/runner.hpp"
+#include "cfq/learning/flow_learning.hpp"
+#include "cfq/learning/value_iteration.hpp"
+#include "cfq/scenario/emit.hpp"
+#include "cfq/scenario/error.hpp"
+#include "cfq/scenario/loader.hpp"
+#include "cfq/world/environment.hpp"
+#include "cfq/world/vector_environment.hpp"
+
+namespace py = pybind11;
+using namespace cfq;
+
+namespace {
+
+// What a world needs beside its environment: the layout, and the macro-states for "macro" observations.
+struct Space {
+  std::shared_ptr<const world::Layout> layout;
+  std::shared_ptr<const discretisation::MacroStates> macro_states;
+
+  explicit Space(const scenario::Scenario& s)
+      : layout(std::make_shared<const world::Layout>(s)),
+        macro_states(std::make_shared<const discretisation::MacroStates>(discretisation::MacroStates::build(
+            layout->lattice(), layout->free_space(), s.macro_states))) {}
+};
+
+template <typename T>
+py::array_t<T> array_of(const std::vector<T>& values, std::vector<py::ssize_t> shape) {
+  py::array_t<T> out(shape);
+  std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
+template <typename T>
+py::array_t<bool> bools_of(const std::vector<T>& values) {
+  py::array_t<bool> out(static_cast<py::ssize_t>(values.size()));
+  bool* data = out.mutable_data();
+  for (std::size_t i = 0; i < values.size(); ++i) data[i] = values[i] != 0;
+  return out;
+}
+
+// The per-cell layers a renderer or an analysis needs: wall (0 free, 1 wall, 2 cut off), goal, patch, macro.
+py::dict cell_layers(const Space& space) {
+  const discretisation::Lattice& lattice = space.layout->lattice();
+  const int n = lattice.num_cells();
+  std::vector<std::uint8_t> wall(n), goal(n);
+  std::vector<int> patch(n), macro(n);
+  std::vector<double> centre(2 * static_cast<std::size_t>(n));
+  for (int c = 0; c < n; ++c) {
+    wall[c] = space.layout->free_space().is_free(c) ? 0 : space.layout->is_cut_off(c) ? 2 : 1;
+    goal[c] = space.layout->is_goal_cell(c) ? 1 : 0;
+    patch[c] = space.layout->patch_of_cell(c);
+    macro[c] = space.macro_states->of(c);
+    const scenario::Vec2 p = lattice.centre(c);
+    centre[2 * c] = p.x();
+    centre[2 * c + 1] = p.y();
+  }
+  py::dict d;
+  d["wall"] = array_of(wall, {n});
+  d["goal"] = bools_of(goal);
+  d["patch"] = array_of(patch, {n});
+  d["macro_state"] = array_of(macro, {n});
+  d["centre"] = array_of(centre, {n, 2});
+  return d;
+}
+
+py::dict describe(const Space& space) {
+  const scenario::Scenario& s = space.layout->scenario();
+  const discretisation::Lattice& lattice = space.layout->lattice();
+  py::dict d;
+  d["name"] = s.name;
+  d["variant"] = s.variant;
+  d["backend"] = std::string(scenario::name_of(scenario::backend_names, s.physics.backend));
+  d["lattice"] = std::string(scenario::name_of(scenario::lattice_names, s.discretisation.lattice));
+  d["cols"] = lattice.cols();
+  d["rows"] = lattice.rows();
+  d["states"] = lattice.num_cells();
+  d["actions"] = lattice.num_actions();
+  d["macro_states"] = space.macro_states->count();
+  d["bounds"] = py::make_tuple(s.world.bounds.xmin, s.world.bounds.ymin, s.world.bounds.xmax, s.world.bounds.ymax);
+  d["robot_radius"] = s.robot.radius;
+  d["speed"] = s.robot.speed;
+  d["max_steps"] = s.experiment.max_steps;
+  d["time_unit"] = space.layout->time_unit();
+  std::vector<std::string> patches;
+  for (const scenario::Patch& p : s.world.ground.patches) patches.push_back(p.name);
+  d["patches"] = patches;
+  return d;
+}
+
+// One environment, stepped from Python one decision at a time.
+class World {
+ public:
+  explicit World(const scenario::Scenario& s) : space_(s), environment_(world::make_environment(space_.layout)) {}
+
+  py::tuple reset(std::optional<std::uint64_t> seed) { return observation(environment_->reset(seed)); }
+
+  // (position, velocity, cell, patch, time, reward, discount, tau, terminated, truncated, collided, contacts,
+  // restarted)
+  py::tuple step(int action) {
+    world::StepResult r;
+    {
+      py::gil_scoped_release release;
+      r = environment_->step(action);
+    }
+    const world::Observation& o = r.observation;
+    return py::make_tuple(py::make_tuple(o.position.x(), o.position.y()), py::make_tuple(o.velocity.x(), o.velocity.y()),
+                          o.cell, o.patch, o.time, r.reward, r.discount, r.tau, r.terminated, r.truncated,
+                          r.collided, r.contacts, r.restarted);
+  }
+
+  int macro_state_of(int cell) const { return cell < 0 ? -1 : space_.macro_states->of(cell); }
+  [[nodiscard]] const Space& space() const { return space_; }
+
+ private:
+  static py::tuple observation(const world::Observation& o) {
+    return py::make_tuple(py::make_tuple(o.position.x(), o.position.y()), py::make_tuple(o.velocity.x(), o.velocity.y()),
+                          o.cell, o.patch, o.time);
+  }
+
+  Space space_;
+  std::unique_ptr<world::Environment> environment_;
+};
+
+// N environments stepped in C++ in one call.
+class VectorWorld {
+ public:
+  VectorWorld(const scenario::Scenario& s, int count, int threads)
+      : space_(s), environments_(space_.layout, count, threads) {}
+
+  py::dict reset(std::optional<std::uint64_t> seed) {
+    {
+      py::gil_scoped_release release;
+      environments_.reset(seed, batch_);
+    }
+    return arrays();
+  }
+
+  py::dict step(const py::array_t<int, py::array::c_style | py::array::forcecast>& actions) {
+    if (actions.ndim() != 1 || actions.shape(0) != environments_.count()) {
+      throw std::invalid_argument("actions must be a 1-D array of " + std::to_string(environments_.count()) +
+                                  " integers, got shape " + shape_text(actions));
+    }
+    {
+      py::gil_scoped_release release;
+      environments_.step(actions.data(), batch_);
+    }
+    return arrays();
+  }
+
+  [[nodiscard]] int count() const { return environments_.count(); }
+  [[nodiscard]] const Space& space() const { return space_; }
+
+ private:
+  static std::string shape_text(const py::array& a) {
+    std::string text = "(";
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) text += (i ? ", " : "") + std::to_string(a.shape(i));
+    return text + ")";
+  }
+
+  py::dict arrays() const {
+    const py::ssize_t n = environments_.count();
+    std::vector<int> macro(batch_.cell.size());
+    for (std::size_t i = 0; i < macro.size(); ++i)
+      macro[i] = batch_.cell[i] < 0 ? -1 : space_.macro_states->of(batch_.cell[i]);
+    py::dict d;
+    d["position"] = array_of(batch_.position, {n, 2});
+    d["velocity"] = array_of(batch_.velocity, {n, 2});
+    d["cell"] = array_of(batch_.cell, {n});
+    d["macro_state"] = array_of(macro, {n});
+    d["patch"] = array_of(batch_.patch, {n});
+    d["reward"] = array_of(batch_.reward, {n});
+    d["discount"] = array_of(batch_.discount, {n});
+    d["tau"] = array_of(batch_.tau, {n});
+    d["terminated"] = bools_of(batch_.terminated);
+    d["truncated"] = bools_of(batch_.truncated);
+    d["collided"] = bools_of(batch_.collided);
+    d["contacts"] = array_of(batch_.contacts, {n});
+    d["restarted"] = bools_of(batch_.restarted);
+    d["reset"] = bools_of(batch_.reset);
+    return d;
+  }
+
+  Space space_;
+  world::VectorEnvironment environments_;
+  world::StepBatch batch_;
+};
+
+std::vector<scenario::Scenario> load(const std::string& path, const std::vector<std::string>& overrides) {
+  return scenario::load_scenarios(path, overrides);
+}
+
+// The curves of a variant as arrays over blocks: the mean over runs, and each run's.
+py::dict variant_curves(const experiment::VariantResult& v) {
+  const std::size_t runs = v.runs.size();
+  const std::size_t blocks = runs == 0 ? 0 : v.runs.front().blocks.size();
+  std::vector<long long> end(blocks);
+  std::vector<double> steps(runs * blocks), time(runs * blocks), reward(runs * blocks), collisions(runs * blocks);
+  for (std::size_t r = 0; r < runs; ++r) {
+    for (std::size_t b = 0; b < blocks; ++b) {
+      const experiment::BlockMeans& m = v.runs[r].blocks[b];
+      end[b] = m.end_episode;
+      steps[r * blocks + b] = m.means.steps;
+      time[r * blocks + b] = m.means.time;
+      reward[r * blocks + b] = m.means.reward;
+      collisions[r * blocks + b] = m.means.collisions;
+    }
+  }
+  const auto shape = std::vector<py::ssize_t>{static_cast<py::ssize_t>(runs), static_cast<py::ssize_t>(blocks)};
+  py::dict d;
+  d["block_end_episode"] = array_of(end, {static_cast<py::ssize_t>(blocks)});
+  d["steps"] = array_of(steps, shape);
+  d["time_s"] = array_of(time, shape);
+  d["return"] = array_of(reward, shape);
+  d["collisions"] = array_of(collisions, shape);
+  return d;
+}
+
+py::dict final_stats(const experiment::VariantResult& v) {
+  py::dict d;
+  const auto put = [&](const char* key, double experiment::EpisodeMeans::*member) {
+    const experiment::MeanError m = experiment::final_mean(v, member);
+    d[key] = m.mean;
+    d[(std::string(key) + "_stderr").c_str()] = m.error;
+  };
+  put("steps", &experiment::EpisodeMeans::steps);
+  put("time_s", &experiment::EpisodeMeans::time);
+  put("return", &experiment::EpisodeMeans::reward);
+  put("collisions", &experiment::EpisodeMeans::collisions);
+  if (v.optimal_mean_steps) d["optimal_steps"] = *v.optimal_mean_steps;
+  if (!v.best_q_runs.empty()) d["best_q_steps"] = experiment::mean_and_error(v.best_q_runs).mean;
+  d["states"] = v.states;
+  d["macro_states"] = v.macro_states;
+  d["actions"] = v.actions;
+  d["runs"] = v.runs.size();
+  return d;
+}
+
+py::dict run(const std::string& path, std::optional<int> runs, std::optional<long long> episodes,
+             std::optional<int> threads, const std::vector<std::string>& overrides,
+             std::optional<std::filesystem::path> out, bool resume) {
+  std::vector<std::string> all = overrides;
+  if (runs) all.push_back("experiment.runs=" + std::to_string(*runs));
+  if (episodes) all.push_back("experiment.episodes=" + std::to_string(*episodes));
+  const std::vector<scenario::Scenario> variants = scenario::load_scenarios(path, all);
+  experiment::RunnerOptions options;
+  // Without an output directory the runs still need a place for their records: a fresh temporary folder,
+  // removed afterwards, so that nothing of an earlier call is resumed.
+  const bool temporary = !out;
+  options.out = out ? *out
+                    : std::filesystem::temp_directory_path() /
+                          ("cfq-python-" + std::to_string(reinterpret_cast<std::uintptr_t>(&options)) + "-" +
+                           std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+  options.threads = threads.value_or(0);
+  options.resume = resume;
+  std::vector<std::string> warnings;
+  options.on_warning = [&](const std::string& w) { warnings.push_back(w); };
+  experiment::ExperimentResult result;
+  {
+    py::gil_scoped_release release;
+    try {
+      result = experiment::run_experiment(variants, options);
+      if (!temporary) experiment::write_outputs(result, options.out);
+    } catch (...) {
+      if (temporary) std::filesystem::remove_all(options.out);
+      throw;
+    }
+    if (temporary) std::filesystem::remove_all(options.out);
+  }
+  py::dict curves, summary;
+  for (const experiment::VariantResult& v : result.variants) {
+    curves[py::str(v.scenario.variant)] = variant_curves(v);
+    summary[py::str(v.scenario.variant)] = final_stats(v);
+  }
+  py::dict d;
+  d["curves"] = curves;
+  d["summary"] = summary;
+  d["warnings"] = warnings;
+  d["threads"] = result.threads;
+  d["wall_seconds"] = result.wall_seconds;
+  d["out"] = out ? py::cast(out->string()) : py::none();
+  return d;
+}
+
+py::tuple exact_flow(const scenario::Scenario& s) {
+  learning::CompulsoryFlow flow = [&] {
+    py::gil_scoped_release release;
+    const world::Layout layout(s);
+    return learning::exact_flow(layout, s.learning.flow, s.learning.cfq.pi_tf);
+  }();
+  const int n = flow.num_states(), a = flow.num_actions();
+  py::array_t<double> values({n, a});
+  py::array_t<bool> rtf(n);
+  for (int c = 0; c < n; ++c) {
+    for (int k = 0; k < a; ++k) values.mutable_at(c, k) = flow.n_tf(c, k);
+    rtf.mutable_at(c) = flow.in_rtf(c);
+  }
+  return py::make_tuple(values, rtf);
+}
+
+py::dict optimum(const scenario::Scenario& s) {
+  learning::OptimalSteps optimal = [&] {
+    py::gil_scoped_release release;
+    const world::Layout layout(s);
+    return learning::optimal_steps(layout);
+  }();
+  py::dict d;
+  const auto n = static_cast<py::ssize_t>(optimal.steps.size());
+  d["steps"] = array_of(optimal.steps, {n});
+  d["policy"] = array_of(optimal.policy, {n});
+  d["mean_from_starts"] = optimal.mean_from_starts;
+  d["sweeps"] = optimal.sweeps;
+  return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_cfq, m) {
+  m.doc() = "cfq's C++ core; use the cfq package (make_env, make_vec_env, run)";
+  // Bad input is a ValueError with the located one-line message the CLI prints; an I/O failure an OSError.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const scenario::ScenarioError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const core::IoError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const std::filesystem::filesystem_error& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    }
+  });
+
+  py::class_<scenario::Scenario>(m, "Scenario")
+      .def_readonly("name", &scenario::Scenario::name)
+      .def_readonly("variant", &scenario::Scenario::variant)
+      .def_readonly("source_file", &scenario::Scenario::source_file)
+      .def_readonly("seed", &scenario::Scenario::seed)
+      .def("to_yaml", [](const scenario::Scenario& s) { return scenario::to_yaml(s); })
+      .def("__repr__", [](const scenario::Scenario& s) { return "<cfq.Scenario " + s.name + "/" + s.variant + ">"; });
+  m.def("load_scenarios", &load, py::arg("path"), py::arg("overrides") = std::vector<std::string>{});
+
+  py::class_<World>(m, "World")
+      .def(py::init<const scenario::Scenario&>())
+      .def("reset", &World::reset, py::arg("seed") = py::none())
+      .def("step", &World::step)
+      .def("macro_state_of", &World::macro_state_of)
+      .def("describe", [](const World& w) { return describe(w.space()); })
+      .def("cells", [](const World& w) { return cell_layers(w.space()); });
+
+  py::class_<VectorWorld>(m, "VectorWorld")
+      .def(py::init<const scenario::Scenario&, int, int>(), py::arg("scenario"), py::arg("num_envs"),
+           py::arg("threads") = 0)
+      .def("reset", &VectorWorld::reset, py::arg("seed") = py::none())
+      .def("step", &VectorWorld::step)
+      .def_property_readonly("num_envs", &VectorWorld::count)
+      .def("describe", [](const VectorWorld& w) { return describe(w.space()); })
+      .def("cells", [](const VectorWorld& w) { return cell_layers(w.space()); });
+
+  m.def("run", &run, py::arg("path"), py::arg("runs") = py::none(), py::arg("episodes") = py::none(),
+        py::arg("threads") = py::none(), py::arg("overrides") = std::vector<std::string>{},
+        py::arg("out") = py::none(), py::arg("resume") = false);
+  m.def("exact_flow", &exact_flow, py::arg("scenario"));
+  m.def("optimum", &optimum, py::arg("scenario"));
+}

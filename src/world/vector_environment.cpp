@@ -1,0 +1,112 @@
+#include "cfq/world/vector_environment.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "cfq/scenario/config.hpp"
+
+namespace cfq::world {
+
+namespace {
+
+void put_observation(StepBatch& out, int i, const Observation& o) {
+  out.position[2 * i] = o.position.x();
+  out.position[2 * i + 1] = o.position.y();
+  out.velocity[2 * i] = o.velocity.x();
+  out.velocity[2 * i + 1] = o.velocity.y();
+  out.cell[i] = o.cell;
+  out.patch[i] = o.patch;
+}
+
+void put_reset(StepBatch& out, int i, const Observation& o) {
+  put_observation(out, i, o);
+  out.reward[i] = 0.0;
+  out.discount[i] = 1.0;
+  out.tau[i] = 0.0;
+  out.terminated[i] = out.truncated[i] = out.collided[i] = out.restarted[i] = 0;
+  out.contacts[i] = 0;
+  out.reset[i] = 1;
+}
+
+void put_step(StepBatch& out, int i, const StepResult& r) {
+  put_observation(out, i, r.observation);
+  out.reward[i] = r.reward;
+  out.discount[i] = r.discount;
+  out.tau[i] = r.tau;
+  out.terminated[i] = r.terminated ? 1 : 0;
+  out.truncated[i] = r.truncated ? 1 : 0;
+  out.collided[i] = r.collided ? 1 : 0;
+  out.contacts[i] = r.contacts;
+  out.restarted[i] = r.restarted ? 1 : 0;
+  out.reset[i] = 0;
+}
+
+}  // namespace
+
+void StepBatch::resize(int count) {
+  const auto n = static_cast<std::size_t>(count);
+  position.resize(2 * n);
+  velocity.resize(2 * n);
+  for (auto* v : {&cell, &patch, &contacts}) v->resize(n);
+  for (auto* v : {&reward, &discount, &tau}) v->resize(n);
+  for (auto* v : {&terminated, &truncated, &collided, &restarted, &reset}) v->resize(n);
+}
+
+VectorEnvironment::VectorEnvironment(std::shared_ptr<const Layout> layout, int count, int threads)
+    : layout_(std::move(layout)), ended_(static_cast<std::size_t>(std::max(count, 0)), 0) {
+  if (count < 1) throw std::invalid_argument("num_envs must be at least 1, got " + std::to_string(count));
+  if (threads < 0 || threads > scenario::max_threads) {
+    throw std::invalid_argument("threads must be in [0, " + std::to_string(scenario::max_threads) + "], got " +
+                                std::to_string(threads));
+  }
+  threads_ = threads == 0 ? omp_get_num_procs() : threads;
+  threads_ = std::min(threads_, count);
+  for (int i = 0; i < count; ++i) environments_.push_back(make_environment(layout_));
+}
+
+void VectorEnvironment::reset(std::optional<std::uint64_t> seed, StepBatch& out) {
+  out.resize(count());
+  const int n = count();
+#pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1)
+  for (int i = 0; i < n; ++i) {
+    // Unseeded environments would all continue the scenario's one stream: the first reset without a seed
+    // gives each its own, derived from the scenario's seed.
+    std::optional<std::uint64_t> own;
+    if (seed) {
+      own = *seed + static_cast<std::uint64_t>(i);
+    } else if (!seeded_) {
+      own = core::derive_seed(layout_->scenario().seed, "vector-environment", static_cast<std::uint64_t>(i));
+    }
+    put_reset(out, i, environments_[i]->reset(own));
+    ended_[i] = 0;
+  }
+  seeded_ = true;
+}
+
+void VectorEnvironment::step(const int* actions, StepBatch& out) {
+  const int n = count();
+  const int a_count = layout_->lattice().num_actions();
+  for (int i = 0; i < n; ++i) {
+    if (actions[i] < 0 || actions[i] >= a_count) {
+      throw std::out_of_range("action " + std::to_string(actions[i]) + " of environment " + std::to_string(i) +
+                              " is not in [0, " + std::to_string(a_count) + ")");
+    }
+  }
+  out.resize(n);
+#pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1)
+  for (int i = 0; i < n; ++i) {
+    if (ended_[i]) {
+      put_reset(out, i, environments_[i]->reset());
+      ended_[i] = 0;
+      continue;
+    }
+    const StepResult result = environments_[i]->step(actions[i]);
+    put_step(out, i, result);
+    ended_[i] = result.terminated || result.truncated ? 1 : 0;
+  }
+}
+
+}  // namespace cfq::world
