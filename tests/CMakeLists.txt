@@ -113,3 +113,14 @@ if(CFQ_FUZZ_SMOKE)
     message(WARNING "CFQ_FUZZ_SMOKE: clang++-14 not found (CFQ_FUZZ=1 bash tools/setup.sh); no fuzz test")
   endif()
 endif()
+
+# The Python module's tests (pytest), with Debian's interpreter and the module from this build tree.
+if(CFQ_PYTHON_BUILT)
+  add_test(NAME python.pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CFQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};CFQ_BINARY_DIR=${PROJECT_BINARY_DIR}"
+                       TIMEOUT 600)
+else()
+  add_test(NAME python.pytest COMMAND ${CMAKE_COMMAND} -E echo "skipped: the Python module is not built (pybind11-dev, python3-dev)")
+  set_tests_properties(python.pytest PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+endif()

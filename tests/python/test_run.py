@@ -1,0 +1,66 @@
+"""cfq.run gives what cfq run writes: the same files byte for byte, and the curves and summary as arrays."""
+
+import csv
+import json
+import subprocess
+
+import numpy as np
+
+import cfq
+from conftest import BINARY, SOURCE
+
+SCENARIO = SOURCE / "scenarios" / "house.yaml"
+SETTINGS = ["physics.backend=grid", "experiment.block=20", "experiment.final_window=20",
+            "experiment.reference.optimal=true"]
+
+
+def untimed(path):
+    summary = json.loads(path.read_text())
+    summary.pop("timing", None)
+    for v in summary["variants"]:
+        v.pop("timing", None)
+    return summary
+
+
+def test_run_writes_what_the_cli_writes(tmp_path):
+    result = cfq.run(SCENARIO, runs=2, episodes=60, threads=2, overrides=SETTINGS + ["output.plots=false"],
+                     out=tmp_path / "python")
+    command = [str(BINARY / "cfq"), "run", str(SCENARIO), "--runs", "2", "--episodes", "60", "--threads", "1",
+               "--no-plots", "--quiet", "--out", str(tmp_path / "cli")]
+    for s in SETTINGS:
+        command += ["--set", s]
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+    for name in ("curves.csv", "config.yaml"):
+        assert (tmp_path / "python" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
+    assert untimed(tmp_path / "python" / "summary.json") == untimed(tmp_path / "cli" / "summary.json")
+
+    # The arrays hold the file's numbers.
+    rows = list(csv.DictReader((tmp_path / "cli" / "curves.csv").open()))
+    assert set(result["curves"]) == {r["variant"] for r in rows}
+    for row in rows:
+        curve = result["curves"][row["variant"]]
+        block = list(curve["block_end_episode"]).index(int(row["block_end_episode"]))
+        assert curve["steps"][int(row["run"]), block] == float(row["mean_steps"])
+        assert curve["collisions"][int(row["run"]), block] == float(row["collisions"])
+    summary = result["summary"]["cfq-16"]
+    assert summary["runs"] == 2 and summary["optimal_steps"] > 0
+    assert summary["steps"] == np.mean(result["curves"]["cfq-16"]["steps"][:, -1])  # final window = last block
+
+
+def test_run_without_out_keeps_nothing_and_resumes_nothing():
+    first = cfq.run(SCENARIO, runs=1, episodes=40, overrides=SETTINGS)
+    second = cfq.run(SCENARIO, runs=1, episodes=40, overrides=SETTINGS)
+    assert first["out"] is None
+    for variant, curve in first["curves"].items():
+        assert np.array_equal(curve["steps"], second["curves"][variant]["steps"])
+
+
+def test_exact_flow_and_optimum():
+    scenario = cfq.load_scenario(SOURCE / "scenarios" / "house" / "base.yaml", overrides={"physics.backend": "grid"})
+    n_tf, r_tf = cfq.exact_flow(scenario)
+    assert n_tf.shape == (10000, 8) and r_tf.shape == (10000,) and r_tf.dtype == bool
+    # Definition 1: R_TF is where the mean of N_TF is at most n_min (17 by default); near walls, not everywhere.
+    assert np.array_equal(r_tf, n_tf.mean(axis=1) <= 17.0)
+    assert 0.05 < r_tf.mean() < 0.6
+    optimum = cfq.optimum(scenario)
+    assert optimum["steps"].shape == (10000,) and optimum["mean_from_starts"] > 10

@@ -1,0 +1,70 @@
+"""The vector environment equals N single environments step for step, with Gymnasium 1.x's NEXT_STEP
+autoreset, whatever the thread count."""
+
+import numpy as np
+import pytest
+
+import cfq
+from conftest import HOUSE
+
+N = 4
+
+
+def single_envs(overrides, observation="position"):
+    return [cfq.make_env(HOUSE, overrides=overrides, observation=observation) for _ in range(N)]
+
+
+@pytest.mark.parametrize("backend", ["box2d", "grid"])
+def test_vector_equals_single_environments(backend):
+    overrides = {"physics.backend": backend, "experiment.max_steps": 40}  # episodes end: autoreset happens
+    vec = cfq.make_vec_env(HOUSE, N, overrides=overrides, threads=2)
+    singles = single_envs(overrides)
+    obs, info = vec.reset(seed=10)
+    assert obs.shape == (N, 4) and obs.dtype == np.float32
+    for i, env in enumerate(singles):
+        single_obs, _ = env.reset(seed=10 + i)
+        assert np.array_equal(obs[i], single_obs)
+    rng = np.random.default_rng(1)
+    ended = [False] * N
+    resets = 0
+    for _ in range(120):
+        actions = rng.integers(0, 8, size=N)
+        obs, reward, terminated, truncated, info = vec.step(actions)
+        for i, env in enumerate(singles):
+            if ended[i]:  # NEXT_STEP: this step resets, the action is ignored
+                expected, _ = env.reset()
+                assert info["reset"][i] and reward[i] == 0.0 and not terminated[i] and not truncated[i]
+                ended[i] = False
+                resets += 1
+            else:
+                expected, r, term, trunc, _ = env.step(int(actions[i]))
+                assert reward[i] == r and terminated[i] == term and truncated[i] == trunc
+                ended[i] = term or trunc
+            assert np.array_equal(obs[i], expected)
+    assert resets >= N  # every environment was truncated at 40 steps at least once
+
+
+def test_thread_count_does_not_change_the_results():
+    def steps(threads):
+        vec = cfq.make_vec_env(HOUSE, 8, threads=threads, observation="cell")
+        out = [vec.reset(seed=3)[0]]
+        rng = np.random.default_rng(2)
+        for _ in range(50):
+            out.append(vec.step(rng.integers(0, 8, size=8))[0])
+        return np.stack(out)
+
+    assert np.array_equal(steps(1), steps(2))
+
+
+def test_spaces_and_bad_actions():
+    vec = cfq.make_vec_env(HOUSE, 3, observation="macro")
+    assert vec.num_envs == 3 and vec.single_action_space.n == 8
+    assert vec.observation_space.shape == (3,) and vec.single_observation_space.n == 16
+    obs, _ = vec.reset(seed=0)
+    assert vec.observation_space.contains(obs)
+    assert "autoreset_mode" in vec.metadata
+    for bad in ([0, 1], [0, 1, 8], [0.5, 1, 2]):
+        with pytest.raises(ValueError, match="actions must"):
+            vec.step(np.asarray(bad))
+    with pytest.raises(ValueError, match="num_envs must be at least 1"):
+        cfq.make_vec_env(HOUSE, 0)
