@@ -39,6 +39,8 @@ add_library(cfq
   learning/coarse_q_learning.cpp
   learning/compulsory_flow.cpp
   learning/flow_learning.cpp
+  learning/external_learner.cpp
+  learning/learners.cpp
   learning/make_agent.cpp
   learning/planner.cpp
   learning/q_learning.cpp

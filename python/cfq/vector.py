@@ -26,7 +26,7 @@ class CfqVectorEnv(_VectorBase):
             raise ValueError(f"observation must be one of {', '.join(OBSERVATIONS)}, got {observation!r}")
         self.scenario = scenario
         self.observation = observation
-        self._world = _cfq.VectorWorld(scenario, int(num_envs), int(threads))
+        self._world = _cfq.VectorWorld(scenario, int(num_envs), int(threads), observation)
         self.num_envs = self._world.num_envs
         self.description = self._world.describe()
         d = self.description
@@ -50,18 +50,15 @@ class CfqVectorEnv(_VectorBase):
             if list(seed) != list(range(seed[0], seed[0] + len(seed))) or len(seed) != self.num_envs:
                 raise ValueError("a list of seeds must hold num_envs consecutive integers")
             seed = seed[0]
-        batch = self._world.reset(seed)
-        return self._observe(batch), self._info(batch)
+        return self._world.reset(seed)
 
     def step(self, actions):
-        actions = np.asarray(actions)
-        if actions.shape != (self.num_envs,) or not np.issubdtype(actions.dtype, np.integer):
-            raise ValueError(f"actions must be {self.num_envs} integers, got shape {actions.shape} of {actions.dtype}")
-        n = int(self.single_action_space.n)
-        if np.any((actions < 0) | (actions >= n)):
-            raise ValueError(f"actions must lie in [0, {n}), got {actions.tolist()}")
-        batch = self._world.step(actions.astype(np.int32))
-        return (self._observe(batch), batch["reward"], batch["terminated"], batch["truncated"], self._info(batch))
+        """One decision in every environment: (observations, rewards, terminations, truncations, infos)."""
+        if not isinstance(actions, np.ndarray) or actions.dtype.kind not in "iu":
+            actions = np.asarray(actions)
+            if actions.dtype.kind not in "iu":
+                raise ValueError(f"actions must be {self.num_envs} integers, got {actions.dtype}")
+        return self._world.step(actions)  # checks the shape and the range (ValueError)
 
     def close(self):
         self._world = None
@@ -70,17 +67,6 @@ class CfqVectorEnv(_VectorBase):
     @property
     def unwrapped(self):
         return self
-
-    def _observe(self, batch):
-        if self.observation == "position":
-            return np.concatenate([batch["position"], batch["velocity"]], axis=1).astype(np.float32)
-        key = "cell" if self.observation == "cell" else "macro_state"
-        return batch[key].astype(np.int64)
-
-    @staticmethod
-    def _info(batch):
-        return {k: batch[k] for k in ("cell", "macro_state", "patch", "tau", "discount", "collided", "contacts",
-                                      "restarted", "reset")}
 
 
 def make_vec_env(path, num_envs, variant=None, overrides=None, observation="position", threads=0):

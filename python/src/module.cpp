@@ -1,7 +1,7 @@
-// The `cfq._cfq` extension: a thin layer over the library for the Python package in python/cfq (docs/python.md).
-// Plain data crosses it: scenarios, one environment's step as a tuple, a vector environment's steps as numpy
-// arrays, experiment results as arrays and dicts. The GIL is released around every call that runs C++ for
-// long: a vector step, a run, an exact flow, value iteration.
+// The `cfq._cfq` extension: a thin layer over the library for the Python package in python/cfq
+// (docs/python.md). Plain data crosses it: scenarios, one environment's step as a tuple, a vector
+// environment's steps as numpy arrays, experiment results as arrays and dicts. The GIL is released around
+// every call that runs C++ for long: a vector step, a run, an exact flow, value iteration.
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -39,8 +39,8 @@ struct Space {
 
   explicit Space(const scenario::Scenario& s)
       : layout(std::make_shared<const world::Layout>(s)),
-        macro_states(std::make_shared<const discretisation::MacroStates>(discretisation::MacroStates::build(
-            layout->lattice(), layout->free_space(), s.macro_states))) {}
+        macro_states(std::make_shared<const discretisation::MacroStates>(
+            discretisation::MacroStates::build(layout->lattice(), layout->free_space(), s.macro_states))) {}
 };
 
 template <typename T>
@@ -96,7 +96,8 @@ py::dict describe(const Space& space) {
   d["states"] = lattice.num_cells();
   d["actions"] = lattice.num_actions();
   d["macro_states"] = space.macro_states->count();
-  d["bounds"] = py::make_tuple(s.world.bounds.xmin, s.world.bounds.ymin, s.world.bounds.xmax, s.world.bounds.ymax);
+  d["bounds"] =
+      py::make_tuple(s.world.bounds.xmin, s.world.bounds.ymin, s.world.bounds.xmax, s.world.bounds.ymax);
   d["robot_radius"] = s.robot.radius;
   d["speed"] = s.robot.speed;
   d["max_steps"] = s.experiment.max_steps;
@@ -110,7 +111,8 @@ py::dict describe(const Space& space) {
 // One environment, stepped from Python one decision at a time.
 class World {
  public:
-  explicit World(const scenario::Scenario& s) : space_(s), environment_(world::make_environment(space_.layout)) {}
+  explicit World(const scenario::Scenario& s)
+      : space_(s), environment_(world::make_environment(space_.layout)) {}
 
   py::tuple reset(std::optional<std::uint64_t> seed) { return observation(environment_->reset(seed)); }
 
@@ -123,9 +125,9 @@ class World {
       r = environment_->step(action);
     }
     const world::Observation& o = r.observation;
-    return py::make_tuple(py::make_tuple(o.position.x(), o.position.y()), py::make_tuple(o.velocity.x(), o.velocity.y()),
-                          o.cell, o.patch, o.time, r.reward, r.discount, r.tau, r.terminated, r.truncated,
-                          r.collided, r.contacts, r.restarted);
+    return py::make_tuple(py::make_tuple(o.position.x(), o.position.y()),
+                          py::make_tuple(o.velocity.x(), o.velocity.y()), o.cell, o.patch, o.time, r.reward,
+                          r.discount, r.tau, r.terminated, r.truncated, r.collided, r.contacts, r.restarted);
   }
 
   int macro_state_of(int cell) const { return cell < 0 ? -1 : space_.macro_states->of(cell); }
@@ -133,66 +135,73 @@ class World {
 
  private:
   static py::tuple observation(const world::Observation& o) {
-    return py::make_tuple(py::make_tuple(o.position.x(), o.position.y()), py::make_tuple(o.velocity.x(), o.velocity.y()),
-                          o.cell, o.patch, o.time);
+    return py::make_tuple(py::make_tuple(o.position.x(), o.position.y()),
+                          py::make_tuple(o.velocity.x(), o.velocity.y()), o.cell, o.patch, o.time);
   }
 
   Space space_;
   std::unique_ptr<world::Environment> environment_;
 };
 
-// N environments stepped in C++ in one call.
+// N environments stepped in C++ in one call; a step returns Gymnasium's tuple (observations, rewards,
+// terminations, truncations, infos) built here, so that the Python side adds next to nothing per step.
 class VectorWorld {
  public:
-  VectorWorld(const scenario::Scenario& s, int count, int threads)
-      : space_(s), environments_(space_.layout, count, threads) {}
+  enum class Kind { position, cell, macro };
 
-  py::dict reset(std::optional<std::uint64_t> seed) {
+  VectorWorld(const scenario::Scenario& s, int count, int threads, const std::string& observation)
+      : space_(s),
+        environments_(space_.layout, count, threads),
+        kind_(kind_of(observation)),
+        actions_(static_cast<std::size_t>(environments_.count())) {}
+
+  py::tuple reset(std::optional<std::uint64_t> seed) {
     {
       py::gil_scoped_release release;
       environments_.reset(seed, batch_);
     }
-    return arrays();
+    return py::make_tuple(observations(), infos());
   }
 
-  py::dict step(const py::array_t<int, py::array::c_style | py::array::forcecast>& actions) {
+  // int64, numpy's default integer, so that the usual actions array crosses without a converted copy.
+  py::tuple step(const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& actions) {
     if (actions.ndim() != 1 || actions.shape(0) != environments_.count()) {
       throw std::invalid_argument("actions must be a 1-D array of " + std::to_string(environments_.count()) +
                                   " integers, got shape " + shape_text(actions));
     }
-    {
-      py::gil_scoped_release release;
-      environments_.step(actions.data(), batch_);
+    const std::int64_t* given = actions.data();
+    const int a_count = space_.layout->lattice().num_actions();
+    for (py::ssize_t i = 0; i < count(); ++i) {
+      if (given[i] < 0 || given[i] >= a_count) {
+        throw std::invalid_argument("actions must lie in [0, " + std::to_string(a_count) + "): environment " +
+                                    std::to_string(i) + " got " + std::to_string(given[i]));
+      }
+      actions_[static_cast<std::size_t>(i)] = static_cast<int>(given[i]);
     }
-    return arrays();
+    try {
+      py::gil_scoped_release release;
+      environments_.step(actions_.data(), batch_);
+    } catch (const std::out_of_range& e) {
+      throw std::invalid_argument(std::string("actions must lie in the action space: ") + e.what());
+    }
+    return py::make_tuple(observations(), array_of(batch_.reward, {count()}), bools_of(batch_.terminated),
+                          bools_of(batch_.truncated), infos());
   }
 
-  [[nodiscard]] int count() const { return environments_.count(); }
+  [[nodiscard]] py::ssize_t count() const { return environments_.count(); }
   [[nodiscard]] const Space& space() const { return space_; }
 
  private:
-  static std::string shape_text(const py::array& a) {
-    std::string text = "(";
-    for (py::ssize_t i = 0; i < a.ndim(); ++i) text += (i ? ", " : "") + std::to_string(a.shape(i));
-    return text + ")";
-  }
-
-  py::dict arrays() const {
-    const py::ssize_t n = environments_.count();
-    std::vector<int> macro(batch_.cell.size());
-    for (std::size_t i = 0; i < macro.size(); ++i)
-      macro[i] = batch_.cell[i] < 0 ? -1 : space_.macro_states->of(batch_.cell[i]);
+  [[nodiscard]] py::dict infos() const {
+    const py::ssize_t n = count();
+    std::vector<int> macro(static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(i);
     py::dict d;
-    d["position"] = array_of(batch_.position, {n, 2});
-    d["velocity"] = array_of(batch_.velocity, {n, 2});
     d["cell"] = array_of(batch_.cell, {n});
     d["macro_state"] = array_of(macro, {n});
     d["patch"] = array_of(batch_.patch, {n});
-    d["reward"] = array_of(batch_.reward, {n});
-    d["discount"] = array_of(batch_.discount, {n});
     d["tau"] = array_of(batch_.tau, {n});
-    d["terminated"] = bools_of(batch_.terminated);
-    d["truncated"] = bools_of(batch_.truncated);
+    d["discount"] = array_of(batch_.discount, {n});
     d["collided"] = bools_of(batch_.collided);
     d["contacts"] = array_of(batch_.contacts, {n});
     d["restarted"] = bools_of(batch_.restarted);
@@ -200,9 +209,49 @@ class VectorWorld {
     return d;
   }
 
+  static Kind kind_of(const std::string& observation) {
+    if (observation == "position") return Kind::position;
+    if (observation == "cell") return Kind::cell;
+    if (observation == "macro") return Kind::macro;
+    throw std::invalid_argument("observation must be one of position, cell, macro, got '" + observation +
+                                "'");
+  }
+
+  static std::string shape_text(const py::array& a) {
+    std::string text = "(";
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) text += (i ? ", " : "") + std::to_string(a.shape(i));
+    return text + ")";
+  }
+
+  [[nodiscard]] int macro_of(std::size_t i) const {
+    return batch_.cell[i] < 0 ? -1 : space_.macro_states->of(batch_.cell[i]);
+  }
+
+  [[nodiscard]] py::array observations() const {
+    const py::ssize_t n = count();
+    if (kind_ == Kind::position) {
+      py::array_t<float> out({n, py::ssize_t{4}});
+      float* data = out.mutable_data();
+      for (py::ssize_t i = 0; i < n; ++i) {
+        data[4 * i] = static_cast<float>(batch_.position[2 * i]);
+        data[4 * i + 1] = static_cast<float>(batch_.position[2 * i + 1]);
+        data[4 * i + 2] = static_cast<float>(batch_.velocity[2 * i]);
+        data[4 * i + 3] = static_cast<float>(batch_.velocity[2 * i + 1]);
+      }
+      return out;
+    }
+    py::array_t<std::int64_t> out(n);
+    std::int64_t* data = out.mutable_data();
+    for (py::ssize_t i = 0; i < n; ++i)
+      data[i] = kind_ == Kind::cell ? batch_.cell[i] : macro_of(static_cast<std::size_t>(i));
+    return out;
+  }
+
   Space space_;
   world::VectorEnvironment environments_;
   world::StepBatch batch_;
+  Kind kind_;
+  std::vector<int> actions_;
 };
 
 std::vector<scenario::Scenario> load(const std::string& path, const std::vector<std::string>& overrides) {
@@ -214,7 +263,8 @@ py::dict variant_curves(const experiment::VariantResult& v) {
   const std::size_t runs = v.runs.size();
   const std::size_t blocks = runs == 0 ? 0 : v.runs.front().blocks.size();
   std::vector<long long> end(blocks);
-  std::vector<double> steps(runs * blocks), time(runs * blocks), reward(runs * blocks), collisions(runs * blocks);
+  std::vector<double> steps(runs * blocks), time(runs * blocks), reward(runs * blocks),
+      collisions(runs * blocks);
   for (std::size_t r = 0; r < runs; ++r) {
     for (std::size_t b = 0; b < blocks; ++b) {
       const experiment::BlockMeans& m = v.runs[r].blocks[b];
@@ -225,7 +275,8 @@ py::dict variant_curves(const experiment::VariantResult& v) {
       collisions[r * blocks + b] = m.means.collisions;
     }
   }
-  const auto shape = std::vector<py::ssize_t>{static_cast<py::ssize_t>(runs), static_cast<py::ssize_t>(blocks)};
+  const auto shape =
+      std::vector<py::ssize_t>{static_cast<py::ssize_t>(runs), static_cast<py::ssize_t>(blocks)};
   py::dict d;
   d["block_end_episode"] = array_of(end, {static_cast<py::ssize_t>(blocks)});
   d["steps"] = array_of(steps, shape);
@@ -252,6 +303,8 @@ py::dict final_stats(const experiment::VariantResult& v) {
   d["macro_states"] = v.macro_states;
   d["actions"] = v.actions;
   d["runs"] = v.runs.size();
+  d["decisions"] = v.decisions;  // in this call's runs (resumed ones excluded)
+  d["thread_seconds"] = v.seconds;
   return d;
 }
 
@@ -355,7 +408,8 @@ PYBIND11_MODULE(_cfq, m) {
       .def_readonly("source_file", &scenario::Scenario::source_file)
       .def_readonly("seed", &scenario::Scenario::seed)
       .def("to_yaml", [](const scenario::Scenario& s) { return scenario::to_yaml(s); })
-      .def("__repr__", [](const scenario::Scenario& s) { return "<cfq.Scenario " + s.name + "/" + s.variant + ">"; });
+      .def("__repr__",
+           [](const scenario::Scenario& s) { return "<cfq.Scenario " + s.name + "/" + s.variant + ">"; });
   m.def("load_scenarios", &load, py::arg("path"), py::arg("overrides") = std::vector<std::string>{});
 
   py::class_<World>(m, "World")
@@ -367,8 +421,8 @@ PYBIND11_MODULE(_cfq, m) {
       .def("cells", [](const World& w) { return cell_layers(w.space()); });
 
   py::class_<VectorWorld>(m, "VectorWorld")
-      .def(py::init<const scenario::Scenario&, int, int>(), py::arg("scenario"), py::arg("num_envs"),
-           py::arg("threads") = 0)
+      .def(py::init<const scenario::Scenario&, int, int, const std::string&>(), py::arg("scenario"),
+           py::arg("num_envs"), py::arg("threads") = 0, py::arg("observation") = "position")
       .def("reset", &VectorWorld::reset, py::arg("seed") = py::none())
       .def("step", &VectorWorld::step)
       .def_property_readonly("num_envs", &VectorWorld::count)

@@ -31,7 +31,7 @@ void write_comparison(const std::vector<GroundResult>& grounds, const std::files
       const MeanError time = final_mean(v, &EpisodeMeans::time);
       const MeanError collisions = final_mean(v, &EpisodeMeans::collisions);
       const MeanError steps = final_mean(v, &EpisodeMeans::steps);
-      const std::string algorithm(scenario::algorithm_name(v.scenario.learning.algorithm));
+      const std::string algorithm = v.scenario.learning.algorithm;
       csv << g.ground << ',' << v.scenario.variant << ',' << algorithm << ',' << number(time.mean) << ','
           << number(time.error) << ',' << number(collisions.mean) << ',' << number(collisions.error) << ','
           << number(steps.mean) << ',' << number(steps.error) << '\n';

@@ -1,5 +1,7 @@
 #include "cfq/experiment/outputs.hpp"
 
+#include "cfq/learning/learners.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -70,7 +72,7 @@ nlohmann::json curve_json(const VariantResult& v) {
 }
 
 std::string algorithm_of(const scenario::Scenario& s) {
-  return std::string(scenario::algorithm_name(s.learning.algorithm));
+  return s.learning.algorithm;
 }
 
 }  // namespace
@@ -186,7 +188,7 @@ std::string summary_table(const ExperimentResult& result) {
     std::snprintf(steps_text, sizeof steps_text, "%.1f +- %.1f", steps.mean, steps.error);
     std::snprintf(collisions_text, sizeof collisions_text, "%.2f +- %.2f", collisions.mean, collisions.error);
     // Q-learning learns on S: its macro-states are not used.
-    const bool on_cells = !scenario::algorithm_traits(v.scenario.learning.algorithm).tables_on_macro_states;
+    const bool on_cells = !learning::learner(v.scenario.learning.algorithm).traits.tables_on_macro_states;
     const std::string macro = on_cells ? "-" : std::to_string(v.macro_states);
     std::snprintf(line, sizeof line, "%-24s %-10s %6d %6s %16s %14s %12s\n", v.scenario.variant.c_str(),
                   algorithm_of(v.scenario).c_str(), v.states, macro.c_str(), steps_text, collisions_text,

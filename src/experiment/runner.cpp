@@ -20,6 +20,7 @@
 #include "cfq/experiment/recording_environment.hpp"
 #include "cfq/learning/best_q.hpp"
 #include "cfq/learning/flow_learning.hpp"
+#include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/learning/value_iteration.hpp"
 #include "cfq/scenario/emit.hpp"
@@ -83,7 +84,7 @@ Shared prepare_space(const scenario::Scenario& variant) {
 template <typename Warn>
 void check_macro_constraints(const scenario::Scenario& variant, const Shared& shared, bool strict,
                              Warn warn) {
-  if (!scenario::algorithm_traits(variant.learning.algorithm).tables_on_macro_states) return;
+  if (!learning::learner(variant.learning.algorithm).traits.tables_on_macro_states) return;
   const discretisation::LevelReport m = discretisation::check_macro_level(
       shared.layout->lattice(), shared.layout->free_space(), *shared.macro_states);
   for (const auto& [name, check] : {std::pair{"C1", &m.c1}, std::pair{"C2", &m.c2}, std::pair{"C3", &m.c3}}) {
@@ -98,7 +99,7 @@ void check_macro_constraints(const scenario::Scenario& variant, const Shared& sh
 
 // What the variant's runs share beyond its space: the precomputed flow, the fingerprint and the folders.
 void prepare_runs(const scenario::Scenario& variant, const std::filesystem::path& out, Shared& shared) {
-  if (scenario::algorithm_traits(variant.learning.algorithm).needs_precomputed_flow) {
+  if (learning::learner(variant.learning.algorithm).traits.needs_precomputed_flow) {
     core::Random random(core::derive_seed(variant.seed, variant.variant + "/flow", 0));
     shared.flow =
         std::make_shared<const learning::CompulsoryFlow>(learning::make_flow(shared.layout, random));
@@ -131,16 +132,19 @@ void copy_first_run(const std::filesystem::path& from, const std::filesystem::pa
 void save_first_run(learning::Agent& agent, const scenario::Scenario& variant, const Shared& shared,
                     const std::filesystem::path& out) {
   const std::string name = file_name(variant.variant);
-  const std::filesystem::path dir = out / "tables" / name;
-  std::filesystem::create_directories(dir);
-  agent.save_tables(dir);
-  core::write_file_atomically(dir / "scenario.yaml", scenario::to_yaml(variant));
-  const bool on_cells = !scenario::algorithm_traits(variant.learning.algorithm).tables_on_macro_states;
-  const auto& lattice = shared.layout->lattice();
-  const learning::QTable q =
-      learning::load_table("q", on_cells ? lattice.num_cells() : shared.macro_states->count(),
-                           lattice.num_actions(), dir / "q.txt");
-  write_cell_map(*shared.layout, *shared.macro_states, q, on_cells, out / "maps" / (name + ".csv"));
+  const learning::LearnerTraits& traits = learning::learner(variant.learning.algorithm).traits;
+  if (traits.writes_tables) {
+    const std::filesystem::path dir = out / "tables" / name;
+    std::filesystem::create_directories(dir);
+    agent.save_tables(dir);
+    core::write_file_atomically(dir / "scenario.yaml", scenario::to_yaml(variant));
+    const bool on_cells = !traits.tables_on_macro_states;
+    const auto& lattice = shared.layout->lattice();
+    const learning::QTable q =
+        learning::load_table("q", on_cells ? lattice.num_cells() : shared.macro_states->count(),
+                             lattice.num_actions(), dir / "q.txt");
+    write_cell_map(*shared.layout, *shared.macro_states, q, on_cells, out / "maps" / (name + ".csv"));
+  }
   RecordingEnvironment recording(world::make_environment(shared.layout));
   core::Random random(core::derive_seed(variant.seed, variant.variant + "/trace", 0));
   for (int e = 0; e < sample_trajectories; ++e) (void)agent.greedy_episode(recording, random);
@@ -161,7 +165,7 @@ std::uint64_t best_q_key(const scenario::Scenario& variant) {
   key.name.clear();
   key.variant.clear();
   key.macro_states = {};
-  key.learning.algorithm = scenario::Algorithm::q;
+  key.learning.algorithm = "q";
   key.learning.flow = {};
   key.learning.cfq = {};
   key.experiment = {};
@@ -215,6 +219,12 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
   };
   // Every variant's space first, and its constraints, before anything is computed or written.
   for (const scenario::Scenario& variant : variants) {
+    if (learning::learner(variant.learning.algorithm).traits.external && !options.external_agent) {
+      throw std::invalid_argument(
+          "variant " + variant.variant +
+          ": learning.algorithm python names a Python agent; run it with cfq.run(..., "
+          "agent=YourAgent) from Python (docs/python.md)");
+    }
     shared.push_back(prepare_space(variant));
     check_macro_constraints(variant, shared.back(), options.strict, warn);
   }
@@ -338,7 +348,10 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
         reference.runs[job.run] = run.mean_steps;
         episodes_done += config.episodes + config.eval_episodes;
       } else {
-        const auto agent = learning::make_agent({s.layout, s.macro_states, s.flow});
+        const learning::AgentContext context{s.layout, s.macro_states, s.flow};
+        const auto agent = learning::learner(variant.learning.algorithm).traits.external
+                               ? options.external_agent(context, job.run)
+                               : learning::make_agent(context);
         const auto environment = world::make_environment(s.layout);
         core::Random random(run_seed(variant, job.run));
         RunRecorder recorder(variant.experiment.episodes, variant.experiment.block,

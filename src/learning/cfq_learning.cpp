@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "cfq/learning/make_agent.hpp"
 #include "dispatch.hpp"
 
 namespace cfq::learning {
@@ -143,6 +144,51 @@ EpisodeStats CfqLearning::learn_episode(world::Environment& environment, core::R
 
 EpisodeStats CfqLearning::greedy_episode(world::Environment& environment, core::Random& random) {
   return dispatch(environment, [&](auto& env) { return run(env, random, 0.0, 0.0, false, 0); });
+}
+
+namespace {
+
+CfqParameters parameters_of(const AgentContext& context) {
+  const world::Layout& layout = *context.layout;
+  const auto& learning = layout.scenario().learning;
+  CfqParameters parameters;
+  parameters.check_entry = learning.cfq.check_entry;
+  parameters.flow_only_in_rtf = learning.cfq.flow_only_in_rtf;
+  parameters.guard = learning.cfq.guard;
+  parameters.macro_timeout =
+      learning.cfq.macro_timeout
+          ? std::vector<long long>(context.macro_states->count(), *learning.cfq.macro_timeout)
+          : automatic_macro_timeouts(layout.lattice(), *context.macro_states);
+  parameters.flow_gamma = learning.flow.gamma;
+  parameters.flow_alpha = learning.flow.alpha;
+  return parameters;
+}
+
+}  // namespace
+
+Learner cfq_learner() {
+  LearnerTraits traits;
+  traits.tables_on_macro_states = true;
+  traits.needs_precomputed_flow = true;
+  return {"cfq", "CFQ-Learning with the flow given before it starts (learning.flow.source)", traits,
+          [](const AgentContext& context) -> std::unique_ptr<Agent> {
+            if (!context.flow) throw std::invalid_argument("off-line CFQ needs a flow");
+            const auto& learning = context.layout->scenario().learning;
+            return std::make_unique<CfqLearning>(context.macro_states, context.flow, parameters_of(context),
+                                                 learning_alpha(learning), learning_epsilon(learning));
+          }};
+}
+
+Learner cfq_online_learner() {
+  LearnerTraits traits;
+  traits.tables_on_macro_states = true;  // and learns its flow itself
+  return {"cfq-online", "CFQ-Learning that learns the flow from its own collisions (Section 5)", traits,
+          [](const AgentContext& context) -> std::unique_ptr<Agent> {
+            const auto& learning = context.layout->scenario().learning;
+            return std::make_unique<CfqLearning>(context.macro_states, make_online_flow(*context.layout),
+                                                 parameters_of(context), learning_alpha(learning),
+                                                 learning_epsilon(learning));
+          }};
 }
 
 }  // namespace cfq::learning

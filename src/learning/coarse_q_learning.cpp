@@ -61,4 +61,16 @@ EpisodeStats CoarseQLearning::greedy_episode(world::Environment& environment, co
   return dispatch(environment, [&](auto& env) { return run(env, random, 0.0, 0.0, false); });
 }
 
+Learner coarse_q_learner() {
+  LearnerTraits traits;
+  traits.tables_on_macro_states = true;
+  return {"coarse-q", "Q-learning on M with macro actions", traits,
+          [](const AgentContext& context) -> std::unique_ptr<Agent> {
+            const auto& learning = context.layout->scenario().learning;
+            return std::make_unique<CoarseQLearning>(context.macro_states,
+                                                     context.layout->lattice().num_actions(),
+                                                     learning_alpha(learning), learning_epsilon(learning));
+          }};
+}
+
 }  // namespace cfq::learning

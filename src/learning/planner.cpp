@@ -112,4 +112,13 @@ void Planner::save_tables(const std::filesystem::path& dir) const {
   save_table(q, "q", dir / "q.txt");
 }
 
+Learner planner_learner() {
+  return {"planner",
+          "the shortest way on the map, followed with look-ahead (learns nothing)",
+          {},
+          [](const AgentContext& context) -> std::unique_ptr<Agent> {
+            return std::make_unique<Planner>(context.layout);
+          }};
+}
+
 }  // namespace cfq::learning

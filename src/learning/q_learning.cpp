@@ -40,4 +40,13 @@ EpisodeStats QLearning::greedy_episode(world::Environment& environment, core::Ra
   return dispatch(environment, [&](auto& env) { return run(env, random, 0.0, 0.0, false); });
 }
 
+Learner q_learning_learner() {
+  return {"q", "Q-learning on S", {}, [](const AgentContext& context) -> std::unique_ptr<Agent> {
+            const world::Layout& layout = *context.layout;
+            const auto& learning = layout.scenario().learning;
+            return std::make_unique<QLearning>(layout.lattice().num_cells(), layout.lattice().num_actions(),
+                                               learning_alpha(learning), learning_epsilon(learning));
+          }};
+}
+
 }  // namespace cfq::learning

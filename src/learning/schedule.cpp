@@ -17,4 +17,12 @@ Schedule::Schedule(std::string what, double initial, double decay, bool initial_
   }
 }
 
+Schedule learning_alpha(const scenario::LearningConfig& learning) {
+  return {"learning.alpha", learning.alpha.initial, learning.alpha.decay, false};
+}
+
+Schedule learning_epsilon(const scenario::LearningConfig& learning) {
+  return {"learning.epsilon", learning.epsilon.initial, learning.epsilon.decay, true};
+}
+
 }  // namespace cfq::learning

@@ -313,7 +313,7 @@ void flow(Writer& w, const FlowConfig& f) {
 void learning(Writer& w, const LearningConfig& l) {
   w.key("learning");
   w.begin_map();
-  w.entry("algorithm", algorithm_name(l.algorithm));
+  w.entry("algorithm", std::string_view(l.algorithm));
   w.entry("gamma", l.gamma);
   w.key("time_unit");
   if (l.time_unit) {

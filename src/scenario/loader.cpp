@@ -12,6 +12,7 @@
 #include "cfq/discretisation/lattice.hpp"
 #include "cfq/discretisation/macro_states.hpp"
 #include "cfq/learning/compulsory_flow.hpp"
+#include "cfq/learning/learners.hpp"
 #include "cfq/scenario/maps.hpp"
 #include "cfq/scenario/occupancy_grid.hpp"
 #include "cfq/scenario/pgm.hpp"
@@ -338,7 +339,10 @@ LearningConfig read_learning(const Node* node) {
   LearningConfig l;
   if (node == nullptr) return l;
   MapReader reader(*node, "learning");
-  l.algorithm = reader.choice("algorithm", l.algorithm, algorithm_names);
+  if (const Node* algorithm = reader.optional("algorithm")) {
+    const std::vector<std::string_view> names = learning::learner_names();
+    l.algorithm = std::string(names[as_choice(*algorithm, "learning.algorithm", names)]);
+  }
   l.gamma = reader.number("gamma", l.gamma, half_open_unit);
   if (const Node* unit = reader.optional("time_unit");
       unit != nullptr && !(unit->is_scalar() && unit->scalar == "auto")) {

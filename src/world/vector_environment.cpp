@@ -59,8 +59,8 @@ VectorEnvironment::VectorEnvironment(std::shared_ptr<const Layout> layout, int c
     : layout_(std::move(layout)), ended_(static_cast<std::size_t>(std::max(count, 0)), 0) {
   if (count < 1) throw std::invalid_argument("num_envs must be at least 1, got " + std::to_string(count));
   if (threads < 0 || threads > scenario::max_threads) {
-    throw std::invalid_argument("threads must be in [0, " + std::to_string(scenario::max_threads) + "], got " +
-                                std::to_string(threads));
+    throw std::invalid_argument("threads must be in [0, " + std::to_string(scenario::max_threads) +
+                                "], got " + std::to_string(threads));
   }
   threads_ = threads == 0 ? omp_get_num_procs() : threads;
   threads_ = std::min(threads_, count);
@@ -91,12 +91,13 @@ void VectorEnvironment::step(const int* actions, StepBatch& out) {
   const int a_count = layout_->lattice().num_actions();
   for (int i = 0; i < n; ++i) {
     if (actions[i] < 0 || actions[i] >= a_count) {
-      throw std::out_of_range("action " + std::to_string(actions[i]) + " of environment " + std::to_string(i) +
-                              " is not in [0, " + std::to_string(a_count) + ")");
+      throw std::out_of_range("action " + std::to_string(actions[i]) + " of environment " +
+                              std::to_string(i) + " is not in [0, " + std::to_string(a_count) + ")");
     }
   }
   out.resize(n);
-#pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1)
+  // Dynamic: Box2D steps differ in cost (contacts, a reset), and a static split leaves a thread waiting.
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1) if (threads_ > 1)
   for (int i = 0; i < n; ++i) {
     if (ended_[i]) {
       put_reset(out, i, environments_[i]->reset());

@@ -51,7 +51,7 @@ variants:
   REQUIRE(again.size() == 2);
   CHECK(to_yaml(again) == text);
   CHECK(again[0].variant == "one");
-  CHECK(again[1].learning.algorithm == Algorithm::coarse_q);
+  CHECK(again[1].learning.algorithm == "coarse-q");
   CHECK(again[1].learning.epsilon.initial == 0.5);
   CHECK(again[0].start.points == original[0].start.points);
   CHECK(again[0].world.raster->occupied == original[0].world.raster->occupied);

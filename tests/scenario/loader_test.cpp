@@ -5,7 +5,6 @@
 #include "support/temp_dir.hpp"
 
 using Catch::Matchers::WithinAbs;
-using cfq::scenario::Algorithm;
 using cfq::scenario::Backend;
 using cfq::scenario::FlowSource;
 using cfq::scenario::Hold;
@@ -62,7 +61,7 @@ TEST_CASE("defaults are filled when only the required keys are given", "[scenari
   CHECK(s.reward.time_cost == 1.0);
   CHECK(s.reward.collision_cost == 0.0);
   CHECK(s.reward.goal_reward == 0.0);
-  CHECK(s.learning.algorithm == Algorithm::cfq);
+  CHECK(s.learning.algorithm == "cfq");
   CHECK(s.learning.gamma == 0.99);
   CHECK_FALSE(s.learning.time_unit.has_value());
   CHECK(s.learning.alpha.initial == 0.3);
@@ -207,7 +206,7 @@ output: {dir: out/full, plots: false}
   CHECK(s.reward.time_cost == 2.0);
   CHECK(s.reward.collision_cost == 3.0);
   CHECK(s.reward.goal_reward == 10.0);
-  CHECK(s.learning.algorithm == Algorithm::cfq_online);
+  CHECK(s.learning.algorithm == "cfq-online");
   CHECK(s.learning.gamma == 0.95);
   CHECK(s.learning.time_unit == 0.25);
   CHECK(s.learning.alpha.initial == 0.5);
@@ -270,16 +269,16 @@ variants:
   REQUIRE(all.size() == 2);
   CHECK(all[0].variant == "q-100");
   CHECK(all[0].name == "tiny");
-  CHECK(all[0].learning.algorithm == Algorithm::q);
+  CHECK(all[0].learning.algorithm == "q");
   CHECK(all[0].learning.gamma == 0.9);  // deep merge keeps the sibling key
   CHECK(all[1].variant == "cfq-36");
-  CHECK(all[1].learning.algorithm == Algorithm::cfq);
+  CHECK(all[1].learning.algorithm == "cfq");
   CHECK(all[1].macro_states.blocks_x == 5);
 
   const std::vector<Scenario> set =
       load_scenarios(file, {"learning.algorithm=coarse-q", "seed=9", "macro_states.uniform=[2, 2]"});
   for (const Scenario& s : set) {
-    CHECK(s.learning.algorithm == Algorithm::coarse_q);
+    CHECK(s.learning.algorithm == "coarse-q");
     CHECK(s.seed == 9);
     CHECK(s.macro_states.blocks_x == 2);
   }
@@ -407,7 +406,7 @@ TEST_CASE("the shipped house loads with its four learners", "[scenario][loader]"
   REQUIRE(all.size() == 4);
   CHECK(all[0].name == "house");
   CHECK(all[0].variant == "q-100x100");
-  CHECK(all[2].learning.algorithm == Algorithm::cfq);
+  CHECK(all[2].learning.algorithm == "cfq");
   CHECK(all[0].seed == 7);
   CHECK(all[0].world.walls.size() > 10);
   CHECK(all[0].goal.contains(Vec2(0.5, 9.5)));

@@ -17,6 +17,7 @@
 #include "cfq/scenario/loader.hpp"
 #include "cfq/world/box2d_world.hpp"
 #include "cfq/world/grid_world.hpp"
+#include "cfq/world/vector_environment.hpp"
 
 namespace {
 
@@ -226,6 +227,30 @@ void BM_ExactFlowLarge(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(learning::make_flow(layout, random));
 }
 
+// A vector environment of 8 Box2D houses (make_vec_env's C++ side, no Python): decisions per second over
+// threads, random actions; the ceiling of what Python can get from make_vec_env (docs/python.md).
+void BM_VectorEnvironment(benchmark::State& state) {
+  const auto layout = std::make_shared<const world::Layout>(house({}));
+  const int count = static_cast<int>(state.range(0));
+  world::VectorEnvironment environments(layout, count, static_cast<int>(state.range(1)));
+  world::StepBatch batch;
+  environments.reset(1, batch);
+  core::Random random(3);
+  std::vector<int> actions(static_cast<std::size_t>(count));
+  for (auto _ : state) {
+    for (int& a : actions) a = static_cast<int>(random.below(8));
+    environments.step(actions.data(), batch);
+  }
+  state.counters["decisions_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * count, benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BM_VectorEnvironment)
+    ->Args({8, 1})
+    ->Args({8, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0);
 BENCHMARK(BM_MinimalQLoop)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_GridQLearning)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_GridCoarseQ)->Unit(benchmark::kMillisecond)->MinTime(2.0);

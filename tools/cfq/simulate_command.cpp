@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cfq/experiment/recording_environment.hpp"
+#include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "commands.hpp"
@@ -66,7 +67,7 @@ void run_learnt(world::Environment& environment, const std::shared_ptr<const wor
                 const std::filesystem::path& dir, long long episodes, core::Random& random) {
   std::shared_ptr<const learning::CompulsoryFlow> flow;
   const auto& learning = layout->scenario().learning;
-  if (scenario::algorithm_traits(learning.algorithm).needs_precomputed_flow) {
+  if (learning::learner(learning.algorithm).traits.needs_precomputed_flow) {
     flow = std::make_shared<const learning::CompulsoryFlow>(learning::CompulsoryFlow::load(
         dir / "flow.txt", layout->lattice(), learning.flow.n_min, learning.cfq.pi_tf));
   }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cfq/experiment/run_record.hpp"
+#include "cfq/learning/learner.hpp"
 #include "cfq/scenario/config.hpp"
 
 namespace cfq::experiment {
@@ -30,6 +31,10 @@ struct RunnerOptions {
   std::function<void(const std::string&)> on_warning;  // called as a warning arises (also kept in the result)
   bool strict = false;  // refuse (std::invalid_argument) macro-states that violate C1-C3, before any work
   const std::atomic<bool>* stop = nullptr;  // set (by a signal handler) to stop after the runs under way
+  // The agent of a run of a variant whose learner is external (learning.algorithm: python), e.g. a Python
+  // class through cfq.run(agent=...); called from the runner's threads. Without it such a variant is refused
+  // before any work.
+  std::function<std::unique_ptr<learning::Agent>(const learning::AgentContext&, int run)> external_agent;
 };
 
 struct VariantResult {

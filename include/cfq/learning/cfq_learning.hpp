@@ -9,6 +9,7 @@
 #include "cfq/discretisation/macro_states.hpp"
 #include "cfq/learning/agent.hpp"
 #include "cfq/learning/compulsory_flow.hpp"
+#include "cfq/learning/learner.hpp"
 #include "cfq/learning/macro_action.hpp"
 #include "cfq/learning/schedule.hpp"
 
@@ -85,5 +86,10 @@ class CfqLearning final : public Agent {
   long long flow_decisions_ = 0;
   long long flow_outside_rtf_ = 0;
 };
+
+// learning.algorithm: cfq — off-line CFQ-Learning, the flow given before it starts (learning.flow.source);
+// cfq-online — on-line CFQ-Learning, the flow learnt from its own collisions (Section 5).
+[[nodiscard]] Learner cfq_learner();
+[[nodiscard]] Learner cfq_online_learner();
 
 }  // namespace cfq::learning

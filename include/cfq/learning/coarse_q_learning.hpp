@@ -8,6 +8,7 @@
 
 #include "cfq/discretisation/macro_states.hpp"
 #include "cfq/learning/agent.hpp"
+#include "cfq/learning/learner.hpp"
 #include "cfq/learning/macro_action.hpp"
 #include "cfq/learning/schedule.hpp"
 
@@ -39,5 +40,8 @@ class CoarseQLearning final : public Agent {
   Schedule alpha_;
   Schedule epsilon_;
 };
+
+// learning.algorithm: coarse-q — Q-learning on M with macro actions, no compulsory flow.
+[[nodiscard]] Learner coarse_q_learner();
 
 }  // namespace cfq::learning

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cfq/learning/agent.hpp"
+#include "cfq/learning/learner.hpp"
 
 namespace cfq::learning {
 
@@ -35,5 +36,8 @@ class Planner final : public Agent {
   int lookahead_;
   std::vector<double> distance_;
 };
+
+// learning.algorithm: planner — the shortest way on the map, followed with look-ahead; learns nothing.
+[[nodiscard]] Learner planner_learner();
 
 }  // namespace cfq::learning

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "cfq/learning/agent.hpp"
+#include "cfq/learning/learner.hpp"
 #include "cfq/learning/q_table.hpp"
 #include "cfq/learning/schedule.hpp"
 
@@ -40,5 +41,8 @@ class QLearning final : public Agent {
   Schedule alpha_;
   Schedule epsilon_;
 };
+
+// learning.algorithm: q — Q-learning on S, the baseline of Section 5.
+[[nodiscard]] Learner q_learning_learner();
 
 }  // namespace cfq::learning

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "cfq/scenario/config.hpp"
+
 namespace cfq::learning {
 
 class Schedule {
@@ -23,5 +25,9 @@ class Schedule {
   double initial_;
   double decay_;
 };
+
+// A scenario's learning.alpha and learning.epsilon as schedules.
+[[nodiscard]] Schedule learning_alpha(const scenario::LearningConfig& learning);
+[[nodiscard]] Schedule learning_epsilon(const scenario::LearningConfig& learning);
 
 }  // namespace cfq::learning

@@ -186,29 +186,6 @@ struct ScheduleConfig {
   double decay = 1.0;
 };
 
-enum class Algorithm { q, coarse_q, cfq, cfq_online, planner };
-// The names of the algorithms in the format, in the enum's order.
-inline constexpr std::array<std::string_view, 5> algorithm_names{"q", "coarse-q", "cfq", "cfq-online",
-                                                                 "planner"};
-[[nodiscard]] constexpr std::string_view algorithm_name(Algorithm algorithm) {
-  return name_of(algorithm_names, algorithm);
-}
-// What the layers around a learner need to know of it, so that they ask instead of comparing names.
-struct AlgorithmTraits {
-  bool tables_on_macro_states;  // its Q table is over M (else over S, or it has none)
-  bool needs_precomputed_flow;  // it is given N_TF before it starts (learning.flow.source)
-};
-// In the enum's order, beside algorithm_names.
-inline constexpr std::array<AlgorithmTraits, 5> algorithm_traits_table{{
-    {false, false},  // q
-    {true, false},   // coarse-q
-    {true, true},    // cfq
-    {true, false},   // cfq-online: learns its flow itself
-    {false, false},  // planner
-}};
-[[nodiscard]] constexpr const AlgorithmTraits& algorithm_traits(Algorithm algorithm) {
-  return algorithm_traits_table[static_cast<std::size_t>(algorithm)];
-}
 enum class FlowSource { exact, learn, file };
 inline constexpr std::array<std::string_view, 3> flow_source_names{"exact", "learn", "file"};
 
@@ -238,7 +215,7 @@ struct CfqConfig {
 };
 
 struct LearningConfig {
-  Algorithm algorithm = Algorithm::cfq;
+  std::string algorithm = "cfq";    // a registered learner's name (learning/learners.hpp)
   double gamma = 0.99;              // per time unit
   std::optional<double> time_unit;  // s; empty = auto (cell size / speed; grid world: one step)
   ScheduleConfig alpha{0.3, 0.9999};

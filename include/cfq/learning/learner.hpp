@@ -1,0 +1,40 @@
+// What a learner is to the layers around it: a name (the value of learning.algorithm), its traits, and a
+// factory. The loader, the runner, the outputs and `cfq simulate` ask a learner's traits instead of comparing
+// names; a new learner is its own files plus one line in learning/learners.cpp.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string_view>
+
+#include "cfq/discretisation/macro_states.hpp"
+#include "cfq/learning/agent.hpp"
+#include "cfq/learning/compulsory_flow.hpp"
+#include "cfq/world/layout.hpp"
+
+namespace cfq::learning {
+
+// What one environment shares with every learner built on it.
+struct AgentContext {
+  std::shared_ptr<const world::Layout> layout;
+  std::shared_ptr<const discretisation::MacroStates> macro_states;
+  std::shared_ptr<const CompulsoryFlow> flow;  // when needs_precomputed_flow: computed once per environment
+};
+
+struct LearnerTraits {
+  bool tables_on_macro_states = false;  // its Q table is over M (else over S, or it has none)
+  bool needs_precomputed_flow = false;  // it is given N_TF before it starts (learning.flow.source)
+  bool writes_tables = true;  // save_tables writes q.txt (and flow.txt): cell maps and replays exist
+  bool external = false;      // supplied at run time by the caller (a Python class, cfq.run(agent=))
+};
+
+using LearnerFactory = std::function<std::unique_ptr<Agent>(const AgentContext&)>;
+
+struct Learner {
+  std::string_view name;     // learning.algorithm's value
+  std::string_view summary;  // one line for --help and the docs
+  LearnerTraits traits;
+  LearnerFactory make;
+};
+
+}  // namespace cfq::learning
