@@ -2,8 +2,9 @@
 environments stepped in C++, and cfq's experiments, flows and optima as numpy arrays (docs/python.md)."""
 
 from . import _cfq
+from .agent import Agent
 from .env import CfqEnv, load_scenario, make_env
 from .vector import CfqVectorEnv, make_vec_env
 from .experiment import exact_flow, optimum, run
 
-__all__ = ["CfqEnv", "CfqVectorEnv", "exact_flow", "load_scenario", "make_env", "make_vec_env", "optimum", "run"]
+__all__ = ["Agent", "CfqEnv", "CfqVectorEnv", "exact_flow", "load_scenario", "make_env", "make_vec_env", "optimum", "run"]
