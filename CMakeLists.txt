@@ -57,7 +57,9 @@ if(CFQ_PYTHON)
   find_package(pybind11 CONFIG QUIET)
   if(Python_FOUND AND pybind11_FOUND)
     set(CFQ_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/cfq)
-    set(CFQ_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Where cmake --install puts the cfq package")
+    # Debian's python3 reads PREFIX/lib/python3.X/dist-packages for /usr/local (the default prefix) and /usr.
+    set(CFQ_PYTHON_INSTALL_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages
+        CACHE STRING "Where cmake --install puts the cfq package, below the prefix")
     add_subdirectory(python)
     set(CFQ_PYTHON_BUILT ON)
   else()

@@ -103,6 +103,12 @@ set_tests_properties(cli.simulate.learnt PROPERTIES DEPENDS cli.run.small)
 add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check.sh ${PROJECT_BINARY_DIR}
                                            ${PROJECT_SOURCE_DIR})
 set_tests_properties(install.find_package PROPERTIES PASS_REGULAR_EXPRESSION "cells 10000")
+if(CFQ_PYTHON_BUILT)
+  add_test(NAME install.python COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check.sh ${PROJECT_BINARY_DIR}
+                                       ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install.python PROPERTIES ENVIRONMENT "CFQ_PYTHON_INSTALL_DIR=${CFQ_PYTHON_INSTALL_DIR}"
+                       PASS_REGULAR_EXPRESSION "installed python module: cfq.make_env ok, observation \\(4,\\)")
+endif()
 
 # 60 s of libFuzzer over the input readers, in its own clang build below this one (docs/reliability.md).
 if(CFQ_FUZZ_SMOKE)

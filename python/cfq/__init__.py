@@ -5,6 +5,6 @@ from . import _cfq
 from .agent import Agent
 from .env import CfqEnv, load_scenario, make_env
 from .vector import CfqVectorEnv, make_vec_env
-from .experiment import exact_flow, optimum, run
+from .experiment import exact_flow, optimum, run, tables
 
-__all__ = ["Agent", "CfqEnv", "CfqVectorEnv", "exact_flow", "load_scenario", "make_env", "make_vec_env", "optimum", "run"]
+__all__ = ["Agent", "CfqEnv", "CfqVectorEnv", "exact_flow", "load_scenario", "make_env", "make_vec_env", "optimum", "run", "tables"]

@@ -33,3 +33,10 @@ def optimum(scenario):
 
 def _scenario(scenario):
     return load_scenario(scenario) if isinstance(scenario, (str, os.PathLike)) else scenario
+
+
+def tables(out, variant):
+    """The tables of `variant`'s first run in output directory `out` (written by cfq run or cfq.run with
+    out=): {"on": "S" or "M", "q": the Q table, "n_tf": N_TF for CFQ}, numpy arrays over the loaded tables'
+    own memory (no copy)."""
+    return _cfq.tables(os.fspath(out), variant)

@@ -20,6 +20,8 @@
 #include "cfq/experiment/outputs.hpp"
 #include "cfq/experiment/runner.hpp"
 #include "cfq/learning/flow_learning.hpp"
+#include "cfq/learning/learners.hpp"
+#include "cfq/learning/q_table.hpp"
 #include "cfq/learning/value_iteration.hpp"
 #include "cfq/scenario/emit.hpp"
 #include "cfq/scenario/error.hpp"
@@ -258,8 +260,8 @@ class VectorWorld {
 // Every call into Python holds the GIL, taken for a whole episode: runs in several threads take turns.
 class PythonAgent final : public learning::Agent {
  public:
-  PythonAgent(py::object instance, std::string observation, std::shared_ptr<const discretisation::MacroStates> macro,
-              std::string label)
+  PythonAgent(py::object instance, std::string observation,
+              std::shared_ptr<const discretisation::MacroStates> macro, std::string label)
       : instance_(std::move(instance)),
         observation_(std::move(observation)),
         macro_states_(std::move(macro)),
@@ -336,7 +338,8 @@ class PythonAgent final : public learning::Agent {
         learning::record(stats, step);
         py::object next = observe(step.observation);
         py::dict next_details = info(step);
-        if (learn) update(observation, action, step.reward, next, step.terminated, step.truncated, next_details);
+        if (learn)
+          update(observation, action, step.reward, next, step.terminated, step.truncated, next_details);
         if (step.terminated || step.truncated) return stats;
         observation = std::move(next);
         details = std::move(next_details);
@@ -388,8 +391,8 @@ py::object agent_class(const py::object& agents, const std::string& variant) {
   return agents;
 }
 
-std::unique_ptr<learning::Agent> make_python_agent(const py::object& agents, const learning::AgentContext& context,
-                                                   int run) {
+std::unique_ptr<learning::Agent> make_python_agent(const py::object& agents,
+                                                   const learning::AgentContext& context, int run) {
   py::gil_scoped_acquire gil;
   const scenario::Scenario& s = context.layout->scenario();
   const py::object cls = agent_class(agents, s.variant);
@@ -401,9 +404,11 @@ std::unique_ptr<learning::Agent> make_python_agent(const py::object& agents, con
     py::object instance = cls(agent_spec(context, run), rng);
     std::string observation = py::str(py::getattr(instance, "observation", py::str("position")));
     if (observation != "position" && observation != "cell" && observation != "macro") {
-      throw std::invalid_argument(label + ".observation must be position, cell or macro, got '" + observation + "'");
+      throw std::invalid_argument(label + ".observation must be position, cell or macro, got '" +
+                                  observation + "'");
     }
-    return std::make_unique<PythonAgent>(std::move(instance), std::move(observation), context.macro_states, label);
+    return std::make_unique<PythonAgent>(std::move(instance), std::move(observation), context.macro_states,
+                                         label);
   } catch (py::error_already_set& e) {
     throw std::runtime_error(label + ": " + e.what());
   }
@@ -514,20 +519,49 @@ py::dict run(const std::string& path, std::optional<int> runs, std::optional<lon
   return d;
 }
 
+// A row-major table as a numpy array over its own memory, without a copy: the array owns the table.
+py::array_t<double> table_array(learning::QTable table) {
+  auto owned = std::make_unique<learning::QTable>(std::move(table));
+  const auto rows = static_cast<py::ssize_t>(owned->rows());
+  const auto cols = static_cast<py::ssize_t>(owned->cols());
+  double* data = owned->data();
+  const py::capsule free_table(owned.release(), [](void* p) { delete static_cast<learning::QTable*>(p); });
+  return py::array_t<double>(
+      {rows, cols},
+      {cols * static_cast<py::ssize_t>(sizeof(double)), static_cast<py::ssize_t>(sizeof(double))}, data,
+      free_table);
+}
+
 py::tuple exact_flow(const scenario::Scenario& s) {
   learning::CompulsoryFlow flow = [&] {
     py::gil_scoped_release release;
     const world::Layout layout(s);
     return learning::exact_flow(layout, s.learning.flow, s.learning.cfq.pi_tf);
   }();
-  const int n = flow.num_states(), a = flow.num_actions();
-  py::array_t<double> values({n, a});
-  py::array_t<bool> rtf(n);
-  for (int c = 0; c < n; ++c) {
-    for (int k = 0; k < a; ++k) values.mutable_at(c, k) = flow.n_tf(c, k);
-    rtf.mutable_at(c) = flow.in_rtf(c);
+  py::array_t<bool> rtf(flow.num_states());
+  for (int c = 0; c < flow.num_states(); ++c) rtf.mutable_at(c) = flow.in_rtf(c);
+  return py::make_tuple(table_array(flow.table()), rtf);
+}
+
+// The tables a run wrote of a variant's first run (OUT/tables/VARIANT): Q over S or M, and N_TF for CFQ.
+py::dict tables(const std::filesystem::path& out, const std::string& variant) {
+  const std::filesystem::path dir = out / "tables" / experiment::file_name(variant);
+  const std::vector<scenario::Scenario> loaded = scenario::load_scenarios(dir / "scenario.yaml");
+  const scenario::Scenario& s = loaded.front();
+  const learning::Learner& learner = learning::learner(s.learning.algorithm);
+  const Space space(s);
+  const auto& lattice = space.layout->lattice();
+  const bool on_macro = learner.traits.tables_on_macro_states;
+  py::dict d;
+  d["on"] = on_macro ? "M" : "S";
+  d["q"] = table_array(learning::load_table("q", on_macro ? space.macro_states->count() : lattice.num_cells(),
+                                            lattice.num_actions(), dir / "q.txt"));
+  if (std::filesystem::exists(dir / "flow.txt")) {
+    learning::CompulsoryFlow flow(lattice, s.learning.flow.n_min, s.learning.cfq.pi_tf);
+    flow.load_values(dir / "flow.txt");
+    d["n_tf"] = table_array(flow.table());
   }
-  return py::make_tuple(values, rtf);
+  return d;
 }
 
 py::dict optimum(const scenario::Scenario& s) {
@@ -570,10 +604,11 @@ PYBIND11_MODULE(_cfq, m) {
       .def("to_yaml", [](const scenario::Scenario& s) { return scenario::to_yaml(s); })
       .def("__repr__",
            [](const scenario::Scenario& s) { return "<cfq.Scenario " + s.name + "/" + s.variant + ">"; });
-  m.def("load_scenarios", &load, py::arg("path"), py::arg("overrides") = std::vector<std::string>{});
+  m.def("load_scenarios", &load, py::arg("path"), py::arg("overrides") = std::vector<std::string>{},
+        py::call_guard<py::gil_scoped_release>());
 
   py::class_<World>(m, "World")
-      .def(py::init<const scenario::Scenario&>())
+      .def(py::init<const scenario::Scenario&>(), py::call_guard<py::gil_scoped_release>())
       .def("reset", &World::reset, py::arg("seed") = py::none())
       .def("step", &World::step)
       .def("macro_state_of", &World::macro_state_of)
@@ -582,7 +617,8 @@ PYBIND11_MODULE(_cfq, m) {
 
   py::class_<VectorWorld>(m, "VectorWorld")
       .def(py::init<const scenario::Scenario&, int, int, const std::string&>(), py::arg("scenario"),
-           py::arg("num_envs"), py::arg("threads") = 0, py::arg("observation") = "position")
+           py::arg("num_envs"), py::arg("threads") = 0, py::arg("observation") = "position",
+           py::call_guard<py::gil_scoped_release>())
       .def("reset", &VectorWorld::reset, py::arg("seed") = py::none())
       .def("step", &VectorWorld::step)
       .def_property_readonly("num_envs", &VectorWorld::count)
@@ -594,4 +630,5 @@ PYBIND11_MODULE(_cfq, m) {
         py::arg("out") = py::none(), py::arg("resume") = false, py::arg("agent") = py::none());
   m.def("exact_flow", &exact_flow, py::arg("scenario"));
   m.def("optimum", &optimum, py::arg("scenario"));
+  m.def("tables", &tables, py::arg("out"), py::arg("variant"));
 }

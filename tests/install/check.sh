@@ -10,3 +10,11 @@ cmake --install "$build" --prefix "$work/prefix" > /dev/null
 cmake -S "$source/tests/install/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
 cmake --build "$work/consumer" > /dev/null
 "$work/consumer/consumer" "$source/scenarios/house/base.yaml"
+# The Python package, where cmake --install put it for Debian's python3 (when the module was built).
+if [ -n "${CFQ_PYTHON_INSTALL_DIR:-}" ]; then
+  PYTHONPATH="$work/prefix/$CFQ_PYTHON_INSTALL_DIR" /usr/bin/python3 -c "
+import cfq
+env = cfq.make_env('$source/scenarios/house/base.yaml')
+obs, info = env.reset(seed=0)
+print('installed python module: cfq.make_env ok, observation', obs.shape)"
+fi

@@ -64,3 +64,16 @@ def test_exact_flow_and_optimum():
     assert 0.05 < r_tf.mean() < 0.6
     optimum = cfq.optimum(scenario)
     assert optimum["steps"].shape == (10000,) and optimum["mean_from_starts"] > 10
+
+
+def test_tables_of_a_run_as_arrays(tmp_path):
+    cfq.run(SCENARIO, runs=1, episodes=30, overrides=SETTINGS + ["output.plots=false"], out=tmp_path)
+    cfq16 = cfq.tables(tmp_path, "cfq-16")
+    assert cfq16["on"] == "M" and cfq16["q"].shape == (16, 8) and cfq16["n_tf"].shape == (10000, 8)
+    assert cfq16["q"].flags["OWNDATA"] is False  # a view over the loaded table, not a copy
+    assert np.any(cfq16["q"] != 0.0)  # it learnt something
+    q = cfq.tables(tmp_path, "q-100x100")
+    assert q["on"] == "S" and q["q"].shape == (10000, 8) and "n_tf" not in q
+    # The file's numbers, read back exactly.
+    lines = (tmp_path / "tables" / "cfq-16" / "q.txt").read_text().split("\n")
+    assert [float(v) for v in lines[1].split()] == list(cfq16["q"][0])

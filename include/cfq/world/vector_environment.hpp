@@ -47,7 +47,8 @@ class VectorEnvironment {
 
   // Starts an episode in every environment; with a seed, environment i is reseeded with seed + i first (as
   // Gymnasium's vector reset(seed=...)); the first reset without one seeds environment i from the scenario's
-  // seed and i, later ones continue each stream. Fills `out` with the first observations (reset set, flags clear).
+  // seed and i, later ones continue each stream. Fills `out` with the first observations (reset set, flags
+  // clear).
   void reset(std::optional<std::uint64_t> seed, StepBatch& out);
   // One decision in every environment; actions has count() entries. Throws std::out_of_range, before any
   // environment moves, when an action is outside [0, |A|).
