@@ -296,7 +296,7 @@ class PythonAgent final : public learning::Agent {
     d[1] = static_cast<float>(o.position.y());
     d[2] = static_cast<float>(o.velocity.x());
     d[3] = static_cast<float>(o.velocity.y());
-    return std::move(a);
+    return a;
   }
 
   py::dict info(const world::StepResult& r) const {
