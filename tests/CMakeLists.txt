@@ -55,7 +55,7 @@ cfq_cli_test(unknown_subcommand 2 "^cfq: unknown subcommand 'frobnicate' \\(one 
              frobnicate)
 cfq_cli_test(run.warns_on_constraints 0 "cfq: warning: variant cfq-16: its macro-states violate C1 \\(m7: its free cells are split into 2 parts\\)"
              run ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]" --set physics.backend=grid --runs 1 --episodes 2
-             --no-plots --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/run-warns)
+             --no-plots --quiet --force --out ${CMAKE_CURRENT_BINARY_DIR}/run-warns)
 cfq_cli_test(run.strict 2 "^cfq: --strict: variant coarse-q-16: its macro-states violate C1"
              run ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]" --strict --out ${CMAKE_CURRENT_BINARY_DIR}/run-strict)
 # From an empty output folder, so that the Best-Q run is computed (a kept one is reused and not counted).
@@ -68,6 +68,13 @@ cfq_cli_test(simulate.bad_constant 2 "^cfq: --policy constant:abc: the action mu
 cfq_cli_test(run.unwritable_out 3 "^cfq: cannot use '/proc/cfq-no-such-folder/runs/q-100x100': No such file or directory$"
              run ${SCENARIOS}/house.yaml --runs 1 --episodes 2 --no-plots --quiet --set physics.backend=grid
              --out /proc/cfq-no-such-folder)
+# Results are never replaced silently: a second run into the same folder is refused without --resume or --force.
+add_test(NAME cli.run.refuses_results
+         COMMAND bash ${EXPECT} 2 "^cfq: output directory '.*/run-twice' already holds results: --resume continues them, --force replaces them$" bash -c
+                 "rm -rf \"$1\" && \"$0\" run \"$2\" --runs 1 --episodes 5 --set physics.backend=grid --no-plots --quiet --out \"$1\" && exec \"$0\" run \"$2\" --runs 1 --episodes 5 --set physics.backend=grid --no-plots --quiet --out \"$1\""
+                 ${CFQ} ${CMAKE_CURRENT_BINARY_DIR}/run-twice ${SCENARIOS}/house.yaml)
+cfq_cli_test(run.force_excludes_resume 2 "^cfq: --resume excludes --force \\(cfq --help\\)$"
+             run ${SCENARIOS}/house.yaml --force --resume)
 cfq_cli_test(version 0 "^cfq [0-9]+\\.[0-9]+\\.[0-9]+$" --version)
 cfq_cli_test(threads_cap 2 "^cfq: --threads: Value 100000 not in range 0 to 1024 \\(cfq --help\\)$"
              run ${SCENARIOS}/house.yaml --threads 100000)
@@ -90,11 +97,11 @@ cfq_cli_test(flow 0 "wrote .*flow/flow.txt, n_tf_mean.csv, r_tf.csv: [0-9]+ of 8
              flow ${SCENARIOS}/house.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/flow)
 cfq_cli_test(run.small 0 "figures/curves.png"
              run ${SCENARIOS}/house.yaml --runs 2 --episodes 300 --threads 2 --quiet --set physics.backend=grid
-             --out ${CMAKE_CURRENT_BINARY_DIR}/run-small)
+             --force --out ${CMAKE_CURRENT_BINARY_DIR}/run-small)
 cfq_cli_test(compare 0 "compare.png"
              compare ${SCENARIOS}/slippery/normal.yaml ${SCENARIOS}/slippery/oil.yaml --runs 1 --episodes 4 --quiet
              --set experiment.block=2 --set experiment.final_window=2 --set experiment.max_steps=3000
-             --out ${CMAKE_CURRENT_BINARY_DIR}/compare)
+             --force --out ${CMAKE_CURRENT_BINARY_DIR}/compare)
 cfq_cli_test(simulate.learnt 0 "wrote .*learnt.csv: 2 episodes, [0-9]+ decisions, 2 reached the goal"
              simulate ${CMAKE_CURRENT_BINARY_DIR}/run-small/tables/cfq-16/scenario.yaml
              --policy ${CMAKE_CURRENT_BINARY_DIR}/run-small/tables/cfq-16 --episodes 2

@@ -6,17 +6,19 @@ from . import _cfq
 from .env import load_scenario, overrides_list
 
 
-def run(path, runs=None, episodes=None, threads=None, overrides=None, out=None, resume=False, agent=None):
+def run(path, runs=None, episodes=None, threads=None, overrides=None, out=None, resume=False, force=False,
+        agent=None):
     """Runs the experiment of scenario file `path` as `cfq run` does (with `out`, the same files in `out`) and
     returns {"curves": {variant: {"block_end_episode", "steps", "time_s", "return", "collisions"}},
     "summary": {variant: final means and standard errors, optimum}, "warnings", "threads", "wall_seconds",
-    "out"}; a curve array is runs x blocks.
+    "out"}; a curve array is runs x blocks. An `out` that already holds results is refused (ValueError) unless
+    resume=True (continue them) or force=True (replace them), as cfq run does.
 
     `agent`: a class following cfq.Agent (or a dict variant name -> class) for the variants whose
     learning.algorithm is python; each run makes one instance, cfq's runner runs it on cfq's worlds with the
     run's seeds, beside cfq's own learners."""
     return _cfq.run(str(path), runs, episodes, threads, overrides_list(overrides),
-                    None if out is None else os.fspath(out), bool(resume), agent)
+                    None if out is None else os.fspath(out), bool(resume), bool(force), agent)
 
 
 def exact_flow(scenario):

@@ -470,7 +470,7 @@ py::dict final_stats(const experiment::VariantResult& v) {
 
 py::dict run(const std::string& path, std::optional<int> runs, std::optional<long long> episodes,
              std::optional<int> threads, const std::vector<std::string>& overrides,
-             std::optional<std::filesystem::path> out, bool resume, const py::object& agents) {
+             std::optional<std::filesystem::path> out, bool resume, bool force, const py::object& agents) {
   std::vector<std::string> all = overrides;
   if (runs) all.push_back("experiment.runs=" + std::to_string(*runs));
   if (episodes) all.push_back("experiment.episodes=" + std::to_string(*episodes));
@@ -485,6 +485,7 @@ py::dict run(const std::string& path, std::optional<int> runs, std::optional<lon
                            std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
   options.threads = threads.value_or(0);
   options.resume = resume;
+  options.force = force;
   std::vector<std::string> warnings;
   options.on_warning = [&](const std::string& w) { warnings.push_back(w); };
   if (!agents.is_none()) {
@@ -627,7 +628,8 @@ PYBIND11_MODULE(_cfq, m) {
 
   m.def("run", &run, py::arg("path"), py::arg("runs") = py::none(), py::arg("episodes") = py::none(),
         py::arg("threads") = py::none(), py::arg("overrides") = std::vector<std::string>{},
-        py::arg("out") = py::none(), py::arg("resume") = false, py::arg("agent") = py::none());
+        py::arg("out") = py::none(), py::arg("resume") = false, py::arg("force") = false,
+        py::arg("agent") = py::none());
   m.def("exact_flow", &exact_flow, py::arg("scenario"));
   m.def("optimum", &optimum, py::arg("scenario"));
   m.def("tables", &tables, py::arg("out"), py::arg("variant"));

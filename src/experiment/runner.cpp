@@ -197,9 +197,24 @@ std::string file_name(const std::string& variant) {
   return name.empty() || name[0] == '.' ? "_" + name : name;
 }
 
+bool holds_results(const std::filesystem::path& out) {
+  std::error_code error;
+  if (std::filesystem::exists(out / "curves.csv", error) ||
+      std::filesystem::exists(out / "summary.json", error))
+    return true;
+  const std::filesystem::path runs = out / "runs";
+  if (!std::filesystem::is_directory(runs, error)) return false;
+  for (const auto& variant : std::filesystem::directory_iterator(runs, error)) {
+    if (variant.is_directory() && !std::filesystem::is_empty(variant.path(), error)) return true;
+  }
+  return false;
+}
+
 ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
                                 const RunnerOptions& options) {
   const auto started = Clock::now();
+  // Results are never replaced silently (the README's third example used to replace the first's).
+  if (!options.resume && !options.force && holds_results(options.out)) throw OutputExists(options.out);
   ExperimentResult result;
   int threads =
       options.threads > 0 ? options.threads : (variants.empty() ? 0 : variants.front().experiment.threads);
@@ -227,6 +242,15 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
     }
     shared.push_back(prepare_space(variant));
     check_macro_constraints(variant, shared.back(), options.strict, warn);
+  }
+  // A final window longer than the run is the whole run: said once, not left for the user to find.
+  for (const scenario::Scenario& variant : variants) {
+    if (variant.experiment.episodes >= variant.experiment.final_window) continue;
+    warn("experiment.episodes (" + std::to_string(variant.experiment.episodes) +
+         ") is below experiment.final_window (" + std::to_string(variant.experiment.final_window) +
+         "): the final statistics are over the last " + std::to_string(variant.experiment.episodes) +
+         " episodes, the whole run");
+    break;
   }
   for (int v = 0; v < static_cast<int>(variants.size()); ++v) {
     const scenario::Scenario& variant = variants[v];

@@ -202,3 +202,30 @@ TEST_CASE("a corrupt Best-Q record is reported and redone, and the outputs end a
   CHECK_THAT(resumed.warnings[1], Catch::Contains("it is the record of run 2, not of run 1"));
   CHECK(untimed_summary(dir.path() / "whole").dump() == summary);
 }
+
+TEST_CASE("an output folder that holds results is refused without resume or force", "[experiment][runner]") {
+  test::TempDir dir;
+  const auto variants = small_experiment({"experiment.runs=1", "experiment.episodes=20"});
+  (void)run(variants, dir.path() / "out", 2);
+  CHECK(experiment::holds_results(dir.path() / "out"));
+  CHECK_FALSE(experiment::holds_results(dir.path() / "empty"));
+  CHECK_THROWS_MATCHES(
+      run(variants, dir.path() / "out", 2), experiment::OutputExists,
+      Catch::Message("output directory '" + (dir.path() / "out").string() +
+                     "' already holds results: --resume continues them, --force replaces them"));
+  CHECK(run(variants, dir.path() / "out", 2, true).runs_resumed == 4);
+  experiment::RunnerOptions options;
+  options.out = dir.path() / "out";
+  options.force = true;
+  CHECK(experiment::run_experiment(variants, options).runs_resumed == 0);
+}
+
+TEST_CASE("a final window longer than the run is said once", "[experiment][runner]") {
+  test::TempDir dir;
+  const auto result = run(small_experiment({"experiment.runs=1", "experiment.episodes=20"}), dir.path(), 2);
+  REQUIRE(result.warnings.size() == 1);  // four variants, one line
+  CHECK(result.warnings[0] ==
+        "experiment.episodes (20) is below experiment.final_window (30): the final statistics are over the "
+        "last 20 "
+        "episodes, the whole run");
+}

@@ -70,7 +70,10 @@ void add_experiment_options(CLI::App& command, ExperimentOptions& options) {
       ->check(CLI::PositiveNumber);
   command.add_option("--threads", options.threads, "threads (0: experiment.threads; there 0 = all cores)")
       ->check(CLI::Range(0, scenario::max_threads));
-  command.add_flag("--resume", options.resume, "keep the completed runs already in the output directory");
+  CLI::Option* resume =
+      command.add_flag("--resume", options.resume, "keep the completed runs already in the output directory");
+  command.add_flag("--force", options.force, "replace the results already in the output directory")
+      ->excludes(resume);
   command.add_flag("--no-plots", options.no_plots, "do not draw the figures");
   command.add_flag("--quiet", options.quiet, "no progress on stderr");
   command.add_flag("--strict", options.strict,
@@ -94,6 +97,7 @@ std::optional<FileRun> run_file(const std::string& file, const std::filesystem::
   runner.out = run.out;
   runner.threads = options.threads;
   runner.resume = options.resume;
+  runner.force = options.force;
   runner.stop = &stop_requested;
   runner.strict = options.strict;
   runner.on_warning = [](const std::string& warning) { std::cerr << "cfq: warning: " << warning << "\n"; };

@@ -19,6 +19,7 @@ struct ExperimentOptions {
   long long episodes = 0;
   int threads = 0;
   bool resume = false;
+  bool force = false;
   bool no_plots = false;
   bool quiet = false;
   bool strict = false;  // refuse variants whose macro-states violate C1-C3

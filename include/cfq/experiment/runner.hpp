@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "cfq/experiment/run_record.hpp"
@@ -14,6 +15,14 @@
 #include "cfq/scenario/config.hpp"
 
 namespace cfq::experiment {
+
+// An output directory that already holds results, without --resume or --force (exit 2 in the CLI).
+class OutputExists : public std::invalid_argument {
+ public:
+  explicit OutputExists(const std::filesystem::path& out)
+      : std::invalid_argument("output directory '" + out.string() +
+                              "' already holds results: --resume continues them, --force replaces them") {}
+};
 
 struct Progress {
   long long episodes_done = 0;
@@ -27,6 +36,8 @@ struct RunnerOptions {
   int threads = 0;      // 0 = experiment.threads of the first variant, and 0 there = all cores; at most
                         // scenario::max_threads
   bool resume = false;  // keep the run records already in `out` (of the same configuration)
+  bool force =
+      false;  // replace the results already in `out`; without it or `resume`, such an `out` is refused
   std::function<void(const Progress&)> on_progress;  // called from one thread at a time, a few times a second
   std::function<void(const std::string&)> on_warning;  // called as a warning arises (also kept in the result)
   bool strict = false;  // refuse (std::invalid_argument) macro-states that violate C1-C3, before any work
@@ -71,6 +82,10 @@ struct ExperimentResult {
 // The variant's name as a file name.
 [[nodiscard]] std::string file_name(const std::string& variant);
 
+// True when `out` holds the results of an experiment: curves.csv, summary.json or run records.
+[[nodiscard]] bool holds_results(const std::filesystem::path& out);
+
+// Throws OutputExists when `out` holds results and neither `resume` nor `force` is set.
 [[nodiscard]] ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
                                               const RunnerOptions& options);
 
