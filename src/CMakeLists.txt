@@ -28,8 +28,11 @@ add_library(cfq
   core/read_file.cpp
   experiment/best_q_record.cpp
   experiment/comparison.cpp
+  experiment/execute.cpp
   experiment/flow_maps.cpp
   experiment/outputs.cpp
+  experiment/persist.cpp
+  experiment/plan.cpp
   experiment/recording_environment.cpp
   experiment/run_record.cpp
   experiment/runner.cpp

@@ -54,8 +54,7 @@ bool read_means(std::istream& in, EpisodeMeans& m) {
 
 }  // namespace
 
-void save_record(const RunRecord& record, std::uint64_t fingerprint, int run,
-                 const std::filesystem::path& file) {
+std::string record_text(const RunRecord& record, std::uint64_t fingerprint, int run) {
   std::ostringstream body;
   body.precision(17);
   for (const BlockMeans& b : record.blocks) {
@@ -71,7 +70,12 @@ void save_record(const RunRecord& record, std::uint64_t fingerprint, int run,
   out << "cfq-run 2 " << fingerprint << ' ' << run << ' ' << record.decisions << ' ' << record.blocks.size()
       << ' ' << core::fnv1a(text) << '\n'
       << text;
-  core::write_file_atomically(file, out.str());
+  return out.str();
+}
+
+void save_record(const RunRecord& record, std::uint64_t fingerprint, int run,
+                 const std::filesystem::path& file) {
+  core::write_file_atomically(file, record_text(record, fingerprint, run));
 }
 
 LoadedRecord load_record(std::uint64_t fingerprint, int run, const std::filesystem::path& file) {
@@ -85,6 +89,16 @@ LoadedRecord load_record(std::uint64_t fingerprint, int run, const std::filesyst
     loaded.problem = e.what();
     return loaded;
   }
+  try {
+    return parse_record(fingerprint, run, bytes);
+  } catch (const std::runtime_error&) {
+    throw std::runtime_error("'" + file.string() +
+                             "' was written with another configuration; run without --resume to start over");
+  }
+}
+
+LoadedRecord parse_record(std::uint64_t fingerprint, int run, const std::string& bytes) {
+  LoadedRecord loaded;
   const std::size_t header_end = bytes.find('\n');
   std::istringstream header(bytes.substr(0, header_end));
   std::string magic;
@@ -100,10 +114,7 @@ LoadedRecord load_record(std::uint64_t fingerprint, int run, const std::filesyst
     return loaded;
   }
   // A foreign record is the user's to keep or remove: refused, not redone.
-  if (saved != fingerprint) {
-    throw std::runtime_error("'" + file.string() +
-                             "' was written with another configuration; run without --resume to start over");
-  }
+  if (saved != fingerprint) throw std::runtime_error("written with another configuration");
   if (saved_run != run) {
     loaded.problem =
         "it is the record of run " + std::to_string(saved_run) + ", not of run " + std::to_string(run);

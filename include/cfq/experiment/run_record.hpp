@@ -54,6 +54,8 @@ class RunRecorder {
   RunRecord record_;
 };
 
+// The record as the text of its file (below), and written atomically to `file`.
+[[nodiscard]] std::string record_text(const RunRecord& record, std::uint64_t fingerprint, int run);
 void save_record(const RunRecord& record, std::uint64_t fingerprint, int run,
                  const std::filesystem::path& file);
 // The largest run record read (64 MiB: a million blocks).
@@ -72,5 +74,8 @@ struct LoadedRecord {
 // unusable. Throws std::runtime_error when the fingerprint differs (the record belongs to another
 // configuration: refused, never overwritten silently).
 [[nodiscard]] LoadedRecord load_record(std::uint64_t fingerprint, int run, const std::filesystem::path& file);
+// The same from the record's text (as record_text made it; also how MPI ranks send their runs); throws
+// std::runtime_error("written with another configuration") on a foreign fingerprint.
+[[nodiscard]] LoadedRecord parse_record(std::uint64_t fingerprint, int run, const std::string& text);
 
 }  // namespace cfq::experiment

@@ -1,0 +1,163 @@
+#include "cfq/experiment/execute.hpp"
+
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+
+#include "cfq/experiment/persist.hpp"
+#include "cfq/learning/best_q.hpp"
+#include "cfq/learning/learners.hpp"
+#include "cfq/learning/make_agent.hpp"
+#include "cfq/world/box2d_world.hpp"
+
+namespace cfq::experiment {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Progress of the jobs under way, reported a few times a second from one thread at a time.
+class ProgressReport {
+ public:
+  ProgressReport(const Progress& start, const RunnerOptions& options)
+      : episodes_(start.episodes_done), runs_(start.runs_done), total_(start), options_(options) {}
+
+  void episode(long long count = 1) {
+    episodes_ += count;
+    tick();
+  }
+  void run() {
+    ++runs_;
+    tick();
+  }
+  void last() const {
+    if (options_.on_progress)
+      options_.on_progress({episodes_.load(), total_.episodes_total, runs_.load(), total_.runs_total});
+  }
+
+ private:
+  void tick() {
+    if (!options_.on_progress) return;
+    std::unique_lock<std::mutex> lock(report_, std::try_to_lock);
+    if (!lock.owns_lock() || Clock::now() - last_report_ < std::chrono::milliseconds(200)) return;
+    last_report_ = Clock::now();
+    last();
+  }
+
+  std::atomic<long long> episodes_;
+  std::atomic<int> runs_;
+  Progress total_;
+  const RunnerOptions& options_;
+  std::mutex report_;
+  Clock::time_point last_report_ = Clock::now();
+};
+
+// One Best-Q run of a reference; persisted before it returns.
+void execute_best_q(const Plan& plan, const Job& job, ProgressReport& progress, JobOutcome& outcome) {
+  const scenario::Scenario& variant = plan.variants[job.variant];
+  const Reference& reference = plan.references[job.reference];
+  const auto& config = *variant.experiment.reference.best_q;
+  const learning::BestQRun run = learning::best_q_run(plan.spaces[job.variant].layout, config,
+                                                      core::derive_seed(variant.seed, "best-q", job.run));
+  persist_best_q(run.mean_steps, reference, job.run);
+  outcome.best_q_mean_steps = run.mean_steps;
+  outcome.done = true;
+  progress.episode(config.episodes + config.eval_episodes);
+}
+
+// One learning run; persisted (with, for run 0, what the figures show of it) before it returns. Not done when
+// stopped.
+void execute_run(const Plan& plan, const Job& job, const RunnerOptions& options, ProgressReport& progress,
+                 JobOutcome& outcome) {
+  const scenario::Scenario& variant = plan.variants[job.variant];
+  const VariantSpace& space = plan.spaces[job.variant];
+  const learning::AgentContext context{space.layout, space.macro_states, space.flow};
+  const auto agent = learning::learner(variant.learning.algorithm).traits.external
+                         ? options.external_agent(context, job.run)
+                         : learning::make_agent(context);
+  const auto environment = world::make_environment(space.layout);
+  core::Random random(run_seed(variant, job.run));
+  RunRecorder recorder(variant.experiment.episodes, variant.experiment.block,
+                       variant.experiment.final_window);
+  for (long long e = 0; e < variant.experiment.episodes; ++e) {
+    if (options.stop != nullptr && options.stop->load()) return;
+    const learning::EpisodeStats stats = agent->learn_episode(*environment, random, e);
+    recorder.add(stats.steps, stats.time, stats.total_reward, stats.collisions);
+    progress.episode();
+  }
+  outcome.record = recorder.finish();
+  if (job.run == 0) persist_first_run(*agent, variant, space, options.out);
+  persist_run(outcome.record, space, job.run);
+  outcome.done = true;
+}
+
+}  // namespace
+
+std::vector<JobOutcome> execute_jobs(const Plan& plan, const RunnerOptions& options,
+                                     const std::function<bool(std::size_t)>& mine) {
+  std::vector<JobOutcome> outcomes(plan.jobs.size());
+  ProgressReport progress(plan.progress, options);
+  std::atomic<bool> halted{false};
+  std::exception_ptr
+      failure;  // of the lowest-numbered job that failed, so the same input gives the same error
+  std::size_t failed_job = plan.jobs.size();
+  const auto stopped = [&] { return halted.load() || (options.stop != nullptr && options.stop->load()); };
+
+  world::Box2DWorld::prepare_for_threads();  // Box2D's lazily built contact table, before any worker starts
+#pragma omp parallel for schedule(dynamic, 1) num_threads(plan.result.threads)
+  for (std::size_t j = 0; j < plan.jobs.size(); ++j) {
+    if (!mine(j) || stopped()) continue;
+    const Job& job = plan.jobs[j];
+    const auto job_start = Clock::now();
+    try {
+      if (job.reference >= 0) {
+        execute_best_q(plan, job, progress, outcomes[j]);
+      } else {
+        execute_run(plan, job, options, progress, outcomes[j]);
+      }
+      if (outcomes[j].done) progress.run();
+    } catch (...) {
+      // A failure keeps its type (an I/O error stays one); the other jobs stop at their next start.
+#pragma omp critical(cfq_runner_failure)
+      if (j < failed_job) {
+        failure = std::current_exception();
+        failed_job = j;
+      }
+      halted = true;
+    }
+    outcomes[j].seconds = std::chrono::duration<double>(Clock::now() - job_start).count();
+  }
+  if (failure) std::rethrow_exception(failure);
+  progress.last();
+  return outcomes;
+}
+
+ExperimentResult assemble(Plan plan, const std::vector<JobOutcome>& outcomes, double wall_seconds) {
+  ExperimentResult result = std::move(plan.result);
+  for (std::size_t j = 0; j < plan.jobs.size(); ++j) {
+    const Job& job = plan.jobs[j];
+    const JobOutcome& outcome = outcomes[j];
+    if (!outcome.done) {
+      result.complete = false;
+      continue;
+    }
+    if (job.reference >= 0) {
+      plan.references[job.reference].runs[job.run] = outcome.best_q_mean_steps;
+      continue;
+    }
+    VariantResult& v = result.variants[job.variant];
+    v.runs[job.run] = outcome.record;
+    v.seconds += outcome.seconds;
+    v.decisions += outcome.record.decisions;
+  }
+  for (const Reference& reference : plan.references) {
+    for (const int v : reference.variants) result.variants[v].best_q_runs = reference.runs;
+  }
+  result.wall_seconds = wall_seconds;
+  return result;
+}
+
+}  // namespace cfq::experiment
