@@ -15,6 +15,7 @@ import numpy as np
 
 import cfq
 
+SIZES = (1, 2, 8, 32)
 HOUSE = pathlib.Path(__file__).resolve().parents[2] / "scenarios" / "house" / "base.yaml"
 
 
@@ -47,11 +48,11 @@ def main():
     rates = {"runner": []}
     for _ in range(args.repeats):  # interleaved, so that the machine's noise falls on all alike
         rates["runner"].append(runner_rate(args.threads))
-        for n in (1, 2, 8):
+        for n in SIZES:
             rates.setdefault(n, []).append(vector_rate(n, args.seconds, args.threads))
     runner = statistics.median(rates["runner"])
     print(f"C++ runner (q, {args.threads} threads): {runner:12,.0f} decisions/s")
-    for n in (1, 2, 8):
+    for n in SIZES:
         median = statistics.median(rates[n])
         print(f"make_vec_env({n}), {args.threads} threads: {median:12,.0f} decisions/s  = {median / runner:.2f} x runner")
 
