@@ -21,12 +21,14 @@ except (ImportError, AttributeError):
 class CfqVectorEnv(_VectorBase):
     metadata = {"autoreset_mode": _NEXT_STEP, "render_modes": []}
 
-    def __init__(self, scenario, num_envs, observation="position", threads=0):
+    def __init__(self, scenario, num_envs, observation="position", threads=0, copy=True):
         if observation not in OBSERVATIONS:
             raise ValueError(f"observation must be one of {', '.join(OBSERVATIONS)}, got {observation!r}")
         self.scenario = scenario
         self.observation = observation
-        self._world = _cfq.VectorWorld(scenario, int(num_envs), int(threads), observation)
+        # copy=False, as Gymnasium's vector environments offer it: every step returns the same arrays,
+        # overwritten in place (no array is created per step); keep a copy of what must outlive a step.
+        self._world = _cfq.VectorWorld(scenario, int(num_envs), int(threads), observation, bool(copy))
         self.num_envs = self._world.num_envs
         self.description = self._world.describe()
         d = self.description
@@ -69,6 +71,8 @@ class CfqVectorEnv(_VectorBase):
         return self
 
 
-def make_vec_env(path, num_envs, variant=None, overrides=None, observation="position", threads=0):
-    """num_envs environments of scenario file `path`, stepped over `threads` C++ threads (0 = all cores)."""
-    return CfqVectorEnv(load_scenario(path, variant, overrides), num_envs, observation=observation, threads=threads)
+def make_vec_env(path, num_envs, variant=None, overrides=None, observation="position", threads=0, copy=True):
+    """num_envs environments of scenario file `path`, stepped over `threads` C++ threads (0 = all cores).
+    copy=False returns the same arrays at every step, overwritten in place (Gymnasium's `copy` option)."""
+    return CfqVectorEnv(load_scenario(path, variant, overrides), num_envs, observation=observation, threads=threads,
+                        copy=copy)

@@ -151,11 +151,12 @@ class VectorWorld {
  public:
   enum class Kind { position, cell, macro };
 
-  VectorWorld(const scenario::Scenario& s, int count, int threads, const std::string& observation)
+  VectorWorld(const scenario::Scenario& s, int count, int threads, const std::string& observation, bool copy)
       : space_(s),
         environments_(space_.layout, count, threads),
         kind_(kind_of(observation)),
-        actions_(static_cast<std::size_t>(environments_.count())) {}
+        actions_(static_cast<std::size_t>(environments_.count())),
+        copy_(copy) {}
 
   py::tuple reset(std::optional<std::uint64_t> seed) {
     {
@@ -186,14 +187,62 @@ class VectorWorld {
     } catch (const std::out_of_range& e) {
       throw std::invalid_argument(std::string("actions must lie in the action space: ") + e.what());
     }
-    return py::make_tuple(observations(), array_of(batch_.reward, {count()}), bools_of(batch_.terminated),
-                          bools_of(batch_.truncated), infos());
+    if (copy_ || kept_.empty()) {
+      py::tuple fresh = py::make_tuple(observations(), array_of(batch_.reward, {count()}),
+                                       bools_of(batch_.terminated), bools_of(batch_.truncated), infos());
+      if (!copy_) kept_ = fresh;
+      return fresh;
+    }
+    overwrite();
+    return kept_;
   }
 
   [[nodiscard]] py::ssize_t count() const { return environments_.count(); }
   [[nodiscard]] const Space& space() const { return space_; }
 
  private:
+  template <typename T, typename U>
+  static void fill(py::handle array, const std::vector<U>& values) {
+    auto a = py::reinterpret_borrow<py::array_t<T>>(array);
+    T* data = a.mutable_data();
+    for (std::size_t i = 0; i < values.size(); ++i) data[i] = static_cast<T>(values[i]);
+  }
+
+  // copy=False: the arrays of the first step's outcome, overwritten in place by every later step (Gymnasium's
+  // vector environments offer the same with copy=False), so that a step creates no array.
+  void overwrite() {
+    const py::ssize_t n = count();
+    auto observations = py::reinterpret_borrow<py::array>(kept_[0]);
+    if (kind_ == Kind::position) {
+      float* data = static_cast<float*>(observations.mutable_data());
+      for (py::ssize_t i = 0; i < n; ++i) {
+        data[4 * i] = static_cast<float>(batch_.position[2 * i]);
+        data[4 * i + 1] = static_cast<float>(batch_.position[2 * i + 1]);
+        data[4 * i + 2] = static_cast<float>(batch_.velocity[2 * i]);
+        data[4 * i + 3] = static_cast<float>(batch_.velocity[2 * i + 1]);
+      }
+    } else {
+      auto* data = static_cast<std::int64_t*>(observations.mutable_data());
+      for (py::ssize_t i = 0; i < n; ++i)
+        data[i] = kind_ == Kind::cell ? batch_.cell[i] : macro_of(static_cast<std::size_t>(i));
+    }
+    fill<double>(kept_[1], batch_.reward);
+    fill<bool>(kept_[2], batch_.terminated);
+    fill<bool>(kept_[3], batch_.truncated);
+    const auto info = py::reinterpret_borrow<py::dict>(kept_[4]);
+    std::vector<int> macro(static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(i);
+    fill<int>(info["cell"], batch_.cell);
+    fill<int>(info["macro_state"], macro);
+    fill<int>(info["patch"], batch_.patch);
+    fill<double>(info["tau"], batch_.tau);
+    fill<double>(info["discount"], batch_.discount);
+    fill<bool>(info["collided"], batch_.collided);
+    fill<int>(info["contacts"], batch_.contacts);
+    fill<bool>(info["restarted"], batch_.restarted);
+    fill<bool>(info["reset"], batch_.reset);
+  }
+
   [[nodiscard]] py::dict infos() const {
     const py::ssize_t n = count();
     std::vector<int> macro(static_cast<std::size_t>(n));
@@ -254,6 +303,8 @@ class VectorWorld {
   world::StepBatch batch_;
   Kind kind_;
   std::vector<int> actions_;
+  bool copy_;
+  py::tuple kept_;  // copy=False: the outcome handed out at every step
 };
 
 // A learner written in Python (docs/python.md: the cfq.Agent protocol), run by cfq's runner on cfq's worlds.
@@ -617,9 +668,9 @@ PYBIND11_MODULE(_cfq, m) {
       .def("cells", [](const World& w) { return cell_layers(w.space()); });
 
   py::class_<VectorWorld>(m, "VectorWorld")
-      .def(py::init<const scenario::Scenario&, int, int, const std::string&>(), py::arg("scenario"),
+      .def(py::init<const scenario::Scenario&, int, int, const std::string&, bool>(), py::arg("scenario"),
            py::arg("num_envs"), py::arg("threads") = 0, py::arg("observation") = "position",
-           py::call_guard<py::gil_scoped_release>())
+           py::arg("copy") = true, py::call_guard<py::gil_scoped_release>())
       .def("reset", &VectorWorld::reset, py::arg("seed") = py::none())
       .def("step", &VectorWorld::step)
       .def_property_readonly("num_envs", &VectorWorld::count)

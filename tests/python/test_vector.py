@@ -68,3 +68,23 @@ def test_spaces_and_bad_actions():
             vec.step(np.asarray(bad))
     with pytest.raises(ValueError, match="num_envs must be at least 1"):
         cfq.make_vec_env(HOUSE, 0)
+
+
+def test_copy_false_overwrites_the_same_arrays_with_the_same_numbers():
+    copied = cfq.make_vec_env(HOUSE, 4, threads=2)
+    kept = cfq.make_vec_env(HOUSE, 4, threads=2, copy=False)
+    copied.reset(seed=7)
+    kept.reset(seed=7)
+    rng = np.random.default_rng(3)
+    first = None
+    for _ in range(30):
+        actions = rng.integers(0, 8, size=4)
+        a = copied.step(actions)
+        b = kept.step(actions)
+        if first is None:
+            first = b
+        assert b[0] is first[0] and b[4]["cell"] is first[4]["cell"]  # the same arrays, overwritten
+        for x, y in zip(a[:4], b[:4]):
+            assert np.array_equal(x, y)
+        for key in a[4]:
+            assert np.array_equal(a[4][key], b[4][key])

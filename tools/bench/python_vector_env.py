@@ -19,8 +19,8 @@ SIZES = (1, 2, 8, 32)
 HOUSE = pathlib.Path(__file__).resolve().parents[2] / "scenarios" / "house" / "base.yaml"
 
 
-def vector_rate(num_envs, seconds, threads):
-    vec = cfq.make_vec_env(HOUSE, num_envs, threads=threads)
+def vector_rate(num_envs, seconds, threads, copy=True):
+    vec = cfq.make_vec_env(HOUSE, num_envs, threads=threads, copy=copy)
     vec.reset(seed=0)
     actions = np.random.default_rng(0).integers(0, 8, size=(4096, num_envs))
     steps = 0
@@ -50,11 +50,14 @@ def main():
         rates["runner"].append(runner_rate(args.threads))
         for n in SIZES:
             rates.setdefault(n, []).append(vector_rate(n, args.seconds, args.threads))
+        rates.setdefault("8 copy=False", []).append(vector_rate(8, args.seconds, args.threads, copy=False))
     runner = statistics.median(rates["runner"])
     print(f"C++ runner (q, {args.threads} threads): {runner:12,.0f} decisions/s")
     for n in SIZES:
         median = statistics.median(rates[n])
         print(f"make_vec_env({n}), {args.threads} threads: {median:12,.0f} decisions/s  = {median / runner:.2f} x runner")
+    median = statistics.median(rates["8 copy=False"])
+    print(f"make_vec_env(8, copy=False), {args.threads} threads: {median:12,.0f} decisions/s  = {median / runner:.2f} x runner")
 
 
 if __name__ == "__main__":
