@@ -187,9 +187,19 @@ void world(Writer& w, const WorldConfig& world) {
   }
   w.key("walls");
   w.begin_list(world.walls.size());
-  for (const Polygon& p : world.walls) {
+  for (std::size_t i = 0; i < world.walls.size(); ++i) {
+    const Polygon& p = world.walls[i];
     w.begin_flow_map();
-    if (const std::optional<Rect> box = as_box(p)) {
+    const bool segment = i < world.wall_segments.size() && world.wall_segments[i];
+    if (segment) {
+      const WallSegment& s = *world.wall_segments[i];
+      w.key("segment");
+      w.begin_flow_list();
+      w.point(s.from);
+      w.point(s.to);
+      w.end_list();
+      w.entry("thickness", s.thickness);
+    } else if (const std::optional<Rect> box = as_box(p)) {
       w.key("rect");
       w.rect(*box);
     } else {

@@ -117,7 +117,7 @@ Polygon checked_wall(Polygon wall, const Node& node, const std::string& path) {
   return wall;
 }
 
-Polygon read_wall(const Node& node, const std::string& path) {
+Polygon read_wall(const Node& node, const std::string& path, std::optional<WallSegment>& segment_written) {
   MapReader reader(node, path);
   const Node* rect = reader.optional("rect");
   const Node* segment = reader.optional("segment");
@@ -152,6 +152,7 @@ Polygon read_wall(const Node& node, const std::string& path) {
   const double thickness = thickness_node == nullptr
                                ? default_wall_thickness
                                : as_number(*thickness_node, path + ".thickness", positive);
+  segment_written = WallSegment{a, b, thickness};
   return checked_wall(thick_segment(a, b, thickness), *segment, path + ".segment");
 }
 
@@ -288,7 +289,9 @@ WorldParse read_world(const Node& node) {
   if (const Node* walls = reader.optional("walls")) {
     if (!walls->is_sequence()) fail(*walls, "world.walls", "expected a list of walls");
     for (std::size_t i = 0; i < walls->items.size(); ++i) {
-      world.walls.push_back(read_wall(walls->items[i], "world.walls[" + std::to_string(i) + "]"));
+      std::optional<WallSegment> segment;
+      world.walls.push_back(read_wall(walls->items[i], "world.walls[" + std::to_string(i) + "]", segment));
+      world.wall_segments.push_back(segment);
     }
   }
   reader.finish();

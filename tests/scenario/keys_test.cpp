@@ -219,8 +219,8 @@ std::vector<Mutation> mutations(const Fixture& f) {
 const std::set<std::string> outside_fingerprint = {"name",       "experiment.runs", "experiment.threads",
                                                    "output.dir", "output.plots",    "output.cache"};
 
-// Keys read in one form and written in their normal one: the singular region forms as lists, a segment wall
-// as the polygon it is (a rect when it lies along an axis), a variant as a name in the variants list.
+// Keys read in one form and written in their normal one: the singular region forms as lists, a variant as a
+// name in the variants list.
 const std::map<std::string, std::string> written_as = {
     {"goal.rect", "goal.rects"},
     {"goal.polygon", "goal.polygons"},
@@ -228,8 +228,6 @@ const std::map<std::string, std::string> written_as = {
     {"world.ground.patches[].rect", "world.ground.patches[].rects"},
     {"world.ground.patches[].polygon", "world.ground.patches[].polygons"},
     {"world.ground.patches[].circle", "world.ground.patches[].circles"},
-    {"world.walls[].segment", "world.walls[].polygon"},
-    {"world.walls[].thickness", "world.walls[].polygon"},
     {"goal.circle.center", "goal.circles[].center"},
     {"goal.circle.radius", "goal.circles[].radius"},
     {"world.ground.patches[].circle.center", "world.ground.patches[].circles[].center"},
@@ -382,4 +380,7 @@ TEST_CASE("config.yaml writes numbers in their shortest exact form", "[scenario]
   CHECK(text.find("0.10000000000000001") == std::string::npos);
   CHECK(text.find("dt: 0.016666666666666666\n") != std::string::npos);
   CHECK(text.find("- {rect: [2.9, 0.0, 3.1, 2.5]}") != std::string::npos);  // a rect wall stays a rect
+  const std::string segment =
+      to_yaml(load_scenarios(f.base, {"world.walls=[{segment: [[3, 0], [3.5, 2.5]], thickness: 0.3}]"}));
+  CHECK(segment.find("- {segment: [[3.0, 0.0], [3.5, 2.5]], thickness: 0.3}") != std::string::npos);
 }

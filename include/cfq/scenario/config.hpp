@@ -83,6 +83,14 @@ inline constexpr std::array<std::string_view, 2> occupancy_rule_names{"any", "ce
 // A wall given as a segment is this thick unless it says (world.walls[].thickness).
 inline constexpr double default_wall_thickness = 0.1;  // m
 
+// A wall written as a segment: its ends and thickness, kept so that config.yaml writes it back as written
+// (its polygon, in WorldConfig::walls, is computed from them).
+struct WallSegment {
+  Vec2 from = Vec2::Zero();
+  Vec2 to = Vec2::Zero();
+  double thickness = default_wall_thickness;
+};
+
 struct WorldConfig {
   Rect bounds;
   std::string map_file;          // the ROS map's YAML (absolute), when the raster came from one
@@ -93,6 +101,7 @@ struct WorldConfig {
   std::string keepout_file;       // a Nav2 keepout mask's YAML (absolute)
   std::optional<Raster> keepout;  // its occupied pixels, walls at the mask's own resolution
   std::vector<Polygon> walls;     // extra static walls, each a convex polygon
+  std::vector<std::optional<WallSegment>> wall_segments;  // per wall, when it was written as a segment
   GroundConfig ground;
 
   // The obstacle rasters: the map's, then the keepout mask's; nullptr where absent.
