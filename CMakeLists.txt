@@ -8,6 +8,7 @@ endif()
 option(CFQ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CFQ_BUILD_TESTS "Build the test suite" ON)
 option(CFQ_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+option(CFQ_MPI "Build cfq run and cfq compare for MPI jobs (Debian's OpenMPI; docs/cluster.md) when found" ON)
 option(CFQ_PYTHON "Build the Python module (pybind11, Debian's python3; docs/python.md) when found" ON)
 option(CFQ_FUZZ "Build the libFuzzer target tests/fuzz (needs clang and libFuzzer; docs/reliability.md)" OFF)
 # CI asks for a 60-second fuzz run as part of the suite by setting CFQ_FUZZ=1 (.ci/run), which also makes
@@ -41,6 +42,13 @@ endif()
 if(CFQ_FUZZ)
   # Coverage instrumentation for the whole library, so that libFuzzer sees the readers' branches.
   target_compile_options(cfq_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()
+
+if(CFQ_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(NOT MPI_CXX_FOUND)
+    message(STATUS "cfq: MPI runs are not built (needs libopenmpi-dev: bash tools/setup.sh)")
+  endif()
 endif()
 
 add_subdirectory(src)

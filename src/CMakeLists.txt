@@ -64,3 +64,12 @@ target_link_libraries(cfq PUBLIC cfq_options Eigen3::Eigen box2d::box2d nlohmann
 # scenario/image.cpp).
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 target_include_directories(cfq PRIVATE ${STB_INCLUDE_DIR})
+
+# The MPI runner (experiment/distributed), for the cfq program's MPI jobs: a library of its own, so that cfq
+# and its users need MPI only when they ask for it.
+if(CFQ_MPI AND MPI_CXX_FOUND)
+  add_library(cfq_mpi STATIC experiment/distributed.cpp)
+  add_library(cfq::mpi ALIAS cfq_mpi)
+  target_link_libraries(cfq_mpi PUBLIC cfq MPI::MPI_CXX)
+  target_compile_definitions(cfq_mpi PUBLIC CFQ_HAS_MPI)
+endif()

@@ -138,3 +138,14 @@ else()
   add_test(NAME python.pytest COMMAND ${CMAKE_COMMAND} -E echo "skipped: the Python module is not built (pybind11-dev, python3-dev)")
   set_tests_properties(python.pytest PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
+
+# MPI runs (docs/cluster.md): mpirun -np 2 against one process.
+find_program(CFQ_MPIRUN mpirun)
+if(TARGET cfq_mpi AND CFQ_MPIRUN)
+  add_test(NAME mpi.two_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/check.sh ${CFQ} ${SCENARIOS}/house.yaml
+                                      ${CMAKE_CURRENT_BINARY_DIR}/mpi)
+  set_tests_properties(mpi.two_ranks PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "a failing rank ended the job")
+else()
+  add_test(NAME mpi.two_ranks COMMAND ${CMAKE_COMMAND} -E echo "skipped: cfq is built without MPI (libopenmpi-dev, openmpi-bin)")
+  set_tests_properties(mpi.two_ranks PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+endif()

@@ -171,7 +171,7 @@ Subcommand add_check(CLI::App& app) {
       ->add_option("--sample", options->sample, "also drive N random decisions and check C2 in the physics")
       ->check(CLI::NonNegativeNumber);
   command->add_flag("--json", options->json, "print one JSON object per variant instead of the text report");
-  return {command, [options] { return run(*options); }};
+  return {command, [options](const Context&) { return run(*options); }};
 }
 
 }  // namespace cfq::cli

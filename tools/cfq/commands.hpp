@@ -7,12 +7,22 @@
 #include <string>
 #include <vector>
 
+namespace cfq::experiment {
+class MpiSession;
+}
+
 namespace cfq::cli {
+
+// What main hands every command beside its options: the MPI job this process is a rank of, if any.
+struct Context {
+  const experiment::MpiSession* mpi = nullptr;
+};
 
 struct Subcommand {
   CLI::App* app;
   // Returns the process exit code. Throws ScenarioError on invalid input (exit code 2).
-  std::function<int()> run;
+  std::function<int(const Context&)> run;
+  bool distributed = false;  // runs over MPI ranks when started by mpirun (run, compare)
 };
 
 Subcommand add_check(CLI::App& app);

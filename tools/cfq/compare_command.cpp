@@ -18,22 +18,24 @@ struct CompareOptions {
   ExperimentOptions experiment;
 };
 
-int run(const CompareOptions& options) {
+int run(const CompareOptions& options, const Context& context) {
   std::vector<experiment::GroundResult> grounds;
   std::vector<std::string> plot_arguments{"--compare", options.out};
   bool plots = true;
   for (std::size_t i = 0; i < options.files.size(); ++i) {
     const std::string& file = options.files[i];
-    if (!options.experiment.quiet)
+    if (!options.experiment.quiet && grounds.size() == i)
       std::cerr << "cfq compare: ground " << i + 1 << " of " << options.files.size() << ": " << file << "\n";
     // Each scenario's outputs go to OUT/NAME, the comparison's table and figure to OUT.
-    const std::optional<FileRun> run = run_file(file, options.out, options.experiment, true);
+    const std::optional<FileRun> run = run_file(file, options.out, options.experiment, true, context.mpi);
     if (!run) return 130;
+    if (!run->writer) continue;  // another MPI rank: rank 0 writes and prints
     std::cout << run->name << ":\n" << experiment::summary_table(run->result) << "\n";
     grounds.push_back({run->name, run->out, run->result});
     plot_arguments.push_back(run->out.string());
     plots = plots && run->plots;
   }
+  if (grounds.empty()) return 0;  // not the writing rank
   experiment::write_comparison(grounds, options.out);
   std::cout << "wrote " << options.out << "/compare.csv, compare.md\n";
   std::cout.flush();
@@ -53,7 +55,7 @@ Subcommand add_compare(CLI::App& app) {
   command->add_option("--out", options->out,
                       "output directory: the table and figure, each scenario in OUT/NAME");
   add_experiment_options(*command, options->experiment);
-  return {command, [options] { return run(*options); }};
+  return {command, [options](const Context& context) { return run(*options, context); }, true};
 }
 
 }  // namespace cfq::cli

@@ -8,6 +8,9 @@
 #include <iostream>
 
 #include "cfq/experiment/outputs.hpp"
+#ifdef CFQ_HAS_MPI
+#include "cfq/experiment/distributed.hpp"
+#endif
 #include "cfq/scenario/loader.hpp"
 
 namespace cfq::cli {
@@ -29,6 +32,26 @@ std::string clock_text(double seconds) {
 }
 
 // A bar redrawn in place on a terminal; plain lines every 10 seconds otherwise.
+// The runs of one scenario file: over the MPI job's ranks when there is one, else in this process.
+experiment::ExperimentResult run_variants(const std::vector<scenario::Scenario>& variants,
+                                          const experiment::RunnerOptions& runner,
+                                          const experiment::MpiSession* mpi) {
+#ifdef CFQ_HAS_MPI
+  if (mpi != nullptr) return experiment::run_experiment_distributed(variants, runner, *mpi);
+#else
+  (void)mpi;
+#endif
+  return experiment::run_experiment(variants, runner);
+}
+
+bool is_writer([[maybe_unused]] const experiment::MpiSession& mpi) {
+#ifdef CFQ_HAS_MPI
+  return mpi.writer();
+#else
+  return true;
+#endif
+}
+
 std::function<void(const experiment::Progress&)> progress_reporter() {
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
@@ -81,7 +104,8 @@ void add_experiment_options(CLI::App& command, ExperimentOptions& options) {
 }
 
 std::optional<FileRun> run_file(const std::string& file, const std::filesystem::path& out,
-                                const ExperimentOptions& options, bool below_out) {
+                                const ExperimentOptions& options, bool below_out,
+                                const experiment::MpiSession* mpi) {
   std::vector<std::string> overrides = options.overrides;
   if (options.runs > 0) overrides.push_back("experiment.runs=" + std::to_string(options.runs));
   if (options.episodes > 0) overrides.push_back("experiment.episodes=" + std::to_string(options.episodes));
@@ -104,9 +128,13 @@ std::optional<FileRun> run_file(const std::string& file, const std::filesystem::
   if (!options.quiet) runner.on_progress = progress_reporter();
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  run.result = experiment::run_experiment(variants, runner);
+  run.result = run_variants(variants, runner, mpi);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  if (mpi != nullptr && !is_writer(*mpi)) {
+    run.writer = false;
+    return run;
+  }
   if (!run.result.complete) {
     std::cerr << "cfq: stopped; every completed run is kept in " << (run.out / "runs").string()
               << "; continue with --resume\n";

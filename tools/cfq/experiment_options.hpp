@@ -11,6 +11,10 @@
 
 #include "cfq/experiment/runner.hpp"
 
+namespace cfq::experiment {
+class MpiSession;  // experiment/distributed.hpp, when built with MPI
+}
+
 namespace cfq::cli {
 
 struct ExperimentOptions {
@@ -33,12 +37,15 @@ struct FileRun {
   std::filesystem::path out;
   experiment::ExperimentResult result;
   bool plots = true;
+  bool writer = true;  // false on the MPI ranks other than 0: they ran their share, rank 0 wrote the outputs
 };
 
 // Runs every variant of `file` into `out` (empty: the scenario's output.dir; with `below_out`, out/NAME for
 // the scenario's name) and writes its outputs; nothing when stopped by a signal (the completed runs stay on
 // disk).
+// With `mpi`, the runs are spread over the MPI job's ranks (experiment/distributed.hpp).
 [[nodiscard]] std::optional<FileRun> run_file(const std::string& file, const std::filesystem::path& out,
-                                              const ExperimentOptions& options, bool below_out = false);
+                                              const ExperimentOptions& options, bool below_out = false,
+                                              const experiment::MpiSession* mpi = nullptr);
 
 }  // namespace cfq::cli

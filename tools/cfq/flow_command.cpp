@@ -43,7 +43,7 @@ Subcommand add_flow(CLI::App& app) {
       app.add_subcommand("flow", "Compute the compulsory flow N_TF and write it with its maps");
   add_scenario_options(*command, options->scenario);
   command->add_option("--out", options->out, "output directory");
-  return {command, [options] { return run(*options); }};
+  return {command, [options](const Context&) { return run(*options); }};
 }
 
 }  // namespace cfq::cli

@@ -7,6 +7,11 @@
 #include <string>
 
 #include "cfq/core/io_error.hpp"
+#ifdef CFQ_HAS_MPI
+#include <optional>
+
+#include "cfq/experiment/distributed.hpp"
+#endif
 #include "cfq/scenario/error.hpp"
 #include "commands.hpp"
 
@@ -58,11 +63,24 @@ int main(int argc, char** argv) {
     return exit_invalid_input;
   }
 
+  // A rank of an MPI job (mpirun -np N cfq run ...): MPI lives as long as main, past the error messages.
+#ifdef CFQ_HAS_MPI
+  std::optional<cfq::experiment::MpiSession> mpi;
+#endif
   try {
     for (const cfq::cli::Subcommand& command : commands) {
-      if (command.app->parsed()) return command.run();
+      if (!command.app->parsed()) continue;
+      cfq::cli::Context context;
+#ifdef CFQ_HAS_MPI
+      if (command.distributed && cfq::experiment::MpiSession::launched_by_mpi()) context.mpi = &mpi.emplace();
+#endif
+      return command.run(context);
     }
   } catch (const cfq::scenario::ScenarioError& e) {
+    // Every rank of an MPI job reads the same input and meets the same error: rank 0 says it.
+#ifdef CFQ_HAS_MPI
+    if (mpi && mpi->rank() != 0) return exit_invalid_input;
+#endif
     std::cerr << e.what() << "\n";
     return exit_invalid_input;
   } catch (const cfq::core::IoError& e) {

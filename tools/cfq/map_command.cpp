@@ -51,7 +51,7 @@ Subcommand add_map(CLI::App& app) {
   add_scenario_options(*command, options->scenario);
   command->add_option("--out", options->out, "output directory");
   command->add_flag("--quiet", options->quiet, "print only the figures' paths");
-  return {command, [options] { return run(*options); }};
+  return {command, [options](const Context&) { return run(*options); }};
 }
 
 }  // namespace cfq::cli

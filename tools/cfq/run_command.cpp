@@ -18,9 +18,11 @@ struct RunOptions {
   ExperimentOptions experiment;
 };
 
-int run(const RunOptions& options) {
-  const std::optional<FileRun> run = run_file(options.file, options.out, options.experiment);
+int run(const RunOptions& options, const Context& context) {
+  const std::optional<FileRun> run =
+      run_file(options.file, options.out, options.experiment, false, context.mpi);
   if (!run) return 130;
+  if (!run->writer) return 0;  // another MPI rank: rank 0 writes and prints
   std::cout << experiment::summary_table(run->result) << "\nwrote " << (run->out / "curves.csv").string()
             << ", " << (run->out / "summary.json").string() << ", " << (run->out / "config.yaml").string()
             << "\n";
@@ -38,7 +40,7 @@ Subcommand add_run(CLI::App& app) {
   command->add_option("file", options->file, "scenario YAML file")->required();
   command->add_option("--out", options->out, "output directory (output.dir)");
   add_experiment_options(*command, options->experiment);
-  return {command, [options] { return run(*options); }};
+  return {command, [options](const Context& context) { return run(*options, context); }, true};
 }
 
 }  // namespace cfq::cli

@@ -112,7 +112,7 @@ Subcommand add_simulate(CLI::App& app) {
       "random, constant:A (always action A), or a learnt policy's tables directory (OUT/tables/VARIANT)");
   command->add_option("--episodes", options->episodes, "number of episodes")->check(CLI::PositiveNumber);
   command->add_option("--trace", options->trace, "CSV file to write");
-  return {command, [options] { return run(*options); }};
+  return {command, [options](const Context&) { return run(*options); }};
 }
 
 }  // namespace cfq::cli

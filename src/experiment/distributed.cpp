@@ -1,0 +1,177 @@
+#include "cfq/experiment/distributed.hpp"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "cfq/experiment/execute.hpp"
+#include "cfq/experiment/plan.hpp"
+
+namespace cfq::experiment {
+
+namespace {
+
+// Every rank learns whether any failed; the failed ones rethrow their own error, the others RankFailure, so
+// that no rank waits at the next collective call for a rank that is gone.
+void agree(const std::exception_ptr& failure) {
+  int mine = failure ? 1 : 0;
+  int total = 0;
+  MPI_Allreduce(&mine, &total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  if (failure) std::rethrow_exception(failure);
+  if (total > 0) throw RankFailure(total);
+}
+
+template <typename F>
+std::exception_ptr attempt(F&& f) {
+  try {
+    f();
+  } catch (...) {
+    return std::current_exception();
+  }
+  return nullptr;
+}
+
+// One rank's finished jobs as text: per job a line `JOB SECONDS BYTES`, then BYTES of payload (the run's
+// record as its file has it, or a Best-Q run's mean), so that the doubles arrive exactly.
+std::string pack(const Plan& plan, const std::vector<JobOutcome>& outcomes) {
+  std::string out;
+  for (std::size_t j = 0; j < outcomes.size(); ++j) {
+    if (!outcomes[j].done) continue;
+    const Job& job = plan.jobs[j];
+    std::string payload;
+    if (job.reference >= 0) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", outcomes[j].best_q_mean_steps);
+      payload = text;
+    } else {
+      payload = record_text(outcomes[j].record, plan.spaces[job.variant].fingerprint, job.run);
+    }
+    char header[96];
+    std::snprintf(header, sizeof header, "%zu %.17g %zu\n", j, outcomes[j].seconds, payload.size());
+    out += header;
+    out += payload;
+  }
+  return out;
+}
+
+void unpack(const Plan& plan, const std::string& text, std::vector<JobOutcome>& outcomes) {
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t line_end = text.find('\n', at);
+    std::istringstream header(text.substr(at, line_end - at));
+    std::size_t j = 0, bytes = 0;
+    double seconds = 0.0;
+    header >> j >> seconds >> bytes;
+    if (!header || j >= outcomes.size() || line_end == std::string::npos ||
+        line_end + 1 + bytes > text.size())
+      throw std::logic_error("a rank sent a malformed outcome");
+    const std::string payload = text.substr(line_end + 1, bytes);
+    at = line_end + 1 + bytes;
+    const Job& job = plan.jobs[j];
+    JobOutcome& outcome = outcomes[j];
+    outcome.seconds = seconds;
+    if (job.reference >= 0) {
+      outcome.best_q_mean_steps = std::strtod(payload.c_str(), nullptr);
+    } else {
+      LoadedRecord loaded = parse_record(plan.spaces[job.variant].fingerprint, job.run, payload);
+      if (!loaded.record) throw std::logic_error("a rank sent an unusable record: " + loaded.problem);
+      outcome.record = std::move(*loaded.record);
+    }
+    outcome.done = true;
+  }
+}
+
+// Rank 0 gathers every rank's packed outcomes.
+std::vector<std::string> gather(const std::string& mine, const MpiSession& session) {
+  long long size = static_cast<long long>(mine.size());
+  std::vector<long long> sizes(static_cast<std::size_t>(session.size()));
+  MPI_Gather(&size, 1, MPI_LONG_LONG, sizes.data(), 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+  std::vector<int> counts(sizes.size()), offsets(sizes.size());
+  long long total = 0;
+  for (std::size_t r = 0; r < sizes.size(); ++r) {
+    counts[r] = static_cast<int>(sizes[r]);
+    offsets[r] = static_cast<int>(total);
+    total += sizes[r];
+  }
+  std::string all(session.writer() ? static_cast<std::size_t>(total) : 0, '\0');
+  MPI_Gatherv(mine.data(), static_cast<int>(mine.size()), MPI_CHAR, all.data(), counts.data(), offsets.data(),
+              MPI_CHAR, 0, MPI_COMM_WORLD);
+  std::vector<std::string> parts;
+  if (!session.writer()) return parts;
+  for (std::size_t r = 0; r < sizes.size(); ++r)
+    parts.push_back(all.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(counts[r])));
+  return parts;
+}
+
+// A rank's progress counts its own jobs against its own share.
+void own_share(Plan& plan, const MpiSession& session) {
+  for (std::size_t j = 0; j < plan.jobs.size(); ++j) {
+    if (static_cast<int>(j % static_cast<std::size_t>(session.size())) == session.rank()) continue;
+    const Job& job = plan.jobs[j];
+    const scenario::Scenario& variant = plan.variants[job.variant];
+    plan.progress.runs_total -= 1;
+    plan.progress.episodes_total -= job.reference >= 0
+                                        ? variant.experiment.reference.best_q->episodes +
+                                              variant.experiment.reference.best_q->eval_episodes
+                                        : variant.experiment.episodes;
+  }
+}
+
+}  // namespace
+
+bool MpiSession::launched_by_mpi() {
+  // Open MPI's mpirun, MPICH's and Intel's mpiexec (PMI), and SLURM's srun set these in every rank.
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"}) {
+    if (std::getenv(name) != nullptr) return true;
+  }
+  return false;
+}
+
+MpiSession::MpiSession() {
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);  // only the main thread calls MPI
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() {
+  MPI_Finalize();
+}
+
+ExperimentResult run_experiment_distributed(const std::vector<scenario::Scenario>& variants,
+                                            const RunnerOptions& options, const MpiSession& session) {
+  const auto started = std::chrono::steady_clock::now();
+  // Plan: the writer prepares the folders first; then the others read what is on disk, the same as it saw.
+  std::optional<Plan> plan;
+  if (session.writer()) agree(attempt([&] { plan = plan_experiment(variants, options, PlanRole::writer); }));
+  if (!session.writer()) agree(nullptr);
+  RunnerOptions rank_options = options;
+  if (!session.writer()) {
+    rank_options.on_progress = nullptr;
+    rank_options.on_warning = nullptr;
+    agree(attempt([&] { plan = plan_experiment(variants, rank_options, PlanRole::reader); }));
+  } else {
+    agree(nullptr);
+  }
+  own_share(*plan, session);
+  // Execute this rank's share; persist as each job ends.
+  std::vector<JobOutcome> outcomes;
+  const auto rank = static_cast<std::size_t>(session.rank());
+  const auto size = static_cast<std::size_t>(session.size());
+  agree(attempt([&] {
+    outcomes = execute_jobs(*plan, rank_options, [&](std::size_t j) { return j % size == rank; });
+  }));
+  // Rank 0 gathers and assembles.
+  const std::vector<std::string> parts = gather(pack(*plan, outcomes), session);
+  for (std::size_t r = 1; r < parts.size(); ++r) unpack(*plan, parts[r], outcomes);
+  return assemble(std::move(*plan), outcomes,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+}
+
+}  // namespace cfq::experiment
