@@ -75,6 +75,11 @@ add_test(NAME cli.run.refuses_results
                  ${CFQ} ${CMAKE_CURRENT_BINARY_DIR}/run-twice ${SCENARIOS}/house.yaml)
 cfq_cli_test(run.force_excludes_resume 2 "^cfq: --resume excludes --force \\(cfq --help\\)$"
              run ${SCENARIOS}/house.yaml --force --resume)
+# A sweep: one row per point in sweep.csv and the printed table.
+cfq_cli_test(run.sweep 0 "^wrote .*run-sweep/sweep.csv$"
+             run ${SCENARIOS}/sweeps/n_min.yaml --runs 2 --episodes 400 --no-plots --quiet --force
+             --set "sweep={learning.flow.n_min: [5, 17], learning.flow.gamma: [0.97]}"
+             --out ${CMAKE_CURRENT_BINARY_DIR}/run-sweep)
 cfq_cli_test(version 0 "^cfq [0-9]+\\.[0-9]+\\.[0-9]+$" --version)
 cfq_cli_test(threads_cap 2 "^cfq: --threads: Value 100000 not in range 0 to 1024 \\(cfq --help\\)$"
              run ${SCENARIOS}/house.yaml --threads 100000)

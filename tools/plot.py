@@ -329,6 +329,42 @@ def plot_comparison(dir_, outs, written):
     save(fig, os.path.join(dir_, "figures", "compare.png"), written)
 
 
+def plot_sweep(out, written):
+    """figures/sweep.png: the final steps of every point against each swept key, one line per value of the
+    other keys (log scale: a point whose flow takes control everywhere never reaches the goal)."""
+    path = os.path.join(out, "sweep.csv")
+    if not os.path.exists(path):
+        return
+    rows = read_rows(path)
+    fixed = {"variant", "runs", "final_steps", "final_steps_stderr", "collisions", "collisions_stderr",
+             "optimal_steps", "episodes_to_1_5x_optimum"}
+    keys = [k for k in rows[0].keys() if k not in fixed]
+    fig, axes = plt.subplots(1, len(keys), figsize=(5.5 * len(keys), 4), squeeze=False)
+    for ax, key in zip(axes[0], keys):
+        values = list(dict.fromkeys(r[key] for r in rows))
+        others = [k for k in keys if k != key]
+        groups = {}
+        for r in rows:
+            groups.setdefault(tuple(r[k] for k in others), []).append(r)
+        for i, (label, group) in enumerate(groups.items()):
+            xs = [values.index(r[key]) for r in group]
+            ys = [float(r["final_steps"]) for r in group]
+            errs = [float(r["final_steps_stderr"]) for r in group]
+            name = ", ".join(f"{k.rsplit('.', 1)[-1]}={v}" for k, v in zip(others, label)) or "final steps"
+            ax.errorbar(xs, ys, yerr=errs, marker="o", capsize=3, color=palette_colour(i), label=name)
+        optimal = [float(r["optimal_steps"]) for r in rows if r["optimal_steps"]]
+        if optimal:
+            ax.axhline(optimal[0], color="black", linestyle="--", linewidth=1, label="optimum")
+        ax.set_xticks(range(len(values)))
+        ax.set_xticklabels(values)
+        ax.set_xlabel(key)
+        ax.set_ylabel("final mean steps per episode")
+        ax.set_yscale("log")
+        ax.legend(fontsize=8)
+    fig.suptitle(f"sweep: {scenario_name(out)}")
+    save(fig, os.path.join(out, "figures", "sweep.png"), written)
+
+
 def main(argv):
     args = [a for a in argv[1:] if not a.startswith("--")]
     quiet = "--quiet" in argv
@@ -362,6 +398,7 @@ def main(argv):
     written = []
     scenario = scenario_name(out)
     plot_curves(out, summary, written)
+    plot_sweep(out, written)
     for variant in summary["variants"]:
         name = "".join(c if (c.isascii() and c.isalnum()) or c in "-_." else "_" for c in variant["name"])
         if not name or name[0] == ".":

@@ -160,6 +160,8 @@ ExperimentResult run_experiment_distributed(const std::vector<scenario::Scenario
     agree(nullptr);
   }
   own_share(*plan, session);
+  plan->result.plan_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   // Execute this rank's share; persist as each job ends.
   std::vector<JobOutcome> outcomes;
   const auto rank = static_cast<std::size_t>(session.rank());

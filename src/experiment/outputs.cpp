@@ -1,5 +1,6 @@
 #include "cfq/experiment/outputs.hpp"
 
+#include "cfq/experiment/sweep_table.hpp"
 #include "cfq/learning/learners.hpp"
 
 #include <cmath>
@@ -161,10 +162,12 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
     summary["variants"].push_back(j);
   }
   summary["timing"] = {{"wall_seconds", result.wall_seconds},
+                       {"plan_seconds", result.plan_seconds},
                        {"threads", result.threads},
                        {"runs_resumed", result.runs_resumed}};
   core::write_file_atomically(out / "curves.csv", curves.str());
   core::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+  if (has_sweep(result)) write_sweep_table(result, out);
   core::write_file_atomically(
       out / "config.yaml",
       "# The effective scenario of this output, every default filled (cfq run can run it).\n" +

@@ -71,6 +71,8 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
                                 const RunnerOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   Plan plan = plan_experiment(variants, options);
+  plan.result.plan_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const std::vector<JobOutcome> outcomes = execute_jobs(plan, options, [](std::size_t) { return true; });
   return assemble(std::move(plan), outcomes,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());

@@ -687,8 +687,138 @@ Scenario parse_scenario(const Node& document) {
   return s;
 }
 
+namespace {
+
+// A value as a variant name shows it: a scalar as written, a list as [a,b].
+std::string value_label(const Node& node) {
+  if (node.is_scalar()) return node.scalar;
+  if (!node.is_sequence()) return "{...}";
+  std::string text(1,
+                   '[');  // appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "," + std::string
+  for (std::size_t i = 0; i < node.items.size(); ++i) {
+    if (i > 0) text += ',';
+    text += value_label(node.items[i]);
+  }
+  text += ']';
+  return text;
+}
+
+// Sets the dotted `path` of `document` to `value`, making the maps on the way.
+void set_path(Node& document, const std::string& path, const Location& where, Node value) {
+  Node* node = &document;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!node->is_map()) {
+      node->kind = Node::Kind::map;
+      node->entries.clear();
+    }
+    if (dot == std::string::npos) {
+      node->set(key, where, std::move(value));
+      return;
+    }
+    if (node->find(key) == nullptr) {
+      Node empty;
+      empty.kind = Node::Kind::map;
+      empty.where = where;
+      node->set(key, where, std::move(empty));
+    }
+    node = node->find(key);
+    start = dot + 1;
+  }
+}
+
+struct SweepAxis {
+  std::string key;    // the key path (`seed` for seeds)
+  std::string label;  // its name in the variants' names
+  const Node* values;
+};
+
+// sweep: {KEY.PATH: [values], ..., seeds: [..]} -> one document per point of the cartesian product, named
+// after its coordinates (n_min=17,gamma=0.97), each validated as any scenario afterwards.
+std::vector<std::pair<Node, std::vector<SweepCoordinate>>> expand_sweep(Node document) {
+  const Node* sweep_node = document.find("sweep");
+  if (sweep_node == nullptr || sweep_node->is_null()) return {{std::move(document), {}}};
+  const Node sweep = *sweep_node;
+  document.erase("sweep");
+  if (!sweep.is_map() || sweep.entries.empty())
+    fail(sweep, "sweep", "expected a map of key paths to lists of values (and seeds: [...])");
+  std::vector<SweepAxis> axes;
+  std::size_t points = 1;
+  for (const Node::Entry& e : sweep.entries) {
+    const std::string path = "sweep." + e.key;
+    if (!e.value.is_sequence() || e.value.items.empty())
+      fail(e.value, path, "expected a non-empty list of values");
+    if (e.key == "variants" || e.key == "sweep" || e.key == "name" || e.key == "variant")
+      fail(e.value, path, "cannot be swept");
+    const bool seeds = e.key == "seeds";
+    const std::string key = seeds ? "seed" : e.key;
+    const std::size_t dot = key.rfind('.');
+    axes.push_back({key, dot == std::string::npos ? key : key.substr(dot + 1), &e.value});
+    points *= e.value.items.size();
+    if (points > 10'000) fail(sweep, "sweep", "more than 10000 points");
+  }
+  // A label shared by two keys (learning.alpha.initial, learning.epsilon.initial) is the full key path.
+  std::vector<bool> shared(axes.size());
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    shared[a] = std::count_if(axes.begin(), axes.end(),
+                              [&](const SweepAxis& b) { return b.label == axes[a].label; }) > 1;
+  }
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    if (shared[a]) axes[a].label = axes[a].key;
+  }
+  const Node* variant = document.find("variant");
+  const std::string prefix = variant != nullptr && variant->is_scalar() ? variant->scalar + "," : "";
+  std::vector<std::pair<Node, std::vector<SweepCoordinate>>> out;
+  for (std::size_t p = 0; p < points; ++p) {
+    Node point = document;
+    std::vector<SweepCoordinate> coordinates;
+    std::string name = prefix;
+    std::size_t rest = p;
+    // The last axis varies fastest, as nested loops in the order written.
+    std::vector<std::size_t> index(axes.size());
+    for (std::size_t a = axes.size(); a-- > 0;) {
+      index[a] = rest % axes[a].values->items.size();
+      rest /= axes[a].values->items.size();
+    }
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const Node& value = axes[a].values->items[index[a]];
+      set_path(point, axes[a].key, value.where, value);
+      coordinates.push_back({axes[a].key, value_label(value)});
+      if (a > 0) name += ',';
+      name += axes[a].label;
+      name += '=';
+      name += value_label(value);
+    }
+    Node name_node;
+    name_node.kind = Node::Kind::scalar;
+    name_node.scalar = name;
+    name_node.where = sweep.where;
+    check_name(name_node, "sweep", name);
+    point.set("variant", sweep.where, name_node);
+    out.emplace_back(std::move(point), std::move(coordinates));
+  }
+  return out;
+}
+
+std::vector<std::pair<Node, std::vector<SweepCoordinate>>> expanded_documents(
+    const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
+}  // namespace
+
 std::vector<Node> variant_documents(const std::filesystem::path& file,
                                     const std::vector<std::string>& overrides) {
+  std::vector<Node> documents;
+  for (auto& [document, sweep] : expanded_documents(file, overrides))
+    documents.push_back(std::move(document));
+  return documents;
+}
+
+namespace {
+
+std::vector<std::pair<Node, std::vector<SweepCoordinate>>> expanded_documents(
+    const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   Node base = load_document(file);
   const Node* variants_node = base.find("variants");
   std::vector<Node> documents;
@@ -739,18 +869,33 @@ std::vector<Node> variant_documents(const std::filesystem::path& file,
       documents.push_back(std::move(document));
     }
   }
+  // Overrides first, so that --set can give a sweep too; the swept keys then take the sweep's values.
   for (Node& document : documents) {
     for (std::size_t i = 0; i < overrides.size(); ++i)
       apply_override(document, overrides[i], static_cast<int>(i) + 1);
   }
-  return documents;
+  std::vector<std::pair<Node, std::vector<SweepCoordinate>>> points;
+  std::set<std::string> point_names;
+  for (Node& document : documents) {
+    for (auto& point : expand_sweep(std::move(document))) {
+      const Node* name = point.first.find("variant");
+      if (name != nullptr && !point.second.empty() && !point_names.insert(name->scalar).second)
+        fail(*name, "sweep", "two points are named '" + name->scalar + "'");
+      points.push_back(std::move(point));
+    }
+  }
+  return points;
 }
+
+}  // namespace
 
 std::vector<Scenario> load_scenarios(const std::filesystem::path& file,
                                      const std::vector<std::string>& overrides) {
   std::vector<Scenario> scenarios;
-  for (const Node& document : variant_documents(file, overrides))
+  for (auto& [document, sweep] : expanded_documents(file, overrides)) {
     scenarios.push_back(parse_scenario(document));
+    scenarios.back().sweep = std::move(sweep);
+  }
   return scenarios;
 }
 

@@ -411,3 +411,45 @@ TEST_CASE("the shipped house loads with its four learners", "[scenario][loader]"
   CHECK(all[0].world.walls.size() > 10);
   CHECK(all[0].goal.contains(Vec2(0.5, 9.5)));
 }
+
+TEST_CASE("a sweep expands into one named variant per point, each validated", "[scenario][sweep]") {
+  cfq::test::TempDir dir;
+  const auto file = dir.write("s.yaml", R"(name: s
+include: )" + (cfq::test::source_dir() / "scenarios/house/base.yaml").string() +
+                                            R"(
+physics: {backend: grid}
+sweep:
+  learning.flow.n_min: [5, 17]
+  learning.alpha.initial: [0.1, 0.3]
+  learning.epsilon.initial: [0.2]
+  seeds: [1, 2]
+)");
+  const std::vector<Scenario> points = load_scenarios(file);
+  REQUIRE(points.size() == 8);
+  // The last key varies fastest; a label shared by two keys is the full path.
+  CHECK(points[0].variant == "n_min=5,learning.alpha.initial=0.1,learning.epsilon.initial=0.2,seed=1");
+  CHECK(points[1].variant == "n_min=5,learning.alpha.initial=0.1,learning.epsilon.initial=0.2,seed=2");
+  CHECK(points[7].variant == "n_min=17,learning.alpha.initial=0.3,learning.epsilon.initial=0.2,seed=2");
+  CHECK(points[7].learning.flow.n_min == 17.0);
+  CHECK(points[7].learning.alpha.initial == 0.3);
+  CHECK(points[7].seed == 2);
+  REQUIRE(points[7].sweep.size() == 4);
+  CHECK(points[7].sweep[0].key == "learning.flow.n_min");
+  CHECK(points[7].sweep[0].value == "17");
+}
+
+TEST_CASE("a sweep's bad value is located at the sweep, with its key", "[scenario][sweep]") {
+  cfq::test::TempDir dir;
+  const std::string include =
+      "include: " + (cfq::test::source_dir() / "scenarios/house/base.yaml").string() + "\n";
+  const auto bad_value = dir.write("a.yaml", "name: a\n" + include + "sweep:\n  learning.gamma: [0.9, 7]\n");
+  CHECK_THROWS_WITH(load_scenarios(bad_value),
+                    Catch::EndsWith("a.yaml:4:25: learning.gamma: must be in (0, 1], got 7"));
+  const auto not_list = dir.write("b.yaml", "name: b\n" + include + "sweep:\n  learning.gamma: 0.9\n");
+  CHECK_THROWS_WITH(
+      load_scenarios(not_list),
+      Catch::EndsWith("b.yaml:4:19: sweep.learning.gamma: expected a non-empty list of values"));
+  const auto unknown = dir.write("c.yaml", "name: c\n" + include + "sweep:\n  learning.gama: [0.9]\n");
+  CHECK_THROWS_WITH(load_scenarios(unknown),
+                    Catch::Contains("learning.gama: unknown key; did you mean 'gamma'?"));
+}

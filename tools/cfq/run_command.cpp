@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cfq/experiment/outputs.hpp"
+#include "cfq/experiment/sweep_table.hpp"
 #include "commands.hpp"
 #include "experiment_options.hpp"
 #include "plots.hpp"
@@ -23,7 +24,10 @@ int run(const RunOptions& options, const Context& context) {
       run_file(options.file, options.out, options.experiment, false, context.mpi);
   if (!run) return 130;
   if (!run->writer) return 0;  // another MPI rank: rank 0 writes and prints
-  std::cout << experiment::summary_table(run->result) << "\nwrote " << (run->out / "curves.csv").string()
+  std::cout << experiment::summary_table(run->result) << "\n";
+  if (experiment::has_sweep(run->result))
+    std::cout << experiment::sweep_table(run->result) << "wrote " << (run->out / "sweep.csv").string() << "\n";
+  std::cout << "wrote " << (run->out / "curves.csv").string()
             << ", " << (run->out / "summary.json").string() << ", " << (run->out / "config.yaml").string()
             << "\n";
   std::cout.flush();  // before the plot script writes to the same stream

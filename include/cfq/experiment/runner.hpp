@@ -66,6 +66,7 @@ struct ExperimentResult {
   bool complete = true;  // false when stopped: some runs are missing
   int threads = 1;
   double wall_seconds = 0.0;
+  double plan_seconds = 0.0;  // the serial set-up: spaces, flows, optima, records on disk (docs/cluster.md)
   int runs_resumed = 0;
   std::vector<std::string> warnings;  // what a user should know: macro-states that violate C1-C3, run records
                                       // that were unusable and redone

@@ -267,6 +267,12 @@ struct OutputConfig {
   std::string cache;  // where Best-Q runs are kept for reuse by other outputs; empty = inside dir
 };
 
+// One coordinate of a sweep point (the `sweep:` key): a key path and the value it takes, as written.
+struct SweepCoordinate {
+  std::string key;
+  std::string value;
+};
+
 struct Scenario {
   std::string name;
   std::string variant;      // the variant's name; the scenario's name when it has none
@@ -283,6 +289,7 @@ struct Scenario {
   LearningConfig learning;
   ExperimentConfig experiment;
   OutputConfig output;
+  std::vector<SweepCoordinate> sweep;  // when the variant is a point of a sweep (its name says the same)
 };
 
 }  // namespace cfq::scenario
