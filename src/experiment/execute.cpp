@@ -86,11 +86,14 @@ void execute_run(const Plan& plan, const Job& job, const RunnerOptions& options,
     if (options.stop != nullptr && options.stop->load()) return;
     const learning::EpisodeStats stats = agent->learn_episode(*environment, random, e);
     recorder.add(stats.steps, stats.time, stats.total_reward, stats.collisions);
+    if (variant.output.episodes)
+      outcome.episodes.push_back({stats.steps, stats.time, stats.total_reward, stats.collisions, stats.reached_goal});
     progress.episode();
   }
   outcome.record = recorder.finish();
   if (job.run == 0) persist_first_run(*agent, variant, space, options.out);
-  persist_run(outcome.record, space, job.run);
+  if (variant.output.episodes) persist_episodes(outcome.episodes, variant, space, job.run);
+  persist_run(outcome.record, space, job.run);  // after its episodes: a record on disk has them
   outcome.done = true;
 }
 

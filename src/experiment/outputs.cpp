@@ -3,12 +3,15 @@
 #include "cfq/experiment/sweep_table.hpp"
 #include "cfq/learning/learners.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <fstream>
 #include <sstream>
 
 #include "cfq/core/atomic_file.hpp"
+#include "cfq/core/io_error.hpp"
 #include "cfq/experiment/scenario_map.hpp"
 #include "cfq/scenario/emit.hpp"
 
@@ -117,6 +120,37 @@ void write_cell_map(const world::Layout& layout, const discretisation::MacroStat
   core::write_file_atomically(file, csv.str());
 }
 
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string quoted(1, '"');
+  for (const char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  quoted += '"';
+  return quoted;
+}
+
+void write_episodes(const ExperimentResult& result, const std::filesystem::path& out) {
+  const bool any = std::any_of(result.variants.begin(), result.variants.end(),
+                               [](const VariantResult& v) { return v.scenario.output.episodes; });
+  if (!any) return;
+  core::AtomicFile file(out / "episodes.csv");
+  std::ofstream& stream = file.stream();
+  stream << "variant,run,episode,steps,time_s,return,collisions,reached_goal\n";
+  for (const VariantResult& v : result.variants) {
+    if (!v.scenario.output.episodes) continue;
+    for (std::size_t r = 0; r < v.runs.size(); ++r) {
+      char name[64];
+      std::snprintf(name, sizeof name, "episodes-%05zu.csv", r);
+      std::ifstream in(out / "runs" / file_name(v.scenario.variant) / name, std::ios::binary);
+      if (!in) throw core::IoError("cannot read the episodes of run " + std::to_string(r) + " of " + v.scenario.variant);
+      stream << in.rdbuf();
+    }
+  }
+  file.commit();
+}
+
 void write_outputs(const ExperimentResult& result, const std::filesystem::path& out) {
   std::ostringstream curves;
   curves << "variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions\n";
@@ -127,7 +161,7 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
     scenarios.push_back(v.scenario);
     for (std::size_t r = 0; r < v.runs.size(); ++r) {
       for (const BlockMeans& b : v.runs[r].blocks) {
-        curves << v.scenario.variant << ',' << r << ',' << b.end_episode << ',' << format(b.means.steps)
+        curves << csv_field(v.scenario.variant) << ',' << r << ',' << b.end_episode << ',' << format(b.means.steps)
                << ',' << format(b.means.time) << ',' << format(b.means.reward) << ','
                << format(b.means.collisions) << '\n';
       }
@@ -168,6 +202,7 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
   core::write_file_atomically(out / "curves.csv", curves.str());
   core::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
   if (has_sweep(result)) write_sweep_table(result, out);
+  write_episodes(result, out);
   core::write_file_atomically(
       out / "config.yaml",
       "# The effective scenario of this output, every default filled (cfq run can run it).\n" +

@@ -24,6 +24,17 @@ void persist_run(const RunRecord& record, const VariantSpace& space, int run) {
     save_record(record, space.fingerprint, run, space.cache_dir / numbered("run", run));
 }
 
+std::filesystem::path episodes_file(const VariantSpace& space, int run) {
+  char name[64];
+  std::snprintf(name, sizeof name, "episodes-%05d.csv", run);
+  return space.runs_dir / name;
+}
+
+void persist_episodes(const std::vector<EpisodeRow>& rows, const scenario::Scenario& variant, const VariantSpace& space,
+                      int run) {
+  core::write_file_atomically(episodes_file(space, run), episode_lines(rows, csv_field(variant.variant), run));
+}
+
 void persist_best_q(double mean_steps, const Reference& reference, int run) {
   save_best_q_record(mean_steps, reference.key, run, reference.dir / numbered("best-q", run));
 }

@@ -101,7 +101,12 @@ void plan_runs(Plan& plan, int v, const RunnerOptions& options, PlanRole role, W
       return std::move(loaded.record);
     };
     std::optional<RunRecord> record = load(s.runs_dir / numbered("run", r));
-    if (!record && !s.cache_dir.empty()) {
+    if (record && variant.output.episodes && !std::filesystem::exists(episodes_file(s, r))) {
+      warn("run record '" + (s.runs_dir / numbered("run", r)).string() +
+           "' has no episodes file (output.episodes): run redone");
+      record.reset();
+    }
+    if (!record && !s.cache_dir.empty() && !variant.output.episodes) {
       // Another output with the same configuration of this variant computed it already.
       record = load(s.cache_dir / numbered("run", r));
       if (record && role == PlanRole::writer) {

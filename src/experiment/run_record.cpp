@@ -149,4 +149,16 @@ LoadedRecord parse_record(std::uint64_t fingerprint, int run, const std::string&
   return loaded;
 }
 
+std::string episode_lines(const std::vector<EpisodeRow>& rows, const std::string& variant_field, int run) {
+  // variant_field is already a CSV field (experiment::csv_field).
+  std::ostringstream out;
+  out.precision(17);
+  for (std::size_t e = 0; e < rows.size(); ++e) {
+    const EpisodeRow& r = rows[e];
+    out << variant_field << ',' << run << ',' << e << ',' << r.steps << ',' << r.time << ',' << r.reward << ','
+        << r.collisions << ',' << (r.reached_goal ? 1 : 0) << '\n';
+  }
+  return out.str();
+}
+
 }  // namespace cfq::experiment

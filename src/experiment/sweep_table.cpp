@@ -36,18 +36,6 @@ std::string number(double v) {
   return text;
 }
 
-// A CSV field: quoted when it holds a comma or a quote (a swept list value such as [4,4]).
-std::string field(const std::string& text) {
-  if (text.find_first_of(",\"") == std::string::npos) return text;
-  std::string quoted(1, '"');
-  for (const char c : text) {
-    if (c == '"') quoted += '"';
-    quoted += c;
-  }
-  quoted += '"';
-  return quoted;
-}
-
 }  // namespace
 
 bool has_sweep(const ExperimentResult& result) {
@@ -71,7 +59,7 @@ void write_sweep_table(const ExperimentResult& result, const std::filesystem::pa
   const std::vector<std::string> keys = swept_keys(result);
   std::ostringstream csv;
   csv << "variant";
-  for (const std::string& k : keys) csv << ',' << field(k);
+  for (const std::string& k : keys) csv << ',' << csv_field(k);
   csv << ",runs,final_steps,final_steps_stderr,collisions,collisions_stderr,optimal_steps,episodes_to_1_5x_"
          "optimum\n";
   for (const VariantResult& v : result.variants) {
@@ -79,8 +67,8 @@ void write_sweep_table(const ExperimentResult& result, const std::filesystem::pa
     const MeanError steps = final_mean(v, &EpisodeMeans::steps);
     const MeanError collisions = final_mean(v, &EpisodeMeans::collisions);
     const std::optional<long long> reach = episodes_to_reach(v, 1.5);
-    csv << field(v.scenario.variant);
-    for (const std::string& k : keys) csv << ',' << field(value_of(v, k));
+    csv << csv_field(v.scenario.variant);
+    for (const std::string& k : keys) csv << ',' << csv_field(value_of(v, k));
     csv << ',' << v.runs.size() << ',' << number(steps.mean) << ',' << number(steps.error) << ','
         << number(collisions.mean) << ',' << number(collisions.error) << ','
         << (v.optimal_mean_steps ? number(*v.optimal_mean_steps) : "") << ','

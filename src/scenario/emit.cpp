@@ -404,6 +404,7 @@ void scenario(Writer& w, const Scenario& s, const std::string& name) {
   w.key("dir");
   w.text(s.output.dir);
   w.entry("plots", s.output.plots);
+  w.entry("episodes", s.output.episodes);
   w.key("cache");
   w.text(s.output.cache);
   w.end_map();

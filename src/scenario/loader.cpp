@@ -675,6 +675,7 @@ Scenario parse_scenario(const Node& document) {
     MapReader o(*output, "output");
     s.output.dir = o.string("dir", default_output_dir(s.name));
     s.output.plots = o.boolean("plots", s.output.plots);
+    s.output.episodes = o.boolean("episodes", s.output.episodes);
     s.output.cache = o.string("cache", s.output.cache);
     o.finish();
   } else {

@@ -13,6 +13,7 @@ namespace cfq::experiment {
 struct JobOutcome {
   bool done = false;
   RunRecord record;
+  std::vector<EpisodeRow> episodes;  // when output.episodes
   double best_q_mean_steps = 0.0;
   double seconds = 0.0;  // thread time
 };

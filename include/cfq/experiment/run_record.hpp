@@ -25,6 +25,18 @@ struct BlockMeans {
   EpisodeMeans means;
 };
 
+// One episode of a run, for episodes.csv (output.episodes).
+struct EpisodeRow {
+  long long steps = 0;
+  double time = 0.0;
+  double reward = 0.0;
+  long long collisions = 0;
+  bool reached_goal = false;
+};
+
+// A run's episodes as the lines of episodes.csv after its variant and run columns; and back.
+[[nodiscard]] std::string episode_lines(const std::vector<EpisodeRow>& rows, const std::string& variant_field, int run);
+
 struct RunRecord {
   std::vector<BlockMeans> blocks;
   EpisodeMeans final_window;
