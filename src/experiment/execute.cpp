@@ -87,7 +87,8 @@ void execute_run(const Plan& plan, const Job& job, const RunnerOptions& options,
     const learning::EpisodeStats stats = agent->learn_episode(*environment, random, e);
     recorder.add(stats.steps, stats.time, stats.total_reward, stats.collisions);
     if (variant.output.episodes)
-      outcome.episodes.push_back({stats.steps, stats.time, stats.total_reward, stats.collisions, stats.reached_goal});
+      outcome.episodes.push_back(
+          {stats.steps, stats.time, stats.total_reward, stats.collisions, stats.reached_goal});
     progress.episode();
   }
   outcome.record = recorder.finish();

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cfq/core/atomic_file.hpp"
@@ -144,7 +144,9 @@ void write_episodes(const ExperimentResult& result, const std::filesystem::path&
       char name[64];
       std::snprintf(name, sizeof name, "episodes-%05zu.csv", r);
       std::ifstream in(out / "runs" / file_name(v.scenario.variant) / name, std::ios::binary);
-      if (!in) throw core::IoError("cannot read the episodes of run " + std::to_string(r) + " of " + v.scenario.variant);
+      if (!in)
+        throw core::IoError("cannot read the episodes of run " + std::to_string(r) + " of " +
+                            v.scenario.variant);
       stream << in.rdbuf();
     }
   }
@@ -161,8 +163,8 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
     scenarios.push_back(v.scenario);
     for (std::size_t r = 0; r < v.runs.size(); ++r) {
       for (const BlockMeans& b : v.runs[r].blocks) {
-        curves << csv_field(v.scenario.variant) << ',' << r << ',' << b.end_episode << ',' << format(b.means.steps)
-               << ',' << format(b.means.time) << ',' << format(b.means.reward) << ','
+        curves << csv_field(v.scenario.variant) << ',' << r << ',' << b.end_episode << ','
+               << format(b.means.steps) << ',' << format(b.means.time) << ',' << format(b.means.reward) << ','
                << format(b.means.collisions) << '\n';
       }
     }

@@ -30,9 +30,10 @@ std::filesystem::path episodes_file(const VariantSpace& space, int run) {
   return space.runs_dir / name;
 }
 
-void persist_episodes(const std::vector<EpisodeRow>& rows, const scenario::Scenario& variant, const VariantSpace& space,
-                      int run) {
-  core::write_file_atomically(episodes_file(space, run), episode_lines(rows, csv_field(variant.variant), run));
+void persist_episodes(const std::vector<EpisodeRow>& rows, const scenario::Scenario& variant,
+                      const VariantSpace& space, int run) {
+  core::write_file_atomically(episodes_file(space, run),
+                              episode_lines(rows, csv_field(variant.variant), run));
 }
 
 void persist_best_q(double mean_steps, const Reference& reference, int run) {

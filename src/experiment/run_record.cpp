@@ -155,8 +155,8 @@ std::string episode_lines(const std::vector<EpisodeRow>& rows, const std::string
   out.precision(17);
   for (std::size_t e = 0; e < rows.size(); ++e) {
     const EpisodeRow& r = rows[e];
-    out << variant_field << ',' << run << ',' << e << ',' << r.steps << ',' << r.time << ',' << r.reward << ','
-        << r.collisions << ',' << (r.reached_goal ? 1 : 0) << '\n';
+    out << variant_field << ',' << run << ',' << e << ',' << r.steps << ',' << r.time << ',' << r.reward
+        << ',' << r.collisions << ',' << (r.reached_goal ? 1 : 0) << '\n';
   }
   return out.str();
 }

@@ -2,7 +2,9 @@
 
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "cfq/experiment/outputs.hpp"
@@ -228,4 +230,41 @@ TEST_CASE("a final window longer than the run is said once", "[experiment][runne
         "experiment.episodes (20) is below experiment.final_window (30): the final statistics are over the "
         "last 20 "
         "episodes, the whole run");
+}
+
+TEST_CASE("output.episodes writes every episode, and a record without its episodes is redone",
+          "[experiment][runner]") {
+  test::TempDir dir;
+  const auto variants =
+      small_experiment({"experiment.runs=2", "experiment.episodes=40", "output.episodes=true"});
+  (void)run(variants, dir.path() / "out", 2);
+  const std::string text = read(dir.path() / "out" / "episodes.csv");
+  std::istringstream lines(text);
+  std::string header;
+  std::getline(lines, header);
+  CHECK(header == "variant,run,episode,steps,time_s,return,collisions,reached_goal");
+  std::map<std::string, long long> steps_per_variant;
+  long long rows = 0;
+  for (std::string line; std::getline(lines, line); ++rows) {
+    const std::string variant = line.substr(0, line.find(','));
+    std::istringstream fields(line.substr(line.find(',') + 1));
+    std::string run, episode, steps;
+    std::getline(fields, run, ',');
+    std::getline(fields, episode, ',');
+    std::getline(fields, steps, ',');
+    steps_per_variant[variant] += std::stoll(steps);
+  }
+  CHECK(rows == 4 * 2 * 40);  // four variants, two runs, forty episodes
+  // The episodes add up to the curves' blocks: mean steps x block size, over the runs.
+  const nlohmann::json summary = nlohmann::json::parse(read(dir.path() / "out" / "summary.json"));
+  for (const auto& v : summary["variants"]) {
+    const long long decisions = v["timing"]["decisions"].get<long long>();
+    CHECK(steps_per_variant[v["name"].get<std::string>()] == decisions);
+  }
+  std::filesystem::remove(dir.path() / "out" / "runs" / "cfq-16" / "episodes-00001.csv");
+  const experiment::ExperimentResult resumed = run(variants, dir.path() / "out", 2, true);
+  REQUIRE(resumed.warnings.size() == 1);
+  CHECK_THAT(resumed.warnings[0], Catch::Contains("has no episodes file (output.episodes): run redone"));
+  CHECK(resumed.runs_resumed == 4 * 2 - 1);
+  CHECK(read(dir.path() / "out" / "episodes.csv") == text);
 }

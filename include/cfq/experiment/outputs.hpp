@@ -16,8 +16,8 @@ namespace cfq::experiment {
 // A CSV field: quoted when it holds a comma, a quote or a line break (a sweep point's name holds commas).
 [[nodiscard]] std::string csv_field(const std::string& text);
 
-// episodes.csv (output.episodes): variant, run, episode, steps, time_s, return, collisions, reached_goal, from
-// the runs' episode files, written atomically.
+// episodes.csv (output.episodes): variant, run, episode, steps, time_s, return, collisions, reached_goal,
+// from the runs' episode files, written atomically.
 void write_episodes(const ExperimentResult& result, const std::filesystem::path& out);
 
 // The mean of values and its standard error (0 for fewer than two values).

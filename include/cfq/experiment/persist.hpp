@@ -18,8 +18,8 @@ void persist_run(const RunRecord& record, const VariantSpace& space, int run);
 
 // A run's episodes (output.episodes) as runs/VARIANT/episodes-N.csv, the lines of episodes.csv.
 [[nodiscard]] std::filesystem::path episodes_file(const VariantSpace& space, int run);
-void persist_episodes(const std::vector<EpisodeRow>& rows, const scenario::Scenario& variant, const VariantSpace& space,
-                      int run);
+void persist_episodes(const std::vector<EpisodeRow>& rows, const scenario::Scenario& variant,
+                      const VariantSpace& space, int run);
 
 // A Best-Q run's mean steps in its reference's folder.
 void persist_best_q(double mean_steps, const Reference& reference, int run);

@@ -35,7 +35,8 @@ struct EpisodeRow {
 };
 
 // A run's episodes as the lines of episodes.csv after its variant and run columns; and back.
-[[nodiscard]] std::string episode_lines(const std::vector<EpisodeRow>& rows, const std::string& variant_field, int run);
+[[nodiscard]] std::string episode_lines(const std::vector<EpisodeRow>& rows, const std::string& variant_field,
+                                        int run);
 
 struct RunRecord {
   std::vector<BlockMeans> blocks;
