@@ -49,6 +49,15 @@ except ImportError:
 OBSERVATIONS = ("position", "cell", "macro")
 
 
+def checked_seed(seed):
+    """A seed as cfq's engines take it: None, or an integer in [0, 2**64)."""
+    if seed is None:
+        return None
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= int(seed) < 2**64:
+        raise ValueError(f"seed must be None or an integer in [0, 2**64), got {seed!r}")
+    return int(seed)
+
+
 def overrides_list(overrides):
     """--set style overrides from a dict {"robot.radius": 0.2} or a list of "KEY=VALUE" strings."""
     if overrides is None:
@@ -107,8 +116,9 @@ class CfqEnv(_EnvBase):
         self._position = None
 
     def reset(self, *, seed=None, options=None):
+        seed = checked_seed(seed)
         super().reset(seed=seed)
-        position, velocity, cell, patch, time = self._world.reset(seed)
+        position, velocity, cell, patch, time = self._live().reset(seed)
         self._path.clear()
         self._path.append(position)
         self._position = position
@@ -120,7 +130,7 @@ class CfqEnv(_EnvBase):
         if not self.action_space.contains(action):
             raise ValueError(f"action {action!r} is outside the action space {self.action_space}")
         (position, velocity, cell, patch, time, reward, discount, tau, terminated, truncated, collided, contacts,
-         restarted) = self._world.step(int(action))
+         restarted) = self._live().step(int(action))
         self._path.append(position)
         self._position = position
         info = {"cell": cell, "macro_state": self._world.macro_state_of(cell), "patch": patch, "tau": tau,
@@ -135,6 +145,11 @@ class CfqEnv(_EnvBase):
 
     def close(self):
         self._world = None
+
+    def _live(self):
+        if self._world is None:
+            raise RuntimeError("the environment is closed")
+        return self._world
 
     def _cell_layers(self):
         if self._cells is None:

@@ -6,7 +6,7 @@ new episode's first observation with reward 0 and neither flag set (info["reset"
 import numpy as np
 
 from . import _cfq, spaces
-from .env import load_scenario, observation_space, OBSERVATIONS
+from .env import checked_seed, load_scenario, observation_space, OBSERVATIONS
 
 try:  # pragma: no cover
     import gymnasium as _gym
@@ -52,7 +52,7 @@ class CfqVectorEnv(_VectorBase):
             if list(seed) != list(range(seed[0], seed[0] + len(seed))) or len(seed) != self.num_envs:
                 raise ValueError("a list of seeds must hold num_envs consecutive integers")
             seed = seed[0]
-        return self._world.reset(seed)
+        return self._live().reset(checked_seed(seed))
 
     def step(self, actions):
         """One decision in every environment: (observations, rewards, terminations, truncations, infos)."""
@@ -60,7 +60,7 @@ class CfqVectorEnv(_VectorBase):
             actions = np.asarray(actions)
             if actions.dtype.kind not in "iu":
                 raise ValueError(f"actions must be {self.num_envs} integers, got {actions.dtype}")
-        return self._world.step(actions)  # checks the shape and the range (ValueError)
+        return self._live().step(actions)  # checks the shape and the range (ValueError)
 
     def close(self):
         self._world = None
@@ -69,6 +69,11 @@ class CfqVectorEnv(_VectorBase):
     @property
     def unwrapped(self):
         return self
+
+    def _live(self):
+        if self._world is None:
+            raise RuntimeError("the vector environment is closed")
+        return self._world
 
 
 def make_vec_env(path, num_envs, variant=None, overrides=None, observation="position", threads=0, copy=True):

@@ -117,3 +117,20 @@ def test_bad_input_is_a_value_error_with_the_located_message(tmp_path):
             env.step(action)
     with pytest.raises(ValueError, match="cannot read file"):
         cfq.make_env(tmp_path / "missing.yaml")
+
+
+def test_seeds_and_closing():
+    env = cfq.make_env(HOUSE)
+    for bad in (-1, 2**64, 1.5, "1", True):
+        with pytest.raises(ValueError, match="seed must be None or an integer"):
+            env.reset(seed=bad)
+    env.reset(seed=2**64 - 1)
+    env.close()
+    with pytest.raises(RuntimeError, match="the environment is closed"):
+        env.step(0)
+    vec = cfq.make_vec_env(HOUSE, 2)
+    with pytest.raises(ValueError, match="seed must be None or an integer"):
+        vec.reset(seed=-3)
+    vec.close()
+    with pytest.raises(RuntimeError, match="the vector environment is closed"):
+        vec.reset(seed=0)
