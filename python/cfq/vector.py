@@ -49,7 +49,7 @@ class CfqVectorEnv(_VectorBase):
         """Environment i starts from seed + i when a seed is given (seed may also be a list, one per
         environment, as long as they are consecutive)."""
         if isinstance(seed, (list, tuple)):
-            if list(seed) != list(range(seed[0], seed[0] + len(seed))) or len(seed) != self.num_envs:
+            if len(seed) != self.num_envs or list(seed) != list(range(seed[0], seed[0] + len(seed))):
                 raise ValueError("a list of seeds must hold num_envs consecutive integers")
             seed = seed[0]
         return self._live().reset(checked_seed(seed))
