@@ -67,8 +67,9 @@ Lattice::Lattice(LatticeKind kind, const Rect& bounds, int cols, int rows)
   if (!(bounds.width() > 0.0) || !(bounds.height() > 0.0))
     throw std::invalid_argument("world.bounds: empty (xmax must exceed xmin and ymax ymin)");
   if (static_cast<long long>(cols) * rows > scenario::max_lattice_cells) {
-    throw std::invalid_argument("discretisation.cells: " + std::to_string(static_cast<long long>(cols) * rows) +
-                                " cells exceed the limit of " + std::to_string(scenario::max_lattice_cells));
+    throw std::invalid_argument(
+        "discretisation.cells: " + std::to_string(static_cast<long long>(cols) * rows) +
+        " cells exceed the limit of " + std::to_string(scenario::max_lattice_cells));
   }
   // A hex row is half a pitch wider than its cells because odd rows are shifted east.
   pitch_x_ = kind == LatticeKind::hex6 ? bounds.width() / (cols + 0.5) : bounds.width() / cols;

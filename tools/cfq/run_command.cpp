@@ -26,10 +26,10 @@ int run(const RunOptions& options, const Context& context) {
   if (!run->writer) return 0;  // another MPI rank: rank 0 writes and prints
   std::cout << experiment::summary_table(run->result) << "\n";
   if (experiment::has_sweep(run->result))
-    std::cout << experiment::sweep_table(run->result) << "wrote " << (run->out / "sweep.csv").string() << "\n";
-  std::cout << "wrote " << (run->out / "curves.csv").string()
-            << ", " << (run->out / "summary.json").string() << ", " << (run->out / "config.yaml").string()
-            << "\n";
+    std::cout << experiment::sweep_table(run->result) << "wrote " << (run->out / "sweep.csv").string()
+              << "\n";
+  std::cout << "wrote " << (run->out / "curves.csv").string() << ", " << (run->out / "summary.json").string()
+            << ", " << (run->out / "config.yaml").string() << "\n";
   std::cout.flush();  // before the plot script writes to the same stream
   if (run->plots) draw_plots({run->out.string()}, options.experiment.quiet);
   return 0;

@@ -265,7 +265,7 @@ struct OutputConfig {
   std::string dir;  // empty until loaded: default_output_dir(name)
   bool plots = true;
   bool episodes = false;  // write episodes.csv: every episode of every run (runs/VARIANT/episodes-N.csv kept)
-  std::string cache;  // where Best-Q runs are kept for reuse by other outputs; empty = inside dir
+  std::string cache;      // where Best-Q runs are kept for reuse by other outputs; empty = inside dir
 };
 
 // One coordinate of a sweep point (the `sweep:` key): a key path and the value it takes, as written.
