@@ -183,7 +183,10 @@ void apply_override(Node& document, std::string_view assignment, int index) {
     throw ScenarioError(where, std::string(assignment), "expected --set KEY.PATH=VALUE");
   }
   const std::string path(assignment.substr(0, equals));
-  Node value = parse_yaml(std::string(assignment.substr(equals + 1)), source);
+  set_path(document, path, where, parse_yaml(std::string(assignment.substr(equals + 1)), source));
+}
+
+void set_path(Node& document, const std::string& path, const Location& where, Node value) {
   Node* node = &document;
   std::size_t start = 0;
   while (true) {

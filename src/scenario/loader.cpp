@@ -704,32 +704,6 @@ std::string value_label(const Node& node) {
   return text;
 }
 
-// Sets the dotted `path` of `document` to `value`, making the maps on the way.
-void set_path(Node& document, const std::string& path, const Location& where, Node value) {
-  Node* node = &document;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = path.find('.', start);
-    const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (!node->is_map()) {
-      node->kind = Node::Kind::map;
-      node->entries.clear();
-    }
-    if (dot == std::string::npos) {
-      node->set(key, where, std::move(value));
-      return;
-    }
-    if (node->find(key) == nullptr) {
-      Node empty;
-      empty.kind = Node::Kind::map;
-      empty.where = where;
-      node->set(key, where, std::move(empty));
-    }
-    node = node->find(key);
-    start = dot + 1;
-  }
-}
-
 struct SweepAxis {
   std::string key;    // the key path (`seed` for seeds)
   std::string label;  // its name in the variants' names

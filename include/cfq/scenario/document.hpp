@@ -59,6 +59,10 @@ struct Node::Entry {
 // Deep merge: maps merge key by key, anything else in `over` replaces what is in `base`.
 void merge_into(Node& base, const Node& over);
 
+// Sets the dotted `path` of `document` to `value`, creating maps on the way (a null on the way becomes one).
+// A ScenarioError at `where` when a key of the path is empty or a non-map scalar or list stands in the way.
+void set_path(Node& document, const std::string& path, const Location& where, Node value);
+
 // Applies `KEY.PATH=VALUE` (VALUE parsed as YAML) to the document, creating maps on the way. Errors are
 // located in `--set[INDEX]` (INDEX 1-based, the option's place on the command line), the column counted in
 // VALUE.
