@@ -1,10 +1,10 @@
 #include "cfq/experiment/plan.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <string>
 #include <thread>
 
+#include "cfq/core/checksum.hpp"
 #include "cfq/discretisation/constraints.hpp"
 #include "cfq/experiment/best_q_record.hpp"
 #include "cfq/experiment/flow_maps.hpp"
@@ -17,12 +17,6 @@
 namespace cfq::experiment {
 
 namespace {
-
-std::string hex(std::uint64_t key) {
-  char text[20];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(key));
-  return text;
-}
 
 int resolved_threads(const std::vector<scenario::Scenario>& variants, const RunnerOptions& options) {
   int threads =
@@ -70,7 +64,7 @@ void prepare_runs(const scenario::Scenario& variant, const std::filesystem::path
   space.fingerprint = fingerprint(variant);
   space.runs_dir = out / "runs" / file_name(variant.variant);
   if (!variant.output.cache.empty()) {
-    space.cache_dir = std::filesystem::path(variant.output.cache) / "runs" / hex(space.fingerprint);
+    space.cache_dir = std::filesystem::path(variant.output.cache) / "runs" / core::hex(space.fingerprint);
     if (role == PlanRole::writer) std::filesystem::create_directories(space.cache_dir);
   }
 }
@@ -142,7 +136,7 @@ void plan_best_q(Plan& plan, int v, const RunnerOptions& options, PlanRole role,
     reference.key = key;
     const std::filesystem::path root =
         variant.output.cache.empty() ? options.out / "best-q" : std::filesystem::path(variant.output.cache);
-    reference.dir = root / hex(key);
+    reference.dir = root / core::hex(key);
     if (role == PlanRole::writer) std::filesystem::create_directories(reference.dir);
     reference.runs.resize(variant.experiment.runs);
     for (int r = 0; r < variant.experiment.runs; ++r) {

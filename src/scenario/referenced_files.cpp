@@ -11,12 +11,6 @@ namespace cfq::scenario {
 
 namespace {
 
-std::string hex(std::uint64_t v) {
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
-  return text;
-}
-
 // FNV-1a over the raster's geometry and cells: two rasters with the same digest have the same obstacles.
 std::uint64_t digest(const Raster& r) {
   std::array<char, 128> header{};
@@ -43,7 +37,7 @@ std::string file_digest(const std::string& file) {
     in.read(chunk.data(), chunk.size());
     hash = core::fnv1a_continue(hash, std::string_view(chunk.data(), static_cast<std::size_t>(in.gcount())));
   }
-  return hex(hash);
+  return core::hex(hash);
 }
 
 }  // namespace
@@ -54,13 +48,13 @@ std::string referenced_content(const Scenario& s) {
     text += std::string(kind) + ' ' + path + ' ' + value + '\n';
   };
   if (!s.world.map_file.empty() && s.world.raster)
-    line("map", s.world.map_file, hex(digest(*s.world.raster)));
-  if (s.world.keepout) line("keepout", s.world.keepout_file, hex(digest(*s.world.keepout)));
+    line("map", s.world.map_file, core::hex(digest(*s.world.raster)));
+  if (s.world.keepout) line("keepout", s.world.keepout_file, core::hex(digest(*s.world.keepout)));
   for (const Patch& patch : s.world.ground.patches) {
-    if (patch.mask) line("mask", patch.mask->file, hex(digest(patch.mask->pixels)));
+    if (patch.mask) line("mask", patch.mask->file, core::hex(digest(patch.mask->pixels)));
   }
   if (s.macro_states.kind == MacroKind::labels)
-    line("labels", s.macro_states.labels_file, hex(digest(s.macro_states.labels)));
+    line("labels", s.macro_states.labels_file, core::hex(digest(s.macro_states.labels)));
   if (s.learning.flow.source == FlowSource::file)
     line("flow", s.learning.flow.file, file_digest(s.learning.flow.file));
   return text;

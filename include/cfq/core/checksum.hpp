@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
+#include <string>
 #include <string_view>
 
 namespace cfq::core {
@@ -15,6 +17,13 @@ namespace cfq::core {
 
 [[nodiscard]] constexpr std::uint64_t fnv1a(std::string_view text) {
   return fnv1a_continue(0xCBF29CE484222325ULL, text);
+}
+
+// A hash as 16 hex digits: the folder names of caches and Best-Q references, the digests in fingerprints.
+[[nodiscard]] inline std::string hex(std::uint64_t hash) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
 }
 
 }  // namespace cfq::core
