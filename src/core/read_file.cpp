@@ -29,4 +29,16 @@ std::string read_regular_file(const std::filesystem::path& file, long long max_b
   return bytes;
 }
 
+std::optional<std::string> read_record_file(const std::filesystem::path& file, long long max_bytes,
+                                            std::string& problem) {
+  std::error_code error;
+  if (!std::filesystem::exists(file, error)) return std::nullopt;
+  try {
+    return read_regular_file(file, max_bytes);
+  } catch (const std::runtime_error& e) {
+    problem = e.what();
+    return std::nullopt;
+  }
+}
+
 }  // namespace cfq::core

@@ -31,16 +31,9 @@ void save_best_q_record(double mean_steps, std::uint64_t key, int run, const std
 
 LoadedBestQ load_best_q_record(std::uint64_t key, int run, const std::filesystem::path& file) {
   LoadedBestQ loaded;
-  std::error_code error;
-  if (!std::filesystem::exists(file, error)) return loaded;
-  std::string bytes;
-  try {
-    bytes = core::read_regular_file(file, max_best_q_bytes);
-  } catch (const std::runtime_error& e) {
-    loaded.problem = e.what();
-    return loaded;
-  }
-  std::istringstream in(bytes);
+  const std::optional<std::string> bytes = core::read_record_file(file, max_best_q_bytes, loaded.problem);
+  if (!bytes) return loaded;
+  std::istringstream in(*bytes);
   std::string magic;
   int version = 0;
   std::uint64_t saved_key = 0;

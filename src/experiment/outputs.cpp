@@ -12,6 +12,7 @@
 
 #include "cfq/core/atomic_file.hpp"
 #include "cfq/core/io_error.hpp"
+#include "cfq/experiment/persist.hpp"
 #include "cfq/experiment/scenario_map.hpp"
 #include "cfq/scenario/emit.hpp"
 
@@ -141,9 +142,8 @@ void write_episodes(const ExperimentResult& result, const std::filesystem::path&
   for (const VariantResult& v : result.variants) {
     if (!v.scenario.output.episodes) continue;
     for (std::size_t r = 0; r < v.runs.size(); ++r) {
-      char name[64];
-      std::snprintf(name, sizeof name, "episodes-%05zu.csv", r);
-      std::ifstream in(out / "runs" / file_name(v.scenario.variant) / name, std::ios::binary);
+      std::ifstream in(episodes_file(runs_folder(out, v.scenario.variant), static_cast<int>(r)),
+                       std::ios::binary);
       if (!in)
         throw core::IoError("cannot read the episodes of run " + std::to_string(r) + " of " +
                             v.scenario.variant);

@@ -12,6 +12,10 @@
 
 namespace cfq::experiment {
 
+std::filesystem::path runs_folder(const std::filesystem::path& out, const std::string& variant) {
+  return out / "runs" / file_name(variant);
+}
+
 std::string numbered(const char* prefix, int index) {
   char name[64];
   std::snprintf(name, sizeof name, "%s-%05d.txt", prefix, index);
@@ -24,15 +28,15 @@ void persist_run(const RunRecord& record, const VariantSpace& space, int run) {
     save_record(record, space.fingerprint, run, space.cache_dir / numbered("run", run));
 }
 
-std::filesystem::path episodes_file(const VariantSpace& space, int run) {
+std::filesystem::path episodes_file(const std::filesystem::path& runs_dir, int run) {
   char name[64];
   std::snprintf(name, sizeof name, "episodes-%05d.csv", run);
-  return space.runs_dir / name;
+  return runs_dir / name;
 }
 
 void persist_episodes(const std::vector<EpisodeRow>& rows, const scenario::Scenario& variant,
                       const VariantSpace& space, int run) {
-  core::write_file_atomically(episodes_file(space, run),
+  core::write_file_atomically(episodes_file(space.runs_dir, run),
                               episode_lines(rows, csv_field(variant.variant), run));
 }
 

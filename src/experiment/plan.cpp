@@ -62,7 +62,7 @@ void prepare_runs(const scenario::Scenario& variant, const std::filesystem::path
       write_flow_maps(*space.flow, *space.layout, out / "flow" / file_name(variant.variant));
   }
   space.fingerprint = fingerprint(variant);
-  space.runs_dir = out / "runs" / file_name(variant.variant);
+  space.runs_dir = runs_folder(out, variant.variant);
   if (!variant.output.cache.empty()) {
     space.cache_dir = std::filesystem::path(variant.output.cache) / "runs" / core::hex(space.fingerprint);
     if (role == PlanRole::writer) std::filesystem::create_directories(space.cache_dir);
@@ -95,7 +95,7 @@ void plan_runs(Plan& plan, int v, const RunnerOptions& options, PlanRole role, W
       return std::move(loaded.record);
     };
     std::optional<RunRecord> record = load(s.runs_dir / numbered("run", r));
-    if (record && variant.output.episodes && !std::filesystem::exists(episodes_file(s, r))) {
+    if (record && variant.output.episodes && !std::filesystem::exists(episodes_file(s.runs_dir, r))) {
       warn("run record '" + (s.runs_dir / numbered("run", r)).string() +
            "' has no episodes file (output.episodes): run redone");
       record.reset();

@@ -80,17 +80,10 @@ void save_record(const RunRecord& record, std::uint64_t fingerprint, int run,
 
 LoadedRecord load_record(std::uint64_t fingerprint, int run, const std::filesystem::path& file) {
   LoadedRecord loaded;
-  std::error_code error;
-  if (!std::filesystem::exists(file, error)) return loaded;
-  std::string bytes;
+  const std::optional<std::string> bytes = core::read_record_file(file, max_record_bytes, loaded.problem);
+  if (!bytes) return loaded;
   try {
-    bytes = core::read_regular_file(file, max_record_bytes);
-  } catch (const std::runtime_error& e) {
-    loaded.problem = e.what();
-    return loaded;
-  }
-  try {
-    return parse_record(fingerprint, run, bytes);
+    return parse_record(fingerprint, run, *bytes);
   } catch (const std::runtime_error&) {
     throw std::runtime_error("'" + file.string() +
                              "' was written with another configuration; run without --resume to start over");

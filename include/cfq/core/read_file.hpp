@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace cfq::core {
@@ -13,5 +14,10 @@ namespace cfq::core {
 [[nodiscard]] std::string read_regular_file(const std::filesystem::path& file, long long max_bytes);
 // The same checks, for a file then read as a stream; returns its size.
 std::uintmax_t check_regular_file(const std::filesystem::path& file, long long max_bytes);
+
+// A record that may be absent (a run not yet made): its bytes; nothing when there is no file; nothing and
+// `problem` set when it exists but cannot be read as read_regular_file reads it (so that it is redone).
+[[nodiscard]] std::optional<std::string> read_record_file(const std::filesystem::path& file,
+                                                          long long max_bytes, std::string& problem);
 
 }  // namespace cfq::core

@@ -10,6 +10,9 @@
 
 namespace cfq::experiment {
 
+// OUT/runs/VARIANT: where a variant's records (and episode files) are kept.
+[[nodiscard]] std::filesystem::path runs_folder(const std::filesystem::path& out, const std::string& variant);
+
 // "run-00042.txt" and the like.
 [[nodiscard]] std::string numbered(const char* prefix, int index);
 
@@ -17,7 +20,7 @@ namespace cfq::experiment {
 void persist_run(const RunRecord& record, const VariantSpace& space, int run);
 
 // A run's episodes (output.episodes) as runs/VARIANT/episodes-N.csv, the lines of episodes.csv.
-[[nodiscard]] std::filesystem::path episodes_file(const VariantSpace& space, int run);
+[[nodiscard]] std::filesystem::path episodes_file(const std::filesystem::path& runs_dir, int run);
 void persist_episodes(const std::vector<EpisodeRow>& rows, const scenario::Scenario& variant,
                       const VariantSpace& space, int run);
 
