@@ -14,6 +14,7 @@ add_library(cfq
   discretisation/auto_partition.cpp
   discretisation/constraints.cpp
   discretisation/free_space.cpp
+  discretisation/headings.cpp
   discretisation/lattice.cpp
   discretisation/macro_states.cpp
   discretisation/occupancy.cpp

@@ -12,6 +12,7 @@ add_executable(cfq_tests
   discretisation/constraints_test.cpp
   experiment/runner_test.cpp
   discretisation/free_space_test.cpp
+  discretisation/headings_test.cpp
   discretisation/lattice_test.cpp
   discretisation/macro_states_test.cpp
   learning/compulsory_flow_test.cpp

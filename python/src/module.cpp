@@ -606,7 +606,7 @@ py::dict tables(const std::filesystem::path& out, const std::string& variant) {
   const bool on_macro = learner.traits.tables_on_macro_states;
   py::dict d;
   d["on"] = on_macro ? "M" : "S";
-  d["q"] = table_array(learning::load_table("q", on_macro ? space.macro_states->count() : lattice.num_cells(),
+  d["q"] = table_array(learning::load_table("q", on_macro ? space.macro_states->count() : space.layout->num_states(),
                                             lattice.num_actions(), dir / "q.txt"));
   if (std::filesystem::exists(dir / "flow.txt")) {
     learning::CompulsoryFlow flow(lattice, s.learning.flow.n_min, s.learning.cfq.pi_tf);

@@ -108,7 +108,7 @@ void write_cell_map(const world::Layout& layout, const discretisation::MacroStat
   csv << "col,row,x,y,free,goal,patch,macro_state,colour,greedy_action\n";
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {
     const int m = macro_states.of(cell);
-    const int row_index = on_cells ? cell : m;
+    const int row_index = on_cells ? layout.rest_state(cell) : m;
     int greedy = -1;
     if (row_index >= 0 && q.row(row_index).maxCoeff() > q.row(row_index).minCoeff())
       q.row(row_index).maxCoeff(&greedy);

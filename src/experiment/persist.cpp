@@ -69,7 +69,7 @@ void persist_first_run(learning::Agent& agent, const scenario::Scenario& variant
     const bool on_cells = !traits.tables_on_macro_states;
     const auto& lattice = space.layout->lattice();
     const learning::QTable q =
-        learning::load_table("q", on_cells ? lattice.num_cells() : space.macro_states->count(),
+        learning::load_table("q", on_cells ? space.layout->num_states() : space.macro_states->count(),
                              lattice.num_actions(), dir / "q.txt");
     write_cell_map(*space.layout, *space.macro_states, q, on_cells, out / "maps" / (name + ".csv"));
   }

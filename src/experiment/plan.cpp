@@ -75,7 +75,7 @@ void plan_runs(Plan& plan, int v, const RunnerOptions& options, PlanRole role, W
   const VariantSpace& s = plan.spaces[v];
   VariantResult vr;
   vr.scenario = variant;
-  vr.states = s.layout->lattice().num_cells();
+  vr.states = s.layout->num_states();
   vr.free_states = s.layout->free_space().free_count();
   vr.macro_states = s.macro_states->count();
   vr.actions = s.layout->lattice().num_actions();

@@ -7,7 +7,7 @@ namespace cfq::learning {
 BestQRun best_q_run(std::shared_ptr<const world::Layout> layout, const scenario::BestQConfig& config,
                     std::uint64_t seed) {
   const auto& learning = layout->scenario().learning;
-  QLearning agent(layout->lattice().num_cells(), layout->lattice().num_actions(),
+  QLearning agent(layout->num_states(), layout->lattice().num_actions(),
                   Schedule("learning.alpha", learning.alpha.initial, learning.alpha.decay, false),
                   Schedule("learning.epsilon", learning.epsilon.initial, learning.epsilon.decay, true));
   const auto environment = world::make_environment(layout);

@@ -18,14 +18,14 @@ template <class Env>
 EpisodeStats QLearning::run(Env& environment, core::Random& random, double alpha, double epsilon,
                             bool learn) {
   EpisodeStats stats;
-  int state = environment.reset(random()).cell;
+  int state = environment.reset(random()).state;
   while (true) {
     const int action = epsilon_greedy(q_, state, epsilon, random);
     const world::StepResult step = environment.step(action);
     if (learn) update(state, action, step, alpha);
     record(stats, step);
     if (step.terminated || step.truncated) return stats;
-    state = step.observation.cell;
+    state = step.observation.state;
   }
 }
 
@@ -44,7 +44,7 @@ Learner q_learning_learner() {
   return {"q", "Q-learning on S", {}, [](const AgentContext& context) -> std::unique_ptr<Agent> {
             const world::Layout& layout = *context.layout;
             const auto& learning = layout.scenario().learning;
-            return std::make_unique<QLearning>(layout.lattice().num_cells(), layout.lattice().num_actions(),
+            return std::make_unique<QLearning>(layout.num_states(), layout.lattice().num_actions(),
                                                learning_alpha(learning), learning_epsilon(learning));
           }};
 }

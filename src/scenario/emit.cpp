@@ -265,6 +265,8 @@ void discretisation(Writer& w, const DiscretisationConfig& d, const MacroStatesC
   w.entry("hold", name_of(hold_names, d.hold));
   w.entry("interval", d.interval);
   w.entry("max_interval", d.max_interval);
+  w.entry("headings", d.headings);
+  w.entry("rest_speed", d.rest_speed);
   w.end_map();
   w.key("macro_states");
   w.begin_map();

@@ -323,6 +323,16 @@ DiscretisationConfig read_discretisation(const Node* node, const PhysicsConfig& 
   const Range at_least_dt{physics.dt, 1e308};
   d.interval = reader.number("interval", d.interval, at_least_dt);
   d.max_interval = reader.number("max_interval", d.max_interval, at_least_dt);
+  if (const Node* headings = reader.optional("headings")) {
+    d.headings =
+        static_cast<int>(as_integer(*headings, "discretisation.headings", Range{1, double(max_headings)}));
+    // The grid world moves cell to cell with no velocity: every pose would be "at rest".
+    if (d.headings > 1 && physics.backend == Backend::grid) {
+      fail(*headings, "discretisation.headings",
+           "the grid world has no velocity; headings > 1 needs physics.backend: box2d");
+    }
+  }
+  d.rest_speed = reader.number("rest_speed", d.rest_speed, Range{0, 1e308});
   reader.finish();
   return d;
 }

@@ -20,12 +20,14 @@ Observation Environment::reset(std::optional<std::uint64_t> seed) {
   if (seed) random_.reseed(*seed);
   steps_ = 0;
   observation_ = do_reset(random_);
+  with_state(observation_);
   return observation_;
 }
 
 Observation Environment::reset_at(const Vec2& position) {
   steps_ = 0;
   observation_ = do_reset_at(position);
+  with_state(observation_);
   return observation_;
 }
 

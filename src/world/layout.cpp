@@ -7,6 +7,7 @@ namespace cfq::world {
 Layout::Layout(scenario::Scenario scenario)
     : scenario_(std::move(scenario)),
       lattice_(discretisation::Lattice::from(scenario_)),
+      headings_(scenario_.discretisation.headings, scenario_.discretisation.rest_speed),
       free_space_(lattice_, scenario_.world) {
   const int n = lattice_.num_cells();
   goal_cell_.assign(n, 0);

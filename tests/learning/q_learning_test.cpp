@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "cfq/learning/learners.hpp"
 #include "cfq/learning/q_learning.hpp"
+#include "cfq/world/environment.hpp"
 #include "support/layouts.hpp"
 
 using namespace cfq;
@@ -13,6 +15,7 @@ namespace {
 world::StepResult step(int next_cell, double reward, double discount, bool terminated, bool truncated) {
   world::StepResult r;
   r.observation.cell = next_cell;
+  r.observation.state = next_cell;  // headings: 1, the state is the cell
   r.reward = reward;
   r.discount = discount;
   r.terminated = terminated;
@@ -99,4 +102,32 @@ TEST_CASE("Q-learning on cliff walking reproduces Sutton and Barto's Figure 6.4"
   CHECK(mean >= -60.0);
   CHECK(mean <= -40.0);
   CHECK(all_optimal);
+}
+
+TEST_CASE("Q-learning with headings learns a table over cells x heading bins", "[learning][q][headings]") {
+  const auto layout = test::layout_from(R"(name: headings-room
+world: {bounds: [0, 0, 3, 3], ground: {friction: 0.1}}
+goal: {rect: [2.5, 2.5, 3, 3]}
+start: {points: [[0.45, 0.45]]}
+physics: {backend: box2d}
+discretisation: {cells: [10, 10], headings: 4}
+macro_states: {uniform: [1, 1]}
+learning: {algorithm: q}
+experiment: {max_steps: 400}
+)");
+  const auto agent = learner("q").make({layout, nullptr, nullptr});
+  const auto& q = dynamic_cast<const QLearning&>(*agent).q();
+  REQUIRE(q.rows() == 10 * 10 * 5);
+  const auto environment = world::make_environment(layout);
+  core::Random random(7);
+  for (int e = 0; e < 30; ++e) (void)agent->learn_episode(*environment, random, e);
+  // Updated rows in moving bins and in the rest bin: the state saw the robot both moving and still.
+  int moving = 0;
+  int resting = 0;
+  for (int row = 0; row < q.rows(); ++row) {
+    if (q.row(row).isZero(0.0)) continue;
+    (row % 5 == 4 ? resting : moving) += 1;
+  }
+  CHECK(moving > 20);
+  CHECK(resting >= 1);
 }

@@ -163,6 +163,8 @@ std::vector<Mutation> mutations(const Fixture& f) {
       {"discretisation.hold", {}, "discretisation.hold=fixed"},
       {"discretisation.interval", {}, "discretisation.interval=0.2"},
       {"discretisation.max_interval", {}, "discretisation.max_interval=2"},
+      {"discretisation.headings", {"physics.backend=box2d"}, "discretisation.headings=8"},
+      {"discretisation.rest_speed", {}, "discretisation.rest_speed=0.2"},
       {"macro_states.uniform", {}, "macro_states.uniform=[3, 2]"},
       {"macro_states.rects", {}, "macro_states={rects: [[0, 0, 6, 4]]}"},
       {"macro_states.labels",

@@ -199,3 +199,33 @@ macro_states: {uniform: [1, 1]}
   CHECK(r.reward < -99.0);
   CHECK(steps >= 19);  // about 2 m at 1 m/s, in 0.1 m cells
 }
+
+TEST_CASE("with headings the S-level state is the cell and the direction of motion", "[world][box2d][headings]") {
+  // On oil (mu 0.05: 0.49 m/s^2 of traction) a turn takes seconds, many cells.
+  const auto layout = test::layout_from(R"(name: headings
+world: {bounds: [0, 0, 10, 10], ground: {friction: 0.05}}
+goal: {rect: [9, 9, 10, 10]}
+start: {points: [[1.05, 1.05]]}
+physics: {backend: box2d, dt: 0.01}
+discretisation: {cells: [100, 100], headings: 8, rest_speed: 0.1}
+macro_states: {uniform: [1, 1]}
+)");
+  CHECK(layout->num_states() == 100 * 100 * 9);
+  world::Box2DWorld env(layout, 100);
+  const auto o = env.reset(1);
+  CHECK(o.state == o.cell * 9 + 8);  // at rest
+  auto r = env.step(0);              // east, from rest: a cell later it moves east
+  CHECK(r.observation.state == r.observation.cell * 9 + 0);
+  for (int k = 0; k < 20; ++k) r = env.step(0);
+  REQUIRE(r.observation.velocity.x() > 0.5);
+  // Commanded north while sliding east: the velocity turns through NE before it points north.
+  int first_bin = -1;
+  for (int k = 0; k < 200; ++k) {
+    r = env.step(2);
+    const int bin = r.observation.state - r.observation.cell * 9;
+    if (first_bin < 0) first_bin = bin;
+    if (bin == 2) break;
+  }
+  CHECK(first_bin <= 1);  // still east or north-east on the first step north: momentum is in the state
+  CHECK(r.observation.state - r.observation.cell * 9 == 2);
+}

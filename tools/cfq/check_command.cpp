@@ -77,7 +77,8 @@ nlohmann::json to_json(const VariantCheck& check) {
                      {"variant", layout.scenario().variant},
                      {"lattice", discretisation::lattice_name(lattice.kind())},
                      {"cells", {lattice.cols(), lattice.rows()}},
-                     {"states", lattice.num_cells()},
+                     {"states", layout.num_states()},
+                     {"heading_bins", layout.headings().bins()},
                      {"free_states", layout.free_space().free_count()},
                      {"cut_off_states", layout.cut_off_cells().size()},
                      {"reachable_starts", layout.start_cells().size()},
@@ -96,13 +97,23 @@ nlohmann::json to_json(const VariantCheck& check) {
   return out;
 }
 
+// |S|: the cells, times the heading bins when the state holds the direction of motion.
+std::string states_text(const world::Layout& layout) {
+  const int cells = layout.lattice().num_cells();
+  const discretisation::Headings& headings = layout.headings();
+  if (headings.bins() == 1) return std::to_string(cells);
+  return std::to_string(layout.num_states()) + " = " + std::to_string(cells) + " cells x " +
+         std::to_string(headings.bins()) + " heading bins (" + std::to_string(headings.sectors()) +
+         " sectors and at rest; C1-C3 below are for the cells)";
+}
+
 // The S level of a variant as text: the lattice, its cells and the constraints on them.
 std::string s_text(const VariantCheck& check) {
   const world::Layout& layout = *check.layout;
   const auto& lattice = layout.lattice();
   std::ostringstream out;
   out << discretisation::lattice_name(lattice.kind()) << " " << lattice.cols() << " x " << lattice.rows()
-      << ": |S| = " << lattice.num_cells() << " (" << layout.free_space().free_count() << " free, "
+      << ": |S| = " << states_text(layout) << " (" << layout.free_space().free_count() << " free, "
       << layout.cut_off_cells().size()
       << " cut off from the goal and closed), |A| = " << lattice.num_actions() << ", "
       << layout.goal_cells().size() << " goal cells, " << layout.start_cells().size()

@@ -26,7 +26,7 @@ class QLearning final : public Agent {
 
   // Eq. 4 for one step.
   void update(int state, int action, const world::StepResult& step, double alpha) {
-    const double bootstrap = step.terminated ? 0.0 : step.discount * max_value(q_, step.observation.cell);
+    const double bootstrap = step.terminated ? 0.0 : step.discount * max_value(q_, step.observation.state);
     q_(state, action) += alpha * (step.reward + bootstrap - q_(state, action));
   }
 

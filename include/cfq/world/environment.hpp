@@ -17,6 +17,7 @@ struct Observation {
   Vec2 position = Vec2::Zero();  // m
   Vec2 velocity = Vec2::Zero();  // m/s (grid world: zero)
   int cell = -1;                 // s(x)
+  int state = -1;                // the S-level state: the cell, with its heading bin when headings > 1
   int patch = -1;                // the ground patch under the robot's centre, or -1
   double time = 0.0;             // since reset, in seconds (grid world: steps)
 };
@@ -56,6 +57,7 @@ class Environment {
     ++steps_;
     // Truncation only where the task did not end: a goal reached on the last allowed step is a termination.
     result.truncated = !result.terminated && steps_ >= max_steps_;
+    with_state(result.observation);
     observation_ = result.observation;
     return result;
   }
@@ -76,6 +78,10 @@ class Environment {
 
  private:
   [[noreturn]] void reject_action(int action) const;
+  // Sets the S-level state from the cell and velocity in one place for every backend and decorator.
+  void with_state(Observation& observation) const {
+    observation.state = observation.cell < 0 ? -1 : layout_->state_of(observation.cell, observation.velocity);
+  }
 
   std::shared_ptr<const Layout> layout_;
   int num_actions_;

@@ -7,6 +7,7 @@
 
 #include "cfq/core/random.hpp"
 #include "cfq/discretisation/free_space.hpp"
+#include "cfq/discretisation/headings.hpp"
 #include "cfq/discretisation/lattice.hpp"
 #include "cfq/scenario/config.hpp"
 
@@ -21,6 +22,15 @@ class Layout {
 
   [[nodiscard]] const scenario::Scenario& scenario() const { return scenario_; }
   [[nodiscard]] const discretisation::Lattice& lattice() const { return lattice_; }
+  [[nodiscard]] const discretisation::Headings& headings() const { return headings_; }
+  // |S| of the learners on S: cells x heading bins (= the cells with discretisation.headings: 1).
+  [[nodiscard]] int num_states() const { return lattice_.num_cells() * headings_.bins(); }
+  // The S-level state of a pose: its cell and the bin of its velocity, cell-major.
+  [[nodiscard]] int state_of(int cell, const Vec2& velocity) const {
+    return cell * headings_.bins() + headings_.bin(velocity);
+  }
+  // The state of a robot at rest in the cell (what a per-cell picture of a table over S shows).
+  [[nodiscard]] int rest_state(int cell) const { return cell * headings_.bins() + headings_.rest_bin(); }
   // The free cells from which the goal can be reached; the others are closed as walls.
   [[nodiscard]] const discretisation::FreeSpace& free_space() const { return free_space_; }
   // Free cells of the map that were closed because the goal cannot be reached from them.
@@ -52,6 +62,7 @@ class Layout {
 
   scenario::Scenario scenario_;
   discretisation::Lattice lattice_;
+  discretisation::Headings headings_;
   discretisation::FreeSpace free_space_;
   std::vector<std::uint8_t> goal_cell_;
   std::vector<int> goal_cells_;
