@@ -7,21 +7,25 @@
 
 namespace cfq::learning {
 
+std::vector<char> routable_cells(const world::Layout& layout) {
+  const auto& s = layout.scenario();
+  const auto& lattice = layout.lattice();
+  const bool disc = s.physics.backend == scenario::Backend::box2d;
+  const double room = s.robot.radius + 0.5 * lattice.step_length();
+  std::vector<char> usable(lattice.num_cells(), 0);
+  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
+    usable[cell] = layout.free_space().is_free(cell) &&
+                   (!disc || layout.is_goal_cell(cell) || s.world.has_clearance(lattice.centre(cell), room));
+  }
+  return usable;
+}
+
 Planner::Planner(std::shared_ptr<const world::Layout> layout, int lookahead)
     : layout_(std::move(layout)), lookahead_(lookahead) {
-  const auto& s = layout_->scenario();
   const auto& lattice = layout_->lattice();
   const auto& free_space = layout_->free_space();
   const int n = lattice.num_cells();
-  const bool disc = s.physics.backend == scenario::Backend::box2d;
-  std::vector<char> usable(n, 0);
-  for (int cell = 0; cell < n; ++cell) {
-    // On Box2D, room for the disc with a margin of half a cell: the robot's centre strays that far from a
-    // cell's.
-    const double room = s.robot.radius + 0.5 * lattice.step_length();
-    usable[cell] = free_space.is_free(cell) && (!disc || layout_->is_goal_cell(cell) ||
-                                                s.world.has_clearance(lattice.centre(cell), room));
-  }
+  const std::vector<char> usable = routable_cells(*layout_);
   // Dijkstra from the goal cells over usable cells; moves are symmetric, so this is the distance to the goal.
   distance_.assign(n, -1.0);
   using Item = std::pair<double, int>;
@@ -98,16 +102,16 @@ EpisodeStats Planner::learn_episode(world::Environment& environment, core::Rando
 }
 
 void Planner::save_tables(const std::filesystem::path& dir) const {
-  // The policy as a table over S (1 for the planned action), so that the figures can draw it like a Q
-  // table's.
+  // The policy as a table over S (1 for the planned action from the cell's centre at rest), so that the
+  // figures can draw it like a Q table's.
   const auto& lattice = layout_->lattice();
-  QTable q = QTable::Zero(lattice.num_cells(), lattice.num_actions());
+  QTable q = QTable::Zero(layout_->num_states(), lattice.num_actions());
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {
     if (distance_[cell] <= 0.0) continue;
     world::Observation o;
     o.cell = cell;
     o.position = lattice.centre(cell);
-    q(cell, action_at(o)) = 1.0;
+    q(layout_->rest_state(cell), action_at(o)) = 1.0;
   }
   save_table(q, "q", dir / "q.txt");
 }

@@ -37,6 +37,10 @@ class Planner final : public Agent {
   std::vector<double> distance_;
 };
 
+// The cells a planner may route through: free, and on Box2D with room for the disc plus half a cell (the
+// robot's centre strays that far from a cell's); goal cells always.
+[[nodiscard]] std::vector<char> routable_cells(const world::Layout& layout);
+
 // learning.algorithm: planner — the shortest way on the map, followed with look-ahead; learns nothing.
 [[nodiscard]] Learner planner_learner();
 
