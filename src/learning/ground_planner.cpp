@@ -177,6 +177,8 @@ int GroundPlanner::action_at(const world::Observation& observation) const {
   const int arrival = arrival_of(observation.velocity);
   const std::vector<PathStep> path = path_from(observation, arrival);
   if (path.front().action < 0) return 0;
+  // Without momentum (the grid world) the plan is the policy.
+  if (!momentum_) return path.front().action;
   const int target = path[std::min<std::size_t>(lookahead_, path.size() - 1)].cell;
   const world::Vec2 to_target = lattice.centre(target) - observation.position;
   const world::Vec2 aim = to_target.norm() > 1e-9 ? world::Vec2(to_target.normalized())
