@@ -146,6 +146,22 @@ else()
   set_tests_properties(python.pytest PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
 
+# The transfer sequence's check (tools/transfer.py, docs/transfer.md): a later task finds the flow an earlier one
+# writes, and a flow no task writes is named with exit code 2. From the source root, as the script is run.
+if(Python_EXECUTABLE)
+  set(CFQ_TRANSFER ${PROJECT_SOURCE_DIR}/tools/transfer.py)
+  add_test(NAME transfer.sequence_checks
+           COMMAND bash ${EXPECT} 0 "the sequence of 4 tasks finds every flow it names" ${Python_EXECUTABLE}
+                   ${CFQ_TRANSFER} --check scenarios/transfer/task-1.yaml scenarios/transfer/task-2.yaml
+                   scenarios/transfer/task-3.yaml scenarios/transfer/task-4.yaml
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME transfer.names_missing_output
+           COMMAND bash ${EXPECT} 2 "orphan.yaml: learning.flow.file: '.*no-such-task/tables/cfq-online-16/flow.txt' does not exist \\(no earlier task of the sequence writes it\\)"
+                   ${Python_EXECUTABLE} ${CFQ_TRANSFER} --check scenarios/transfer/task-1.yaml
+                   tests/data/transfer/orphan.yaml
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+
 # MPI runs (docs/cluster.md): mpirun -np 2 against one process.
 find_program(CFQ_MPIRUN mpirun)
 if(TARGET cfq_mpi AND CFQ_MPIRUN)

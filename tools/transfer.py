@@ -9,6 +9,7 @@ per-run median and the final steps.
 
   tools/transfer.py                                  # scenarios/transfer/task-{1..4}.yaml
   tools/transfer.py --cfq build/cfq --factor 1.5 --table docs/figures/transfer.md FILE...
+  tools/transfer.py --check FILE...                  # only: does each task find the flows it names?
 
 Only the standard library; run from the repository's root (flow files are relative to the scenario files,
 outputs to the working directory).
@@ -34,19 +35,28 @@ def flow_files(scenario):
 
 
 def output_dir(scenario):
+    """The scenario's output.dir, absolute (cfq takes it relative to the working directory)."""
     with open(scenario, encoding="utf-8") as f:
         m = re.search(r"output:\s*\{dir:\s*([^\s,}]+)", f.read())
-    return m.group(1) if m else None
+    return os.path.abspath(m.group(1)) if m else None
 
 
-def check_inputs(scenario, earlier):
-    """Exits with status 2 naming the missing flow file and the earlier task that writes it."""
+def writer_of(path, earlier):
+    """The earlier task whose output folder holds `path`, or None."""
+    target = os.path.abspath(path)
+    return next((e for e in earlier if output_dir(e) and target.startswith(output_dir(e) + os.sep)), None)
+
+
+def check_inputs(scenario, earlier, planned):
+    """Exits with status 2 naming a flow file the task needs that does not exist and which earlier task
+    writes it. With `planned`, a file an earlier task of the sequence will write counts as there."""
     for path in flow_files(scenario):
-        if os.path.isfile(path):
+        writer = writer_of(path, earlier)
+        if os.path.isfile(path) or (planned and writer):
             continue
-        writer = next((e for e in earlier if output_dir(e) and path.startswith(os.path.normpath(output_dir(e)))), None)
         hint = f"task {writer} writes it: run it first" if writer else "no earlier task of the sequence writes it"
-        sys.exit(f"{scenario}: learning.flow.file: '{path}' does not exist ({hint})")
+        print(f"{scenario}: learning.flow.file: '{path}' does not exist ({hint})", file=sys.stderr)
+        sys.exit(2)
 
 
 def reach(rows, optimum, factor):
@@ -94,11 +104,17 @@ def main():
     parser.add_argument("--factor", type=float, default=1.5)
     parser.add_argument("--table", help="also write the table (Markdown) here")
     parser.add_argument("--resume", action="store_true", help="keep completed runs (cfq run --resume)")
+    parser.add_argument("--check", action="store_true", help="only check that every task finds its flows")
     args = parser.parse_args()
+    if args.check:
+        for i, task in enumerate(args.tasks):
+            check_inputs(task, args.tasks[:i], planned=True)
+        print(f"the sequence of {len(args.tasks)} tasks finds every flow it names")
+        return
     lines = [f"| task | variant | optimum | episodes to {args.factor}x (mean curve) | per-run median | final steps |",
              "| --- | --- | ---: | ---: | ---: | ---: |"]
     for i, task in enumerate(args.tasks):
-        check_inputs(task, args.tasks[:i])
+        check_inputs(task, args.tasks[:i], planned=False)
         mode = "--resume" if args.resume else "--force"
         subprocess.run([args.cfq, "run", task, mode, "--no-plots", "--quiet"], check=True, stdout=subprocess.DEVNULL)
         lines += report(task, args.factor)

@@ -144,6 +144,33 @@ TEST_CASE("on-line CFQ starts with no flow and learns R_TF from its own collisio
   CHECK(online.flow_decisions() > 0);
 }
 
+TEST_CASE("on-line CFQ given an earlier task's flow file starts from it and goes on learning it",
+          "[learning][cfq][transfer]") {
+  // Task 1 learns a flow on-line and saves it, as a run's tables/VARIANT/flow.txt.
+  const auto first = test::house_layout({"physics.backend=grid", "learning.algorithm=cfq-online"});
+  const auto first_agent = make_agent({first, make_macro_states(*first), nullptr});
+  const auto env = world::make_environment(first);
+  core::Random random(2);
+  for (int e = 0; e < 200; ++e) (void)first_agent->learn_episode(*env, random, e);
+  const test::TempDir dir;
+  first_agent->save_tables(dir.path());
+  const QTable learnt = dynamic_cast<CfqLearning&>(*first_agent).flow().table();
+  // Task 2: another goal, the flow from task 1's file.
+  const auto second = test::house_layout({"physics.backend=grid", "learning.algorithm=cfq-online",
+                                          "goal.rect=[9.0, 0.1, 9.9, 1.0]", "learning.flow.source=file",
+                                          "learning.flow.file=" + (dir.path() / "flow.txt").string()});
+  const auto agent = make_agent({second, make_macro_states(*second), nullptr});
+  const auto& online = dynamic_cast<CfqLearning&>(*agent);
+  CHECK(online.flow().table() == learnt);  // bit for bit: the file holds shortest round-trip numbers
+  const auto second_env = world::make_environment(second);
+  for (int e = 0; e < 20; ++e) (void)agent->learn_episode(*second_env, random, e);
+  CHECK(online.flow().table() != learnt);  // and it keeps learning
+  // From scratch, task 2 starts with no R_TF; from the file, with task 1's.
+  int rtf = 0;
+  for (int s = 0; s < second->lattice().num_cells(); ++s) rtf += online.flow().in_rtf(s) ? 1 : 0;
+  CHECK(rtf > 100);
+}
+
 TEST_CASE("R7: outside R_TF the guard keeps CFQ off obstacles too small to make an R_TF", "[learning][cfq]") {
   // An open room with isolated pillars one cell wide: beside a pillar only one action in eight collides, so
   // the mean N_TF stays above n_min and the cell is outside R_TF; a macro action aimed at the pillar runs
