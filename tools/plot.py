@@ -4,6 +4,8 @@
     plot.py OUT [--quiet]
     plot.py --compare DIR OUT_A OUT_B ... [--quiet]     DIR/figures/compare.png: time to goal and collisions of
                                                         each variant on each ground (one output per ground)
+    plot.py --curves OUT NAME=REGEX ... [--quiet]      OUT/figures/curves-NAME.png: the curves of the variants whose
+                                                        name matches REGEX (one figure of a combined run each)
     plot.py --flow DIR ... [--quiet]                    DIR/flow.png from the n_tf_mean.csv and r_tf.csv of cfq flow
     plot.py --map DIR ... [--quiet]                     DIR/scenario.png and DIR/macro-states.png from the
                                                         DIR/cells.csv of cfq map
@@ -22,6 +24,7 @@ import csv
 import json
 import math
 import os
+import re
 import sys
 
 try:
@@ -76,17 +79,19 @@ def save(fig, path, written):
     written.append(path)
 
 
-def plot_curves(out, summary, written):
+def plot_curves(out, summary, written, figure="curves", pattern=None):
     fig, ax = plt.subplots(figsize=(8, 5))
     references = []
     for variant in summary["variants"]:
+        if pattern is not None and not re.search(pattern, variant["name"]):
+            continue
         curve = variant["curve"]
         if not curve:
             continue
         x = [p["block_end_episode"] for p in curve]
         y = [p["mean_steps"] for p in curve]
         e = [p["mean_steps_stderr"] for p in curve]
-        on_cells = variant["algorithm"] in ("q", "planner")
+        on_cells = variant["algorithm"] in ("q", "planner", "planner-ground")
         size = f'|S|={variant["states"]}' if on_cells else f'|M|={variant["macro_states"]}'
         label = f'{variant["name"]} ({variant["algorithm"]}, {size})'
         line, = ax.plot(x, y, label=label, linewidth=1.2)
@@ -107,7 +112,7 @@ def plot_curves(out, summary, written):
     block = summary["variants"][0]["block"] if summary["variants"] else 0
     ax.set_title(f"learning curves: {runs} runs, blocks of {block} episodes, band = 1 standard error")
     ax.legend(fontsize=8)
-    save(fig, os.path.join(out, "figures", "curves.png"), written)
+    save(fig, os.path.join(out, "figures", f"{figure}.png"), written)
 
 
 def cell_grid(rows, key, cols_count, rows_count, default=math.nan):
@@ -379,6 +384,18 @@ def main(argv):
         written = []
         for dir_ in args:
             plot_scenario_map(dir_, written)
+        for path in written:
+            print("  " + path)
+        return
+    if "--curves" in argv:
+        if len(args) < 2 or not all("=" in a for a in args[1:]):
+            sys.exit(__doc__)
+        with open(os.path.join(args[0], "summary.json")) as f:
+            summary = json.load(f)
+        written = []
+        for spec in args[1:]:
+            name, pattern = spec.split("=", 1)
+            plot_curves(args[0], summary, written, "curves-" + name, pattern)
         for path in written:
             print("  " + path)
         return

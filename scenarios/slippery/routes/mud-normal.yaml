@@ -36,8 +36,10 @@ experiment:
   final_window: 250
 output: {dir: results/slippery/mud-normal}
 variants:
-  - {name: planner, learning: {algorithm: planner}}
-  - {name: planner-ground, learning: {algorithm: planner-ground}}
+  # The planners learn nothing and the physics has no noise here: two runs of 300 episodes show their (constant)
+  # episodes.
+  - {name: planner, experiment: {runs: 2, episodes: 300}, learning: {algorithm: planner}}
+  - {name: planner-ground, experiment: {runs: 2, episodes: 300}, learning: {algorithm: planner-ground}}
   - {name: cfq, learning: {algorithm: cfq}}
   - {name: cfq-online, learning: {algorithm: cfq-online}}
   - {name: coarse-q, learning: {algorithm: coarse-q}}
