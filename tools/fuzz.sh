@@ -21,7 +21,7 @@ seed() {  # seed SELECTOR FILE
 for f in scenarios/*.yaml scenarios/*/*.yaml tests/data/bad/*.yaml; do seed 0 "$f"; done
 for f in tests/data/bad/support/*.pgm scenarios/maps/depot/depot_speed.pgm; do seed 1 "$f"; done
 for f in scenarios/maps/depot/*.yaml tests/data/bad/support/*map*.yaml; do seed 3 "$f"; done
-printf 'cfq-run 2 0 0 10 1 1\n1 1 2 3 -4 0\nfinal 1 2 3 -4 0\n' > "$build/record.txt"
+printf 'cfq-run 3 0 0 10 1 1\n1 1 2 3 -4 0 0\nfinal 1 2 3 -4 0 0\n' > "$build/record.txt"
 seed 4 "$build/record.txt"
 printf 'cfq-best-q 2 0 0 12.5 0\n' > "$build/best-q.txt"
 seed 5 "$build/best-q.txt"

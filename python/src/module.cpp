@@ -475,7 +475,7 @@ py::dict variant_curves(const experiment::VariantResult& v) {
   const std::size_t blocks = runs == 0 ? 0 : v.runs.front().blocks.size();
   std::vector<long long> end(blocks);
   std::vector<double> steps(runs * blocks), time(runs * blocks), reward(runs * blocks),
-      collisions(runs * blocks);
+      collisions(runs * blocks), restarts(runs * blocks);
   for (std::size_t r = 0; r < runs; ++r) {
     for (std::size_t b = 0; b < blocks; ++b) {
       const experiment::BlockMeans& m = v.runs[r].blocks[b];
@@ -484,6 +484,7 @@ py::dict variant_curves(const experiment::VariantResult& v) {
       time[r * blocks + b] = m.means.time;
       reward[r * blocks + b] = m.means.reward;
       collisions[r * blocks + b] = m.means.collisions;
+      restarts[r * blocks + b] = m.means.restarts;
     }
   }
   const auto shape =
@@ -494,6 +495,7 @@ py::dict variant_curves(const experiment::VariantResult& v) {
   d["time_s"] = array_of(time, shape);
   d["return"] = array_of(reward, shape);
   d["collisions"] = array_of(collisions, shape);
+  d["restarts"] = array_of(restarts, shape);
   return d;
 }
 
@@ -508,6 +510,7 @@ py::dict final_stats(const experiment::VariantResult& v) {
   put("time_s", &experiment::EpisodeMeans::time);
   put("return", &experiment::EpisodeMeans::reward);
   put("collisions", &experiment::EpisodeMeans::collisions);
+  put("restarts", &experiment::EpisodeMeans::restarts);
   if (v.optimal_mean_steps) d["optimal_steps"] = *v.optimal_mean_steps;
   if (!v.best_q_runs.empty()) d["best_q_steps"] = experiment::mean_and_error(v.best_q_runs).mean;
   d["states"] = v.states;
@@ -606,8 +609,9 @@ py::dict tables(const std::filesystem::path& out, const std::string& variant) {
   const bool on_macro = learner.traits.tables_on_macro_states;
   py::dict d;
   d["on"] = on_macro ? "M" : "S";
-  d["q"] = table_array(learning::load_table("q", on_macro ? space.macro_states->count() : space.layout->num_states(),
-                                            lattice.num_actions(), dir / "q.txt"));
+  d["q"] = table_array(
+      learning::load_table("q", on_macro ? space.macro_states->count() : space.layout->num_states(),
+                           lattice.num_actions(), dir / "q.txt"));
   if (std::filesystem::exists(dir / "flow.txt")) {
     learning::CompulsoryFlow flow(lattice, s.learning.flow.n_min, s.learning.cfq.pi_tf);
     flow.load_values(dir / "flow.txt");

@@ -22,23 +22,30 @@ std::string number(double v) {
 void write_comparison(const std::vector<GroundResult>& grounds, const std::filesystem::path& dir) {
   std::ostringstream csv;
   std::ostringstream md;
-  csv << "ground,variant,algorithm,mean_time_s,mean_time_s_stderr,collisions,collisions_stderr,mean_steps,"
-         "mean_steps_stderr\n";
-  md << "| ground | variant | algorithm | time to goal (s) | collisions per episode | steps per episode |\n"
-        "| --- | --- | --- | ---: | ---: | ---: |\n";
+  csv << "ground,variant,algorithm,mean_time_s,mean_time_s_stderr,collisions,collisions_stderr,restarts,"
+         "restarts_stderr,mean_steps,mean_steps_stderr,mean_return,mean_return_stderr\n";
+  md << "| ground | variant | algorithm | time to goal (s) | collisions per episode | restarts per episode | "
+        "steps per episode | return |\n"
+        "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: |\n";
   for (const GroundResult& g : grounds) {
     for (const VariantResult& v : g.result.variants) {
       const MeanError time = final_mean(v, &EpisodeMeans::time);
       const MeanError collisions = final_mean(v, &EpisodeMeans::collisions);
       const MeanError steps = final_mean(v, &EpisodeMeans::steps);
+      const MeanError restarts = final_mean(v, &EpisodeMeans::restarts);
+      const MeanError reward = final_mean(v, &EpisodeMeans::reward);
       const std::string algorithm = v.scenario.learning.algorithm;
       csv << g.ground << ',' << v.scenario.variant << ',' << algorithm << ',' << number(time.mean) << ','
           << number(time.error) << ',' << number(collisions.mean) << ',' << number(collisions.error) << ','
-          << number(steps.mean) << ',' << number(steps.error) << '\n';
-      char row[256];
-      std::snprintf(row, sizeof row, "| %s | %s | %s | %.1f +- %.1f | %.2f +- %.2f | %.0f +- %.0f |\n",
-                    g.ground.c_str(), v.scenario.variant.c_str(), algorithm.c_str(), time.mean, time.error,
-                    collisions.mean, collisions.error, steps.mean, steps.error);
+          << number(restarts.mean) << ',' << number(restarts.error) << ',' << number(steps.mean) << ','
+          << number(steps.error) << ',' << number(reward.mean) << ',' << number(reward.error) << '\n';
+      char row[512];
+      std::snprintf(
+          row, sizeof row,
+          "| %s | %s | %s | %.1f +- %.1f | %.2f +- %.2f | %.2f +- %.2f | %.0f +- %.0f | %.1f +- %.1f |\n",
+          g.ground.c_str(), v.scenario.variant.c_str(), algorithm.c_str(), time.mean, time.error,
+          collisions.mean, collisions.error, restarts.mean, restarts.error, steps.mean, steps.error,
+          reward.mean, reward.error);
       md << row;
     }
   }

@@ -43,8 +43,8 @@ nlohmann::json means_json(const std::vector<RunRecord>& runs, const EpisodeMeans
   nlohmann::json j;
   for (const auto& [key, member] :
        {std::pair{"mean_steps", &EpisodeMeans::steps}, std::pair{"mean_time_s", &EpisodeMeans::time},
-        std::pair{"mean_return", &EpisodeMeans::reward},
-        std::pair{"collisions", &EpisodeMeans::collisions}}) {
+        std::pair{"mean_return", &EpisodeMeans::reward}, std::pair{"collisions", &EpisodeMeans::collisions},
+        std::pair{"restarts", &EpisodeMeans::restarts}}) {
     const auto [mean, error] = field(member);
     j[key] = mean;
     j[std::string(key) + "_stderr"] = error;
@@ -63,6 +63,7 @@ nlohmann::json curve_json(const VariantResult& v) {
     const MeanError time = block(&EpisodeMeans::time);
     const MeanError reward = block(&EpisodeMeans::reward);
     const MeanError collisions = block(&EpisodeMeans::collisions);
+    const MeanError restarts = block(&EpisodeMeans::restarts);
     curve.push_back({{"block_end_episode", v.runs.front().blocks[b].end_episode},
                      {"mean_steps", steps.mean},
                      {"mean_steps_stderr", steps.error},
@@ -71,7 +72,9 @@ nlohmann::json curve_json(const VariantResult& v) {
                      {"mean_return", reward.mean},
                      {"mean_return_stderr", reward.error},
                      {"collisions", collisions.mean},
-                     {"collisions_stderr", collisions.error}});
+                     {"collisions_stderr", collisions.error},
+                     {"restarts", restarts.mean},
+                     {"restarts_stderr", restarts.error}});
   }
   return curve;
 }
@@ -138,7 +141,7 @@ void write_episodes(const ExperimentResult& result, const std::filesystem::path&
   if (!any) return;
   core::AtomicFile file(out / "episodes.csv");
   std::ofstream& stream = file.stream();
-  stream << "variant,run,episode,steps,time_s,return,collisions,reached_goal\n";
+  stream << "variant,run,episode,steps,time_s,return,collisions,restarts,reached_goal\n";
   for (const VariantResult& v : result.variants) {
     if (!v.scenario.output.episodes) continue;
     for (std::size_t r = 0; r < v.runs.size(); ++r) {
@@ -155,7 +158,7 @@ void write_episodes(const ExperimentResult& result, const std::filesystem::path&
 
 void write_outputs(const ExperimentResult& result, const std::filesystem::path& out) {
   std::ostringstream curves;
-  curves << "variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions\n";
+  curves << "variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions,restarts\n";
   nlohmann::json summary;
   summary["variants"] = nlohmann::json::array();
   std::vector<scenario::Scenario> scenarios;
@@ -165,7 +168,7 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
       for (const BlockMeans& b : v.runs[r].blocks) {
         curves << csv_field(v.scenario.variant) << ',' << r << ',' << b.end_episode << ','
                << format(b.means.steps) << ',' << format(b.means.time) << ',' << format(b.means.reward) << ','
-               << format(b.means.collisions) << '\n';
+               << format(b.means.collisions) << ',' << format(b.means.restarts) << '\n';
       }
     }
     const auto& e = v.scenario.experiment;

@@ -133,9 +133,10 @@ std::vector<GroundPlanner::PathStep> GroundPlanner::path_from(const world::Obser
   const auto& s = layout_->scenario();
   const auto& lattice = layout_->lattice();
   // Far enough to see every turn the robot could still need to brake for on the slowest ground here.
-  const double stopping = momentum_ ? s.robot.speed * s.robot.speed /
-                                          (2.0 * std::max(friction(observation.cell), 1e-3) * s.physics.gravity)
-                                    : 0.0;
+  const double stopping = momentum_
+                              ? s.robot.speed * s.robot.speed /
+                                    (2.0 * std::max(friction(observation.cell), 1e-3) * s.physics.gravity)
+                              : 0.0;
   std::vector<PathStep> path;
   int cell = observation.cell;
   double distance = 0.0;
@@ -163,8 +164,8 @@ double GroundPlanner::allowed_speed(const std::vector<PathStep>& path, int arriv
     if (previous < num_actions_ && previous != step.action) {
       const double cosine = lattice.action_direction(previous).dot(lattice.action_direction(step.action));
       const double turn_speed = s.robot.speed * std::max(0.0, cosine);
-      const double traction = std::max(std::min(friction(step.cell), friction(path.front().cell)), 1e-3) *
-                              s.physics.gravity;
+      const double traction =
+          std::max(std::min(friction(step.cell), friction(path.front().cell)), 1e-3) * s.physics.gravity;
       allowed = std::min(allowed, std::sqrt(turn_speed * turn_speed + 2.0 * traction * step.distance));
     }
     previous = step.action;

@@ -14,9 +14,9 @@ namespace cfq::learning {
 
 const std::vector<Learner>& learners() {
   // Constant data, built once: the registration of every learner.
-  static const std::vector<Learner> registered{q_learning_learner(),     coarse_q_learner(), cfq_learner(),
-                                               cfq_online_learner(),     planner_learner(),
-                                               ground_planner_learner(), external_learner()};
+  static const std::vector<Learner> registered{
+      q_learning_learner(), coarse_q_learner(),       cfq_learner(),     cfq_online_learner(),
+      planner_learner(),    ground_planner_learner(), external_learner()};
   return registered;
 }
 

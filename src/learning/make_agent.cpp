@@ -12,7 +12,8 @@ std::shared_ptr<const discretisation::MacroStates> make_macro_states(const world
 CompulsoryFlow make_online_flow(const world::Layout& layout) {
   const auto& learning = layout.scenario().learning;
   if (learning.flow.source == scenario::FlowSource::file) {
-    return CompulsoryFlow::load(learning.flow.file, layout.lattice(), learning.flow.n_min, learning.cfq.pi_tf);
+    return CompulsoryFlow::load(learning.flow.file, layout.lattice(), learning.flow.n_min,
+                                learning.cfq.pi_tf);
   }
   CompulsoryFlow flow(layout.lattice(), learning.flow.n_min, learning.cfq.pi_tf);
   flow.fill(learning.flow.n_min + learning.flow.online_epsilon);

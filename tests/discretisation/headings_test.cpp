@@ -18,7 +18,8 @@ Vec2 at_angle(double degrees, double speed) {
 
 }  // namespace
 
-TEST_CASE("one heading is the paper's positional S: one bin whatever the velocity", "[discretisation][headings]") {
+TEST_CASE("one heading is the paper's positional S: one bin whatever the velocity",
+          "[discretisation][headings]") {
   const Headings one(1, 0.1);
   CHECK(one.bins() == 1);
   CHECK(one.bin(Vec2(0, 0)) == 0);

@@ -142,8 +142,8 @@ TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
   CHECK(j["variants"][2]["macro_states"] == 16);
   // The curve's points are means over runs of curves.csv's rows.
   const std::string curves = read(dir.path() / "curves.csv");
-  CHECK(curves.rfind("variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions\n", 0) ==
-        0);
+  CHECK(curves.rfind("variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions,restarts\n",
+                     0) == 0);
 }
 
 TEST_CASE("a corrupt run record is reported and redone, and the outputs end as if it never was",
@@ -242,7 +242,7 @@ TEST_CASE("output.episodes writes every episode, and a record without its episod
   std::istringstream lines(text);
   std::string header;
   std::getline(lines, header);
-  CHECK(header == "variant,run,episode,steps,time_s,return,collisions,reached_goal");
+  CHECK(header == "variant,run,episode,steps,time_s,return,collisions,restarts,reached_goal");
   std::map<std::string, long long> steps_per_variant;
   long long rows = 0;
   for (std::string line; std::getline(lines, line); ++rows) {
@@ -267,4 +267,47 @@ TEST_CASE("output.episodes writes every episode, and a record without its episod
   CHECK_THAT(resumed.warnings[0], Catch::Contains("has no episodes file (output.episodes): run redone"));
   CHECK(resumed.runs_resumed == 4 * 2 - 1);
   CHECK(read(dir.path() / "out" / "episodes.csv") == text);
+}
+
+TEST_CASE("restarts at a cliff are counted per episode, in the curves, the final window and episodes.csv",
+          "[experiment][runner]") {
+  test::TempDir dir;
+  const auto variants = scenario::load_scenarios(dir.write("cliff.yaml", R"(name: cliff
+world:
+  bounds: [0, 0, 10, 10]
+  ground: {patches: [{name: cliff, rect: [3, 0, 7, 7], reset_to_start: true}]}
+goal: {rect: [9, 0, 10, 1]}
+start: {points: [[0.5, 0.5]]}
+physics: {backend: grid}
+discretisation: {cells: [10, 10]}
+macro_states: {uniform: [2, 2]}
+experiment: {runs: 2, episodes: 40, block: 20, final_window: 20, max_steps: 2000}
+output: {episodes: true}
+variants:
+  - {name: q, learning: {algorithm: q}}
+)"));
+  (void)run(variants, dir.path() / "out", 2);
+  std::istringstream lines(read(dir.path() / "out" / "episodes.csv"));
+  std::string line;
+  std::getline(lines, line);
+  double restarts = 0.0;
+  double last_window = 0.0;
+  for (long long row = 0; std::getline(lines, line); ++row) {
+    std::vector<std::string> fields;
+    std::istringstream in(line);
+    for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
+    REQUIRE(fields.size() == 9);
+    restarts += std::stod(fields[7]);
+    if (std::stoll(fields[2]) >= 20) last_window += std::stod(fields[7]);
+  }
+  CHECK(restarts > 0.0);  // Q-learning from scratch walks into the cliff
+  const nlohmann::json summary = nlohmann::json::parse(read(dir.path() / "out" / "summary.json"));
+  const auto& v = summary["variants"][0];
+  double curve = 0.0;
+  for (const auto& block : v["curve"]) curve += block["restarts"].get<double>() * 20.0 * 2.0;
+  CHECK(curve == Approx(restarts));
+  CHECK(v["final"]["restarts"].get<double>() == Approx(last_window / 40.0));
+  const std::string curves = read(dir.path() / "out" / "curves.csv");
+  CHECK(curves.rfind("variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions,restarts\n",
+                     0) == 0);
 }

@@ -69,7 +69,8 @@ TEST_CASE("planner-ground prices a turn on ice above the same turn on dry ground
   CHECK(on_ice.cost_to_go(start, at_rest) < on_dry.cost_to_go(start, at_rest) + 4.0);
 }
 
-TEST_CASE("on ice the plain planner slides into the cliff, planner-ground reaches the goal", "[learning][planner]") {
+TEST_CASE("on ice the plain planner slides into the cliff, planner-ground reaches the goal",
+          "[learning][planner]") {
   const auto ice = loop("ice");
   const auto env = world::make_environment(ice);
   core::Random random(3);

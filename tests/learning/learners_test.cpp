@@ -22,7 +22,8 @@ TEST_CASE("every registered learner has its own name, and the loader accepts exa
                                                  {"learning.algorithm=" + std::string(l.name)});
     CHECK(loaded.front().learning.algorithm == l.name);
   }
-  CHECK(names == std::set<std::string>{"q", "coarse-q", "cfq", "cfq-online", "planner", "python"});
+  CHECK(names ==
+        std::set<std::string>{"q", "coarse-q", "cfq", "cfq-online", "planner", "planner-ground", "python"});
   CHECK_THROWS_WITH(learning::learner("sarsa"),
                     Catch::Contains("unknown learner 'sarsa' (one of q | coarse-q"));
 }

@@ -200,7 +200,8 @@ macro_states: {uniform: [1, 1]}
   CHECK(steps >= 19);  // about 2 m at 1 m/s, in 0.1 m cells
 }
 
-TEST_CASE("with headings the S-level state is the cell and the direction of motion", "[world][box2d][headings]") {
+TEST_CASE("with headings the S-level state is the cell and the direction of motion",
+          "[world][box2d][headings]") {
   // On oil (mu 0.05: 0.49 m/s^2 of traction) a turn takes seconds, many cells.
   const auto layout = test::layout_from(R"(name: headings
 world: {bounds: [0, 0, 10, 10], ground: {friction: 0.05}}

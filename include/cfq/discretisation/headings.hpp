@@ -1,9 +1,9 @@
 // The direction of motion as part of the S-level state (discretisation.headings: K). The paper's S is the
-// robot's position only, so on oil no learner on S can tell a robot sliding east from one standing still. With
-// K > 1 the S-level state is the pair (cell, heading bin): K sectors of the velocity's direction, the first
-// centred on east and counted counter-clockwise as the lattice's actions are, plus one "at rest" bin for speeds
-// below rest_speed. K = 1 is the paper's S: one bin, the state is the cell. Macro-states and the compulsory flow
-// stay positional (they are per cell); C1-C3 are stated for the positional lattice.
+// robot's position only, so on oil no learner on S can tell a robot sliding east from one standing still.
+// With K > 1 the S-level state is the pair (cell, heading bin): K sectors of the velocity's direction, the
+// first centred on east and counted counter-clockwise as the lattice's actions are, plus one "at rest" bin
+// for speeds below rest_speed. K = 1 is the paper's S: one bin, the state is the cell. Macro-states and the
+// compulsory flow stay positional (they are per cell); C1-C3 are stated for the positional lattice.
 #pragma once
 
 #include "cfq/scenario/config.hpp"

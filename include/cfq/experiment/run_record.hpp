@@ -18,6 +18,7 @@ struct EpisodeMeans {
   double time = 0.0;
   double reward = 0.0;
   double collisions = 0.0;
+  double restarts = 0.0;  // resets to a start by a reset_to_start patch
 };
 
 struct BlockMeans {
@@ -31,6 +32,7 @@ struct EpisodeRow {
   double time = 0.0;
   double reward = 0.0;
   long long collisions = 0;
+  long long restarts = 0;
   bool reached_goal = false;
 };
 
@@ -48,14 +50,14 @@ struct RunRecord {
 class RunRecorder {
  public:
   RunRecorder(long long episodes, int block, int final_window);
-  void add(long long steps, double time, double reward, long long collisions);
+  void add(long long steps, double time, double reward, long long collisions, long long restarts);
   [[nodiscard]] RunRecord finish();
 
  private:
   struct Sums {
     long long episodes = 0;
-    double steps = 0.0, time = 0.0, reward = 0.0, collisions = 0.0;
-    void add(long long s, double t, double r, long long c);
+    double steps = 0.0, time = 0.0, reward = 0.0, collisions = 0.0, restarts = 0.0;
+    void add(long long s, double t, double r, long long c, long long k);
     [[nodiscard]] EpisodeMeans means() const;
   };
   long long episodes_;
@@ -82,7 +84,7 @@ struct LoadedRecord {
   std::string problem;
 };
 
-// Records are text: a header `cfq-run 2 FINGERPRINT RUN DECISIONS BLOCKS CHECKSUM` (FNV-1a of the body), then
+// Records are text: a header `cfq-run 3 FINGERPRINT RUN DECISIONS BLOCKS CHECKSUM` (FNV-1a of the body), then
 // one line per block and the final window. A record of another run index (files swapped or copied) is
 // unusable. Throws std::runtime_error when the fingerprint differs (the record belongs to another
 // configuration: refused, never overwritten silently).

@@ -15,6 +15,7 @@ struct EpisodeStats {
   double time = 0.0;          // seconds on Box2D, steps on the grid world
   double total_reward = 0.0;  // the sum of the steps' rewards (each discounted within its own interval only)
   long long collisions = 0;   // decisions in which a contact began
+  long long restarts = 0;     // decisions that ended on a reset_to_start patch (a cliff): back at a start
   bool reached_goal = false;
   bool truncated = false;
 };
@@ -40,6 +41,7 @@ inline void record(EpisodeStats& stats, const world::StepResult& step) {
   ++stats.steps;
   stats.total_reward += step.reward;
   stats.collisions += step.collided ? 1 : 0;
+  stats.restarts += step.restarted ? 1 : 0;
   stats.time = step.observation.time;
   stats.reached_goal = step.terminated;
   stats.truncated = step.truncated;

@@ -1,11 +1,11 @@
 // The second planner baseline of the slippery study: it knows the map and the ground. Where the first planner
-// (planner.hpp) plans the shortest way, this one plans the cheapest way in the reward's own terms: travel time
-// at the commanded speed, the time a turn costs where traction mu g limits how fast the velocity can change
-// (2 v sin(theta / 2) / (mu g) for a turn of theta, v / (2 mu g) to start from rest), each patch's cost_rate and
-// entry_cost, and never a reset_to_start patch. Its plan is over (cell, direction of arrival), so a sharp
-// turn on oil is dearer than on dry ground. It tracks the plan with the physics in mind: it aims a few cells
-// ahead, limits its speed so that it can brake to each coming turn's safe speed on the ground under it
-// (sqrt(v_turn^2 + 2 mu g d), v_turn = v max(0, cos theta)), and picks the command whose pull on the
+// (planner.hpp) plans the shortest way, this one plans the cheapest way in the reward's own terms: travel
+// time at the commanded speed, the time a turn costs where traction mu g limits how fast the velocity can
+// change (2 v sin(theta / 2) / (mu g) for a turn of theta, v / (2 mu g) to start from rest), each patch's
+// cost_rate and entry_cost, and never a reset_to_start patch. Its plan is over (cell, direction of arrival),
+// so a sharp turn on oil is dearer than on dry ground. It tracks the plan with the physics in mind: it aims a
+// few cells ahead, limits its speed so that it can brake to each coming turn's safe speed on the ground under
+// it (sqrt(v_turn^2 + 2 mu g d), v_turn = v max(0, cos theta)), and picks the command whose pull on the
 // velocity (traction acts along command - velocity) best matches the wanted change, so that it brakes by
 // commanding against its motion. It learns nothing. On the grid world (no momentum) it is the cheapest path
 // over patch costs.

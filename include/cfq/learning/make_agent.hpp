@@ -13,9 +13,9 @@ namespace cfq::learning {
     const world::Layout& layout);
 
 // On-line CFQ's starting flow: N_TF = N_TF^min + online_epsilon everywhere, so that the flow takes no control
-// until the agent's own collisions teach it (Section 5); with learning.flow.source: file, the flow of that file
-// (an earlier task's, learnt in the same environment: the flow "reused for different tasks", Section 3), which
-// it goes on learning.
+// until the agent's own collisions teach it (Section 5); with learning.flow.source: file, the flow of that
+// file (an earlier task's, learnt in the same environment: the flow "reused for different tasks", Section 3),
+// which it goes on learning.
 [[nodiscard]] CompulsoryFlow make_online_flow(const world::Layout& layout);
 
 // The registered learner of learning.algorithm, built on `context`.

@@ -158,8 +158,8 @@ struct DiscretisationConfig {
   Hold hold = Hold::until_transition;
   double interval = 0.1;      // s, fixed mode
   double max_interval = 1.0;  // s, cap of until_transition
-  // The direction of motion in the S-level state (discretisation/headings.hpp): K sectors plus "at rest" below
-  // rest_speed; 1 = the paper's positional S.
+  // The direction of motion in the S-level state (discretisation/headings.hpp): K sectors plus "at rest"
+  // below rest_speed; 1 = the paper's positional S.
   int headings = 1;
   double rest_speed = 0.1;  // m/s
 };
