@@ -8,11 +8,14 @@
 #SBATCH --nodes=4
 #SBATCH --ntasks-per-node=16
 #SBATCH --cpus-per-task=1
-#SBATCH --time=02:00:00
+#SBATCH --time=01:00:00
 #SBATCH --output=cfq-box2d-figures-%j.log
 set -euo pipefail
-for figure in fig9 fig10 fig11; do
-  srun ./build/cfq run "scenarios/paper/box2d/$figure.yaml" --runs 200 --episodes 10000 --threads 1 --resume \
-       --no-plots --out "results/paper/box2d-full/$figure"
-done
-# The figures, once, on the login node or here: python3 tools/plot.py results/paper/box2d-full/fig9 (and so on).
+# One experiment for the three figures (scenarios/paper/box2d/fig9-11.yaml), so that Q-learning on S, most of
+# the cost, runs once: about 21 core-hours measured (docs/reproduction.md), 2,600 jobs.
+srun ./build/cfq run scenarios/paper/box2d/fig9-11.yaml --runs 200 --episodes 10000 --threads 1 --resume \
+     --no-plots --out results/paper/box2d-full
+# The figures, once, on the login node or here:
+#   /usr/bin/python3 tools/plot.py --curves results/paper/box2d-full 'fig9=^(q-100x100|coarse-q-)' \
+#       'fig10=^(q-100x100|cfq-[0-9])' 'fig11=^(q-100x100|cfq-online-)'
+
