@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "cfq/core/checksum.hpp"
 #include "cfq/discretisation/occupancy.hpp"
 
 namespace cfq::discretisation {
@@ -78,6 +79,10 @@ std::vector<int> FreeSpace::distances_to(const std::vector<int>& targets) const 
     }
   }
   return distance;
+}
+
+std::uint64_t FreeSpace::digest() const {
+  return core::fnv1a(std::string_view(reinterpret_cast<const char*>(free_.data()), free_.size()));
 }
 
 }  // namespace cfq::discretisation

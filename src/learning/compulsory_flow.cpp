@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cfq/core/atomic_file.hpp"
+#include "cfq/core/checksum.hpp"
 #include "cfq/core/read_file.hpp"
 
 namespace cfq::learning {
@@ -86,7 +87,7 @@ void CompulsoryFlow::update(int s, int a, bool collided, int s_next, double alph
 void CompulsoryFlow::save(const std::filesystem::path& file) const {
   core::AtomicFile out(file);
   std::ofstream& stream = out.stream();
-  stream << "cfq-flow 1 " << lattice_tag_ << ' ' << n_min_ << '\n';
+  stream << "cfq-flow 2 " << lattice_tag_ << ' ' << n_min_ << ' ' << map_digest_ << '\n';
   stream.precision(17);
   for (int s = 0; s < num_states(); ++s) {
     for (int a = 0; a < num_actions(); ++a) stream << (a == 0 ? "" : " ") << n_(s, a);
@@ -97,16 +98,20 @@ void CompulsoryFlow::save(const std::filesystem::path& file) const {
 
 namespace {
 
-// Reads the header `cfq-flow 1 KIND COLS ROWS ACTIONS N_MIN` from `in`; "" or what is wrong with it.
-std::string read_header(std::istream& in, const std::filesystem::path& file, const std::string& lattice_tag) {
+// Reads the header `cfq-flow VERSION KIND COLS ROWS ACTIONS N_MIN [MAP_DIGEST]` from `in`; "" or what is
+// wrong with it. A map digest of 0 on either side (a version 1 file, a flow of unknown map) is not compared.
+std::string read_header(std::istream& in, const std::filesystem::path& file, const std::string& lattice_tag,
+                        std::uint64_t map_digest) {
   std::string magic;
   int version = 0;
   std::string kind;
   int cols = 0, rows = 0, actions = 0;
   double saved_n_min = 0.0;
+  std::uint64_t saved_map = 0;
   in >> magic >> version >> kind >> cols >> rows >> actions >> saved_n_min;
+  if (in && version == 2) in >> saved_map;
   std::ostringstream problem;  // a stream: GCC 12 warns falsely (-Wrestrict) on "'" + std::string
-  if (!in || magic != "cfq-flow" || version != 1) {
+  if (!in || magic != "cfq-flow" || (version != 1 && version != 2)) {
     problem << '\'' << file.string() << "' is not a cfq flow file";
     return problem.str();
   }
@@ -115,6 +120,9 @@ std::string read_header(std::istream& in, const std::filesystem::path& file, con
   if (tag.str() != lattice_tag) {
     problem << "flow file '" << file.string() << "' is for a " << tag.str() << " lattice, the scenario has "
             << lattice_tag;
+  } else if (saved_map != 0 && map_digest != 0 && saved_map != map_digest) {
+    problem << "flow file '" << file.string() << "' is for another map: the same lattice, other walls (map "
+            << core::hex(saved_map) << ", the scenario's " << core::hex(map_digest) << ")";
   }
   return problem.str();
 }
@@ -122,10 +130,10 @@ std::string read_header(std::istream& in, const std::filesystem::path& file, con
 }  // namespace
 
 std::string CompulsoryFlow::header_problem(const std::filesystem::path& file,
-                                           const discretisation::Lattice& lattice) {
+                                           const discretisation::Lattice& lattice, std::uint64_t map_digest) {
   std::ifstream in(file);
   if (!in) return "cannot read flow file '" + file.string() + "'";
-  return read_header(in, file, tag_of(lattice));
+  return read_header(in, file, tag_of(lattice), map_digest);
 }
 
 void CompulsoryFlow::load_values(const std::filesystem::path& file) {
@@ -133,7 +141,7 @@ void CompulsoryFlow::load_values(const std::filesystem::path& file) {
   core::check_regular_file(file, 4096 + 32LL * num_states() * num_actions());
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read flow file '" + file.string() + "'");
-  if (const std::string problem = read_header(in, file, lattice_tag_); !problem.empty())
+  if (const std::string problem = read_header(in, file, lattice_tag_, map_digest_); !problem.empty())
     throw std::runtime_error(problem);
   CompulsoryFlow& flow = *this;
   for (int s = 0; s < flow.num_states(); ++s) {
@@ -148,8 +156,9 @@ void CompulsoryFlow::load_values(const std::filesystem::path& file) {
 }
 
 CompulsoryFlow CompulsoryFlow::load(const std::filesystem::path& file, const discretisation::Lattice& lattice,
-                                    double n_min, scenario::PiTfRule rule) {
+                                    double n_min, scenario::PiTfRule rule, std::uint64_t map_digest) {
   CompulsoryFlow flow(lattice, n_min, rule);
+  flow.set_map_digest(map_digest);
   flow.load_values(file);
   return flow;
 }

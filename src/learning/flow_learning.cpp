@@ -138,20 +138,31 @@ CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfi
   return flow;
 }
 
-CompulsoryFlow make_flow(std::shared_ptr<const world::Layout> layout, core::Random& random) {
+namespace {
+
+CompulsoryFlow flow_of_source(std::shared_ptr<const world::Layout> layout, core::Random& random) {
   const auto& learning = layout->scenario().learning;
   const auto& config = learning.flow;
   switch (config.source) {
     case scenario::FlowSource::exact:
       return exact_flow(*layout, config, learning.cfq.pi_tf);
     case scenario::FlowSource::file:
-      return CompulsoryFlow::load(config.file, layout->lattice(), config.n_min, learning.cfq.pi_tf);
+      return CompulsoryFlow::load(config.file, layout->lattice(), config.n_min, learning.cfq.pi_tf,
+                                  layout->map_digest());
     case scenario::FlowSource::learn: {
       const auto environment = world::make_environment(layout);
       return learn_flow(*environment, config, learning.cfq.pi_tf, config.learn_steps, random);
     }
   }
   throw std::logic_error("unknown flow source");
+}
+
+}  // namespace
+
+CompulsoryFlow make_flow(std::shared_ptr<const world::Layout> layout, core::Random& random) {
+  CompulsoryFlow flow = flow_of_source(layout, random);
+  flow.set_map_digest(layout->map_digest());  // what the files it is saved to say of their map
+  return flow;
 }
 
 }  // namespace cfq::learning

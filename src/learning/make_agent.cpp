@@ -12,10 +12,11 @@ std::shared_ptr<const discretisation::MacroStates> make_macro_states(const world
 CompulsoryFlow make_online_flow(const world::Layout& layout) {
   const auto& learning = layout.scenario().learning;
   if (learning.flow.source == scenario::FlowSource::file) {
-    return CompulsoryFlow::load(learning.flow.file, layout.lattice(), learning.flow.n_min,
-                                learning.cfq.pi_tf);
+    return CompulsoryFlow::load(learning.flow.file, layout.lattice(), learning.flow.n_min, learning.cfq.pi_tf,
+                                layout.map_digest());
   }
   CompulsoryFlow flow(layout.lattice(), learning.flow.n_min, learning.cfq.pi_tf);
+  flow.set_map_digest(layout.map_digest());
   flow.fill(learning.flow.n_min + learning.flow.online_epsilon);
   return flow;
 }

@@ -518,7 +518,8 @@ void check_against_lattice(Scenario& s, const Node& document, const std::optiona
   }
 
   if (s.learning.flow.source == FlowSource::file) {
-    const std::string problem = learning::CompulsoryFlow::header_problem(s.learning.flow.file, lattice);
+    const std::string problem =
+        learning::CompulsoryFlow::header_problem(s.learning.flow.file, lattice, map_space.digest());
     if (!problem.empty())
       fail(*document.find("learning")->find("flow")->find("file"), "learning.flow.file", problem);
   }

@@ -28,6 +28,7 @@ Layout::Layout(scenario::Scenario scenario)
   }
   // The task's S: free cells from which the goal cannot be reached are closed (cfq check counts them).
   const discretisation::FreeSpace map_space = free_space_;
+  map_digest_ = map_space.digest();
   free_space_ = map_space.reachable_from(goal_cells_);
   for (int cell = 0; cell < n; ++cell) {
     if (map_space.is_free(cell) && !free_space_.is_free(cell)) cut_off_cells_.push_back(cell);

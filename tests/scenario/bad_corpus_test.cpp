@@ -50,6 +50,9 @@ const Expected corpus[] = {
     {"mask_unreadable.yaml", nullptr, 7, 21, "world.ground.patches[0].mask.map", "cannot read map file"},
     {"flow_other_lattice.yaml", nullptr, 7, 30, "learning.flow.file",
      "is for a square8 2 2 8 lattice, the scenario has square8 4 4 8"},
+    {"flow_other_map.yaml", nullptr, 12, 30, "learning.flow.file",
+     "is for another map: the same lattice, other walls (map deddcdeb4df58075, the scenario's "
+     "3a62c85e00527bc6)"},
     {"mask_values_range.yaml", nullptr, 7, 57, "world.ground.patches[0].mask.values[1]",
      "must be in [-1, 100], got 160"},
     {"goal_in_unknown.yaml", nullptr, 4, 7, "goal", "lies in unknown space of the map"},

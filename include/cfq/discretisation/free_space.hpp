@@ -21,6 +21,8 @@ class FreeSpace {
   [[nodiscard]] int num_cells() const { return static_cast<int>(free_.size()); }
   [[nodiscard]] int num_actions() const { return num_actions_; }
   [[nodiscard]] const std::vector<std::uint8_t>& mask() const { return free_; }
+  // FNV-1a of the free mask: which cells are walls. A flow file carries its map's (learning.flow.file).
+  [[nodiscard]] std::uint64_t digest() const;
 
   // The cell a move in the action's direction reaches, or -1 when it is blocked: by a wall cell, by the
   // border, or, for a diagonal square8 move, by a wall in either orthogonally adjacent cell (no cutting past

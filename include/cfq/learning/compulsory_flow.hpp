@@ -51,18 +51,24 @@ class CompulsoryFlow {
   // collision r = 0 and the walk ends (no bootstrap).
   void update(int s, int a, bool collided, int s_next, double alpha, double gamma);
 
-  // A text file: a header line `cfq-flow 1 LATTICE COLS ROWS ACTIONS N_MIN`, then one line of |A| values per
-  // state.
+  // The map the flow is for (world::Layout::map_digest; 0 = unknown), written to and checked against files.
+  [[nodiscard]] std::uint64_t map_digest() const { return map_digest_; }
+  void set_map_digest(std::uint64_t digest) { map_digest_ = digest; }
+
+  // A text file: a header line `cfq-flow 2 LATTICE COLS ROWS ACTIONS N_MIN MAP_DIGEST`, then one line of |A|
+  // values per state. Version 1 files (without the map) are still read, checked against the lattice only.
   void save(const std::filesystem::path& file) const;
-  // Throws std::runtime_error when the file is unreadable or its lattice differs from `lattice`.
-  // Replaces the values by those of a saved flow over the same lattice.
+  // Throws std::runtime_error when the file is unreadable or its lattice or map differs from this flow's.
+  // Replaces the values by those of a saved flow over the same lattice and map.
   void load_values(const std::filesystem::path& file);
   static CompulsoryFlow load(const std::filesystem::path& file, const discretisation::Lattice& lattice,
-                             double n_min, scenario::PiTfRule rule);
-  // What makes `file` unusable as a flow over `lattice`, from its header alone ("" when nothing does): the
-  // loader says it at learning.flow.file before any work, the same words load_values throws.
+                             double n_min, scenario::PiTfRule rule, std::uint64_t map_digest = 0);
+  // What makes `file` unusable as a flow over `lattice` and the map of `map_digest` (0: any), from its header
+  // alone ("" when nothing does): the loader says it at learning.flow.file before any work, the same words
+  // load_values throws.
   [[nodiscard]] static std::string header_problem(const std::filesystem::path& file,
-                                                  const discretisation::Lattice& lattice);
+                                                  const discretisation::Lattice& lattice,
+                                                  std::uint64_t map_digest = 0);
 
  private:
   QTable n_;
@@ -71,6 +77,7 @@ class CompulsoryFlow {
   double n_min_;
   scenario::PiTfRule rule_;
   std::string lattice_tag_;
+  std::uint64_t map_digest_ = 0;
 };
 
 }  // namespace cfq::learning

@@ -33,6 +33,10 @@ class Layout {
   [[nodiscard]] int rest_state(int cell) const { return cell * headings_.bins() + headings_.rest_bin(); }
   // The free cells from which the goal can be reached; the others are closed as walls.
   [[nodiscard]] const discretisation::FreeSpace& free_space() const { return free_space_; }
+  // Which cells of the map are walls, before the task closes any (FreeSpace::digest): the same for every task
+  // in one map, so that a flow learnt for one goal serves another (Section 3) and one for another map is told
+  // apart.
+  [[nodiscard]] std::uint64_t map_digest() const { return map_digest_; }
   // Free cells of the map that were closed because the goal cannot be reached from them.
   [[nodiscard]] const std::vector<int>& cut_off_cells() const { return cut_off_cells_; }
   [[nodiscard]] bool is_cut_off(int cell) const {
@@ -70,6 +74,7 @@ class Layout {
   std::vector<int> start_cells_;
   std::vector<int> cut_off_cells_;  // ascending
   double time_unit_ = 1.0;
+  std::uint64_t map_digest_ = 0;
 };
 
 }  // namespace cfq::world
