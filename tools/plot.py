@@ -108,8 +108,10 @@ def plot_curves(out, summary, written, figure="curves", pattern=None):
     ax.set_ylabel("steps per episode (mean over runs and block)")
     ax.set_yscale("log")
     ax.grid(True, which="both", alpha=0.3)
-    runs = summary["variants"][0]["runs"] if summary["variants"] else 0
-    block = summary["variants"][0]["block"] if summary["variants"] else 0
+    shown = [v for v in summary["variants"] if pattern is None or re.search(pattern, v["name"])]
+    counts = sorted({v["runs"] for v in shown})
+    runs = "-".join(str(c) for c in (counts[:1] + counts[-1:] if len(counts) > 1 else counts)) or "0"
+    block = shown[0]["block"] if shown else 0
     ax.set_title(f"learning curves: {runs} runs, blocks of {block} episodes, band = 1 standard error")
     ax.legend(fontsize=8)
     save(fig, os.path.join(out, "figures", f"{figure}.png"), written)
