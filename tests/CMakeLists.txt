@@ -46,6 +46,8 @@ cfq_cli_test(check.sample.grid 0 "C2 sampled \\(grid, 50000 random decisions.*ho
              check ${SCENARIOS}/house.yaml --sample 50000 --set physics.backend=grid)
 cfq_cli_test(check.sample.square4 1 "C2 sampled \\(box2d.*violated"
              check ${SCENARIOS}/house.yaml --sample 20000 --set discretisation.lattice=square4)
+cfq_cli_test(check.headings 0 "\\|S\\| = 90000 = 10000 cells x 9 heading bins \\(8 sectors and at rest. C1-C3 below are for the cells\\)"
+             check ${SCENARIOS}/house.yaml --set discretisation.headings=8)
 cfq_cli_test(check.violated 1 "split into 2 parts" check ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]")
 cfq_cli_test(check.bad 2 "^.*tests/data/bad/radius_negative.yaml:5:11: robot.radius: must be in \\[0.001, 10\\], got -0.15$"
              check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/radius_negative.yaml)
