@@ -8,6 +8,7 @@
 #include "cfq/discretisation/lattice.hpp"
 #include "cfq/discretisation/macro_states.hpp"
 #include "cfq/scenario/loader.hpp"
+#include "support/shipped_scenarios.hpp"
 #include "support/temp_dir.hpp"
 
 #include <fstream>
@@ -126,16 +127,10 @@ TEST_CASE("hex macro-states: straight blocks are compact, an L is not", "[constr
 
 TEST_CASE("every shipped scenario loads and satisfies all constraints on S and M", "[constraints]") {
   int files = 0;
-  for (const auto& entry :
-       std::filesystem::recursive_directory_iterator(cfq::test::source_dir() / "scenarios")) {
-    if (entry.path().extension() != ".yaml") continue;
-    // Fragments meant for include (house/macro-*.yaml, maps) have no name of their own.
-    std::ifstream in(entry.path());
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (text.find("\nname:") == std::string::npos && text.rfind("name:", 0) != 0) continue;
+  for (const std::filesystem::path& file : cfq::test::shipped_scenarios(cfq::test::Named::in_the_file)) {
     ++files;
-    for (auto& s : cfq::scenario::load_scenarios(entry.path())) {
-      INFO(entry.path().string() << " variant " << s.variant);
+    for (auto& s : cfq::scenario::load_scenarios(file)) {
+      INFO(file.string() << " variant " << s.variant);
       // The task's space, as the runner has it: pockets the goal cannot be reached from are closed.
       const cfq::world::Layout layout(std::move(s));
       const ConstraintReport report =

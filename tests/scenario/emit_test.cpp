@@ -5,6 +5,7 @@
 #include "cfq/scenario/document.hpp"
 #include "cfq/scenario/emit.hpp"
 #include "cfq/scenario/loader.hpp"
+#include "support/shipped_scenarios.hpp"
 #include "support/temp_dir.hpp"
 
 using namespace cfq::scenario;
@@ -61,12 +62,9 @@ variants:
 TEST_CASE("every shipped scenario's config.yaml reads back as itself", "[scenario][emit]") {
   cfq::test::TempDir dir;
   int checked = 0;
-  for (const auto& entry :
-       std::filesystem::recursive_directory_iterator(cfq::test::source_dir() / "scenarios")) {
-    if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "depot") continue;
-    if (load_document(entry.path()).find("name") == nullptr) continue;  // a fragment others include
-    INFO(entry.path());
-    const std::string text = to_yaml(load_scenarios(entry.path()));
+  for (const std::filesystem::path& file : cfq::test::shipped_scenarios()) {
+    INFO(file);
+    const std::string text = to_yaml(load_scenarios(file));
     CHECK(to_yaml(load_scenarios(dir.write("config.yaml", text))) == text);
     ++checked;
   }

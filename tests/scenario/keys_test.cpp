@@ -14,6 +14,7 @@
 #include "cfq/scenario/emit.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "cfq/scenario/reader.hpp"
+#include "support/shipped_scenarios.hpp"
 #include "support/temp_dir.hpp"
 
 using namespace cfq::scenario;
@@ -300,11 +301,8 @@ TEST_CASE("every accepted key is written to config.yaml and changes the fingerpr
       CHECK(changed_paths.count(alias == written_as.end() ? m.key : alias->second) == 1);
     }
     // The shipped scenarios take the remaining branches (variants, includes, real maps).
-    for (const auto& entry :
-         std::filesystem::recursive_directory_iterator(cfq::test::source_dir() / "scenarios")) {
-      if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "depot") continue;
-      if (load_document(entry.path()).find("name") == nullptr) continue;  // a fragment others include
-      const std::vector<Scenario> shipped = load_scenarios(entry.path());
+    for (const std::filesystem::path& file : cfq::test::shipped_scenarios()) {
+      const std::vector<Scenario> shipped = load_scenarios(file);
       const std::set<std::string> paths = emitted_paths(f, shipped);
       emitted.insert(paths.begin(), paths.end());
     }
