@@ -11,8 +11,9 @@ per-run median and the final steps.
   tools/transfer.py --cfq build/cfq --factor 1.5 --table docs/figures/transfer.md FILE...
   tools/transfer.py --check FILE...                  # only: does each task find the flows it names?
 
-Only the standard library; run from the repository's root (flow files are relative to the scenario files,
-outputs to the working directory).
+Only the standard library, so it reads a task's `output: {dir: ...}` and its flow files (`file: ...flow.txt`)
+from the text in the forms scenarios/transfer uses, not through a YAML parser. Run from the repository's root
+(flow files are relative to the scenario files, outputs to the working directory).
 """
 import argparse
 import csv
