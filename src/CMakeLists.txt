@@ -47,6 +47,7 @@ add_library(cfq
   learning/external_learner.cpp
   learning/learners.cpp
   learning/make_agent.cpp
+  learning/fixed_policy.cpp
   learning/ground_planner.cpp
   learning/planner.cpp
   learning/q_learning.cpp

@@ -5,8 +5,8 @@
 #include <limits>
 #include <queue>
 
+#include "cfq/learning/fixed_policy.hpp"
 #include "cfq/learning/planner.hpp"
-#include "cfq/learning/q_table.hpp"
 
 namespace cfq::learning {
 
@@ -206,14 +206,7 @@ int GroundPlanner::action_at(const world::Observation& observation) const {
 }
 
 EpisodeStats GroundPlanner::greedy_episode(world::Environment& environment, core::Random& random) {
-  EpisodeStats stats;
-  world::Observation observation = environment.reset(random());
-  while (true) {
-    const world::StepResult step = environment.step(action_at(observation));
-    record(stats, step);
-    if (step.terminated || step.truncated) return stats;
-    observation = step.observation;
-  }
+  return follow_policy(environment, random, [this](const world::Observation& o) { return action_at(o); });
 }
 
 EpisodeStats GroundPlanner::learn_episode(world::Environment& environment, core::Random& random, long long) {
@@ -221,17 +214,12 @@ EpisodeStats GroundPlanner::learn_episode(world::Environment& environment, core:
 }
 
 void GroundPlanner::save_tables(const std::filesystem::path& dir) const {
-  // The policy from each cell's centre at rest, as a table over S, for the figures.
-  const auto& lattice = layout_->lattice();
-  QTable q = QTable::Zero(layout_->num_states(), num_actions_);
-  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
-    if (layout_->is_goal_cell(cell) || !std::isfinite(value_[index(cell, num_actions_)])) continue;
-    world::Observation o;
-    o.cell = cell;
-    o.position = lattice.centre(cell);
-    q(layout_->rest_state(cell), action_at(o)) = 1.0;
-  }
-  save_table(q, "q", dir / "q.txt");
+  save_policy_table(
+      *layout_,
+      [this](int cell) {
+        return !layout_->is_goal_cell(cell) && std::isfinite(value_[index(cell, num_actions_)]);
+      },
+      [this](const world::Observation& o) { return action_at(o); }, dir / "q.txt");
 }
 
 Learner ground_planner_learner() {

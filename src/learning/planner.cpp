@@ -3,7 +3,7 @@
 #include <limits>
 #include <queue>
 
-#include "cfq/learning/q_table.hpp"
+#include "cfq/learning/fixed_policy.hpp"
 
 namespace cfq::learning {
 
@@ -87,14 +87,7 @@ int Planner::action_at(const world::Observation& observation) const {
 }
 
 EpisodeStats Planner::greedy_episode(world::Environment& environment, core::Random& random) {
-  EpisodeStats stats;
-  world::Observation observation = environment.reset(random());
-  while (true) {
-    const world::StepResult step = environment.step(action_at(observation));
-    record(stats, step);
-    if (step.terminated || step.truncated) return stats;
-    observation = step.observation;
-  }
+  return follow_policy(environment, random, [this](const world::Observation& o) { return action_at(o); });
 }
 
 EpisodeStats Planner::learn_episode(world::Environment& environment, core::Random& random, long long) {
@@ -102,18 +95,9 @@ EpisodeStats Planner::learn_episode(world::Environment& environment, core::Rando
 }
 
 void Planner::save_tables(const std::filesystem::path& dir) const {
-  // The policy as a table over S (1 for the planned action from the cell's centre at rest), so that the
-  // figures can draw it like a Q table's.
-  const auto& lattice = layout_->lattice();
-  QTable q = QTable::Zero(layout_->num_states(), lattice.num_actions());
-  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
-    if (distance_[cell] <= 0.0) continue;
-    world::Observation o;
-    o.cell = cell;
-    o.position = lattice.centre(cell);
-    q(layout_->rest_state(cell), action_at(o)) = 1.0;
-  }
-  save_table(q, "q", dir / "q.txt");
+  save_policy_table(
+      *layout_, [this](int cell) { return distance_[cell] > 0.0; },
+      [this](const world::Observation& o) { return action_at(o); }, dir / "q.txt");
 }
 
 Learner planner_learner() {
