@@ -20,7 +20,13 @@ world::Observation RecordingEnvironment::do_reset_at(const world::Vec2& position
 }
 
 world::StepResult RecordingEnvironment::do_step(int action, core::Random&) {
-  TraceRow row{episode_, inner_->observation(), action, false, 0.0, false};
+  TraceRow row{episode_,
+               inner_->observation(),
+               action,
+               false,
+               0.0,
+               false,
+               mode_source_ ? std::string(mode_source_()) : std::string()};
   const world::StepResult result = inner_->step(action);
   row.collided = result.collided;
   row.reward = result.reward;
@@ -33,13 +39,13 @@ void RecordingEnvironment::write_csv(const std::filesystem::path& file,
                                      const discretisation::MacroStates& macro_states) const {
   std::ostringstream csv;
   csv.precision(9);
-  csv << "episode,t,x,y,vx,vy,cell,macro_state,patch,action,collided,reward\n";
+  csv << "episode,t,x,y,vx,vy,cell,macro_state,patch,action,collided,reward,mode\n";
   for (const TraceRow& r : rows_) {
     const world::Observation& o = r.before;
     csv << r.episode << ',' << o.time << ',' << o.position.x() << ',' << o.position.y() << ','
         << o.velocity.x() << ',' << o.velocity.y() << ',' << o.cell << ','
         << (o.cell >= 0 ? macro_states.of(o.cell) : -1) << ',' << o.patch << ',' << r.action << ','
-        << (r.collided ? 1 : 0) << ',' << r.reward << '\n';
+        << (r.collided ? 1 : 0) << ',' << r.reward << ',' << r.mode << '\n';
   }
   core::write_file_atomically(file, csv.str());
 }

@@ -56,15 +56,18 @@ CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macr
 
 int CfqLearning::control(int s, int a_macro, int a_previous, core::Random& random) {
   // R5: outside R_TF the agent is in Section 4's mode 1 (obstacle free): the macro action runs.
+  mode_ = Mode::macro;
   if (parameters_.flow_only_in_rtf && !flow_->in_rtf(s)) {
     // R7: an obstacle too small to pull the mean of N_TF below n_min (a pillar's corner, a wall's end) leaves
     // its neighbours outside R_TF; a macro action into it would collide at once, so the flow takes that step.
     if (!parameters_.guard || flow_->n_tf(s, a_macro) >= 1.0) return a_macro;
+    mode_ = Mode::guard;
     ++flow_decisions_;
     ++flow_outside_rtf_;
     return flow_->pi_tf(s, a_previous, random);
   }
   if (flow_->keeps(s, a_macro, a_previous)) return a_macro;
+  mode_ = Mode::flow;
   ++flow_decisions_;
   flow_outside_rtf_ += flow_->in_rtf(s) ? 0 : 1;
   return flow_->pi_tf(s, a_previous, random);
@@ -81,7 +84,11 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
   // a^macro itself as the direction to keep.
   const auto enter = [&](int state, int macro_state) {
     macro.start(macro_state, epsilon_greedy(q_, macro_state, epsilon, random));
-    return parameters_.check_entry ? control(state, macro.action, macro.action, random) : macro.action;
+    mode_ = Mode::macro;
+    const int chosen =
+        parameters_.check_entry ? control(state, macro.action, macro.action, random) : macro.action;
+    if (mode_ == Mode::macro) mode_ = Mode::choose;
+    return chosen;
   };
   int action = enter(s, m);
   while (true) {
@@ -123,6 +130,20 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
     }
     s = s_next;
   }
+}
+
+std::string_view CfqLearning::decision_mode() const {
+  switch (mode_) {
+    case Mode::choose:
+      return "choose";
+    case Mode::macro:
+      return "macro";
+    case Mode::flow:
+      return "flow";
+    case Mode::guard:
+      return "guard";
+  }
+  return {};
 }
 
 void CfqLearning::save_tables(const std::filesystem::path& dir) const {

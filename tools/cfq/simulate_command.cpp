@@ -62,7 +62,8 @@ void run_rule(world::Environment& environment, const std::string& rule, long lon
 }
 
 // Episodes of a learnt policy: the agent the scenario names, with the tables of `dir`, greedily.
-void run_learnt(world::Environment& environment, const std::shared_ptr<const world::Layout>& layout,
+void run_learnt(experiment::RecordingEnvironment& environment,
+                const std::shared_ptr<const world::Layout>& layout,
                 const std::shared_ptr<const discretisation::MacroStates>& macro_states,
                 const std::filesystem::path& dir, long long episodes, core::Random& random) {
   std::shared_ptr<const learning::CompulsoryFlow> flow;
@@ -73,7 +74,9 @@ void run_learnt(world::Environment& environment, const std::shared_ptr<const wor
   }
   const auto agent = learning::make_agent({layout, macro_states, flow});
   agent->load_tables(dir);
+  environment.set_mode_source([&agent] { return agent->decision_mode(); });
   for (long long e = 0; e < episodes; ++e) (void)agent->greedy_episode(environment, random);
+  environment.set_mode_source(nullptr);
 }
 
 int run(const SimulateOptions& options) {

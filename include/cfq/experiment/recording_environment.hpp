@@ -3,7 +3,10 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "cfq/discretisation/macro_states.hpp"
@@ -18,6 +21,7 @@ struct TraceRow {
   bool collided = false;
   double reward = 0.0;
   bool terminated = false;  // the action reached the goal
+  std::string mode;         // who chose the action (learning::Agent::decision_mode), "" when unknown
 };
 
 class RecordingEnvironment final : public world::Environment {
@@ -26,8 +30,11 @@ class RecordingEnvironment final : public world::Environment {
 
   [[nodiscard]] const std::vector<TraceRow>& rows() const { return rows_; }
   [[nodiscard]] long long episodes() const { return episode_ + 1; }
+  // Asked at every step for who chose the action (an agent's decision_mode), recorded in the trace.
+  void set_mode_source(std::function<std::string_view()> source) { mode_source_ = std::move(source); }
 
-  // Columns episode, t, x, y, vx, vy, cell, macro_state, patch, action, collided, reward; written atomically.
+  // Columns episode, t, x, y, vx, vy, cell, macro_state, patch, action, collided, reward, mode; written
+  // atomically.
   void write_csv(const std::filesystem::path& file, const discretisation::MacroStates& macro_states) const;
 
  protected:
@@ -38,6 +45,7 @@ class RecordingEnvironment final : public world::Environment {
  private:
   std::unique_ptr<world::Environment> inner_;
   std::vector<TraceRow> rows_;
+  std::function<std::string_view()> mode_source_;
   long long episode_ = -1;
 };
 

@@ -34,6 +34,11 @@ class Agent {
   // The learnt tables, as files in `dir` (q.txt; flow.txt for CFQ), and back, for replaying a learnt policy.
   virtual void save_tables(const std::filesystem::path& dir) const = 0;
   virtual void load_tables(const std::filesystem::path& dir) = 0;
+
+  // Who chose the action the agent last sent to the environment, for traces (`cfq simulate`): "" for a
+  // learner with one mode; CFQ says "choose" (a new macro action), "macro" (it goes on), "flow" (pi_TF in
+  // R_TF), "guard" (pi_TF outside R_TF for a step that would collide, R7).
+  [[nodiscard]] virtual std::string_view decision_mode() const { return {}; }
 };
 
 // Adds one step's outcome to the episode's statistics.

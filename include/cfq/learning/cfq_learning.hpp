@@ -51,6 +51,7 @@ class CfqLearning final : public Agent {
   // Loads q.txt; and flow.txt into the on-line agent's own flow (an off-line agent keeps the flow it was
   // given).
   void load_tables(const std::filesystem::path& dir) override;
+  [[nodiscard]] std::string_view decision_mode() const override;
 
   [[nodiscard]] const QTable& q() const { return q_; }
   [[nodiscard]] QTable& q() { return q_; }
@@ -85,6 +86,8 @@ class CfqLearning final : public Agent {
   Schedule epsilon_;
   long long flow_decisions_ = 0;
   long long flow_outside_rtf_ = 0;
+  enum class Mode { choose, macro, flow, guard };
+  Mode mode_ = Mode::choose;  // who chose the last action (decision_mode)
 };
 
 // learning.algorithm: cfq — off-line CFQ-Learning, the flow given before it starts (learning.flow.source);
