@@ -53,6 +53,7 @@ add_library(cfq
   learning/q_learning.cpp
   learning/q_table.cpp
   learning/schedule.cpp
+  learning/straight_runs.cpp
   learning/value_iteration.cpp
 )
 add_library(cfq::cfq ALIAS cfq)

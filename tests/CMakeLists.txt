@@ -90,7 +90,7 @@ cfq_cli_test(threads_cap 2 "^cfq: --threads: Value 100000 not in range 0 to 1024
 cfq_cli_test(device_target 3 "cannot write '/dev/full': it exists and is not a regular file"
              simulate ${SCENARIOS}/house.yaml --episodes 1 --trace /dev/full --set experiment.max_steps=20)
 # Maps cfq was not made for: the Nav2 depot (unknown space, keepout and speed masks), an office, a hall.
-cfq_cli_test(check.depot.json 0 "\"cut_off_states\":828,.*\"macro_states\":30,.*\"patch_states\":\\{\"slow-50\":2893,\"slow-75\":3784\\},.*\"reachable_starts\":34180"
+cfq_cli_test(check.depot.json 0 "\"cut_off_states\":828,.*\"macro_states\":38,.*\"patch_states\":\\{\"slow-50\":2893,\"slow-75\":3784\\},.*\"reachable_starts\":34180"
              check ${SCENARIOS}/maps/depot.yaml --json)
 cfq_cli_test(check.office 0 "all constraints hold" check ${SCENARIOS}/maps/office.yaml)
 cfq_cli_test(check.hall 0 "all constraints hold" check ${SCENARIOS}/maps/hall.yaml)

@@ -21,6 +21,7 @@
 #include "cfq/experiment/runner.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/learners.hpp"
+#include "cfq/learning/make_agent.hpp"
 #include "cfq/learning/q_table.hpp"
 #include "cfq/learning/value_iteration.hpp"
 #include "cfq/scenario/emit.hpp"
@@ -41,8 +42,7 @@ struct Space {
 
   explicit Space(const scenario::Scenario& s)
       : layout(std::make_shared<const world::Layout>(s)),
-        macro_states(std::make_shared<const discretisation::MacroStates>(
-            discretisation::MacroStates::build(layout->lattice(), layout->free_space(), s.macro_states))) {}
+        macro_states(learning::make_macro_states(*layout)) {}
 };
 
 template <typename T>

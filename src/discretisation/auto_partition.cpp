@@ -1,6 +1,7 @@
 #include "cfq/discretisation/auto_partition.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -359,18 +360,84 @@ void number_in_reading_order(std::vector<Block>& blocks) {
             [](const Block& a, const Block& b) { return a.r0 != b.r0 ? a.r0 < b.r0 : a.c0 < b.c0; });
 }
 
+// Cuts each block that holds goal cells along the lines of the goal's bounding box (up to nine pieces, each
+// then cut until its free cells are connected): from each piece one direction leads to the goal, where a
+// single macro action over the whole block would pass it by.
+enum class GoalCut { both, columns, rows };
+
+std::vector<Block> split_at_goal(const Lattice& lattice, const Partitioner& partitioner,
+                                 const std::vector<Block>& blocks, const std::vector<int>& goal_cells,
+                                 GoalCut cut) {
+  if (goal_cells.empty()) return blocks;
+  Block goal{lattice.cols(), -1, lattice.rows(), -1};
+  for (const int cell : goal_cells) {
+    goal.c0 = std::min(goal.c0, lattice.col_of(cell));
+    goal.c1 = std::max(goal.c1, lattice.col_of(cell));
+    goal.r0 = std::min(goal.r0, lattice.row_of(cell));
+    goal.r1 = std::max(goal.r1, lattice.row_of(cell));
+  }
+  const auto holds_goal = [&](const Block& b) {
+    return std::any_of(goal_cells.begin(), goal_cells.end(),
+                       [&](int cell) { return b.holds(lattice.col_of(cell), lattice.row_of(cell)); });
+  };
+  std::vector<Block> out;
+  for (const Block& b : blocks) {
+    if (!holds_goal(b)) {
+      out.push_back(b);
+      continue;
+    }
+    const int big = std::max(lattice.cols(), lattice.rows());
+    const bool by_cols = cut != GoalCut::rows;
+    const bool by_rows = cut != GoalCut::columns;
+    const std::array<std::pair<int, int>, 3> cols =
+        by_cols ? std::array<std::pair<int, int>, 3>{{{b.c0, goal.c0 - 1},
+                                                      {goal.c0, goal.c1},
+                                                      {goal.c1 + 1, b.c1}}}
+                : std::array<std::pair<int, int>, 3>{{{b.c0, b.c1}, {big, -1}, {big, -1}}};
+    const std::array<std::pair<int, int>, 3> rows =
+        by_rows ? std::array<std::pair<int, int>, 3>{{{b.r0, goal.r0 - 1},
+                                                      {goal.r0, goal.r1},
+                                                      {goal.r1 + 1, b.r1}}}
+                : std::array<std::pair<int, int>, 3>{{{b.r0, b.r1}, {big, -1}, {big, -1}}};
+    for (const auto& [r0, r1] : rows) {
+      for (const auto& [c0, c1] : cols) {
+        const Block piece{std::max(c0, b.c0), std::min(c1, b.c1), std::max(r0, b.r0), std::min(r1, b.r1)};
+        if (piece.empty()) continue;
+        for (const Block& part : partitioner.separate(partitioner.shrink(piece))) out.push_back(part);
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
-std::vector<int> rooms_partition(const Lattice& lattice, const FreeSpace& free_space, int target) {
+std::vector<int> rooms_partition(const Lattice& lattice, const FreeSpace& free_space, int target,
+                                 const std::vector<int>& goal_cells) {
   if (target < 1) throw PartitionError("auto.target must be at least 1");
   if (target > free_space.free_count()) {
     throw PartitionError("auto.target " + std::to_string(target) + " exceeds the " +
                          std::to_string(free_space.free_count()) + " free cells");
   }
   const Partitioner partitioner(lattice, free_space, target);
-  std::vector<Block> blocks = partitioner.partition();
-  repair(lattice, free_space, partitioner, static_cast<std::size_t>(max_growth * target) + 8, blocks);
-  merge_slivers(lattice, free_space, partitioner, blocks);
+  const std::vector<Block> rooms = partitioner.partition();
+  const auto finish = [&](std::vector<Block> blocks) {
+    repair(lattice, free_space, partitioner, static_cast<std::size_t>(max_growth * target) + 8, blocks);
+    merge_slivers(lattice, free_space, partitioner, blocks);
+    return blocks;
+  };
+  std::vector<Block> blocks = finish(rooms);
+  if (!goal_cells.empty()) {
+    // The goal's cuts as far as C1-C3 allow: both ways, else along columns or rows only, else none.
+    for (const GoalCut cut : {GoalCut::both, GoalCut::columns, GoalCut::rows}) {
+      std::vector<Block> split = finish(split_at_goal(lattice, partitioner, rooms, goal_cells, cut));
+      if (holds_c1_c3(lattice, free_space, split, nullptr) ||
+          !holds_c1_c3(lattice, free_space, blocks, nullptr)) {
+        blocks = std::move(split);
+        break;
+      }
+    }
+  }
   number_in_reading_order(blocks);
   return table_of(lattice, blocks);
 }

@@ -98,7 +98,8 @@ MacroStates::MacroStates(std::vector<int> table) : table_(std::move(table)) {
 }
 
 MacroStates MacroStates::build(const Lattice& lattice, const FreeSpace& free_space,
-                               const scenario::MacroStatesConfig& config) {
+                               const scenario::MacroStatesConfig& config,
+                               const std::vector<int>& goal_cells) {
   switch (config.kind) {
     case scenario::MacroKind::uniform:
       return MacroStates(uniform_table(lattice, config.blocks_x, config.blocks_y));
@@ -107,7 +108,8 @@ MacroStates MacroStates::build(const Lattice& lattice, const FreeSpace& free_spa
     case scenario::MacroKind::labels:
       return MacroStates(label_table(lattice, config.labels));
     case scenario::MacroKind::automatic:
-      return MacroStates(rooms_partition(lattice, free_space, config.auto_target));
+      return MacroStates(rooms_partition(lattice, free_space, config.auto_target,
+                                         config.auto_split_goal ? goal_cells : std::vector<int>{}));
   }
   throw PartitionError("unknown macro-state kind");
 }

@@ -1,12 +1,33 @@
 #include "cfq/learning/cfq_learning.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
+#include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "dispatch.hpp"
 
 namespace cfq::learning {
+
+std::vector<int> release_moves(const discretisation::Lattice& lattice,
+                               const scenario::LearningConfig& learning) {
+  // auto: R_TF's depth beside a straight wall and one cell more, so that a release at a gate takes the robot
+  // out of the band or through the gate.
+  const double distance =
+      learning.cfq.release_distance
+          ? *learning.cfq.release_distance
+          : (straight_wall_depth(lattice.kind(), learning.flow) + 1) * lattice.step_length();
+  std::vector<int> moves;
+  const int middle = lattice.index(lattice.cols() / 2, lattice.rows() / 2);
+  for (int a = 0; a < lattice.num_actions(); ++a) {
+    const int next = lattice.neighbour(middle, a);
+    const double length =
+        next < 0 ? lattice.step_length() : (lattice.centre(next) - lattice.centre(middle)).norm();
+    moves.push_back(std::max(1, static_cast<int>(std::ceil(distance / length - 1e-9))));
+  }
+  return moves;
+}
 
 std::vector<long long> automatic_macro_timeouts(const discretisation::Lattice& lattice,
                                                 const discretisation::MacroStates& macro_states) {
@@ -34,6 +55,10 @@ CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macr
   if (parameters_.macro_timeout.size() != static_cast<std::size_t>(macro_states_->count())) {
     throw std::invalid_argument("macro_timeout needs one value per macro-state");
   }
+  if (parameters_.release == scenario::ReleaseRule::gate &&
+      parameters_.release_moves.size() != static_cast<std::size_t>(flow_->num_actions())) {
+    throw std::invalid_argument("the gate release needs release_moves for every action");
+  }
   parameters_.online = own_flow_ != nullptr;
   if (own_flow_) flow_visits_.assign(static_cast<std::size_t>(flow_->num_states()) * flow_->num_actions(), 0);
 }
@@ -54,23 +79,41 @@ CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macr
                          Schedule epsilon, OnlineTag)
     : CfqLearning(std::move(macro_states), own_flow, own_flow, std::move(parameters), alpha, epsilon) {}
 
-int CfqLearning::control(int s, int a_macro, int a_previous, core::Random& random) {
-  // R5: outside R_TF the agent is in Section 4's mode 1 (obstacle free): the macro action runs.
+bool CfqLearning::released(int s, int a_macro, int a_compare) const {
+  // Table 1: the macro action goes on when it is within 90 degrees of the motion and N_TF(s, a_macro) > min(
+  // n_min, mean N_TF(s)). R8 (gate): or when it can go straight on far enough to leave R_TF or cross a gate.
+  if (!flow_->compatible(a_macro, a_compare)) return false;
+  if (flow_->n_tf(s, a_macro) > std::min(flow_->n_min(), flow_->mean(s))) return true;
+  return parameters_.release == scenario::ReleaseRule::gate && !flow_->runs().empty() &&
+         flow_->runs().run(s, a_macro) >= parameters_.release_moves[a_macro];
+}
+
+int CfqLearning::flow_step(int s, int a_inertia, int a_macro, Mode mode, core::Random& random) {
+  mode_ = mode;
+  ++flow_decisions_;
+  flow_outside_rtf_ += flow_->in_rtf(s) ? 0 : 1;
+  return flow_->pi_tf(s, a_inertia, random, a_macro);
+}
+
+int CfqLearning::control(int s, int a_macro, int a_compare, int a_inertia, core::Random& random) {
   mode_ = Mode::macro;
+  if (in_flow_) {
+    // Mode 2 (R9): the flow keeps control until the macro action can go on.
+    if (!released(s, a_macro, a_compare)) return flow_step(s, a_inertia, a_macro, Mode::flow, random);
+    in_flow_ = false;
+    return a_macro;
+  }
+  // R5: outside R_TF the agent is in Section 4's mode 1 (obstacle free): the macro action runs.
   if (parameters_.flow_only_in_rtf && !flow_->in_rtf(s)) {
     // R7: an obstacle too small to pull the mean of N_TF below n_min (a pillar's corner, a wall's end) leaves
     // its neighbours outside R_TF; a macro action into it would collide at once, so the flow takes that step.
     if (!parameters_.guard || flow_->n_tf(s, a_macro) >= 1.0) return a_macro;
-    mode_ = Mode::guard;
-    ++flow_decisions_;
-    ++flow_outside_rtf_;
-    return flow_->pi_tf(s, a_previous, random);
+    return flow_step(s, a_inertia, a_macro, Mode::guard, random);
   }
-  if (flow_->keeps(s, a_macro, a_previous)) return a_macro;
-  mode_ = Mode::flow;
-  ++flow_decisions_;
-  flow_outside_rtf_ += flow_->in_rtf(s) ? 0 : 1;
-  return flow_->pi_tf(s, a_previous, random);
+  if (released(s, a_macro, a_compare)) return a_macro;
+  // Mode 2 begins: "every time the agent invades the R_TF region" (Section 4).
+  in_flow_ = parameters_.flow_exit == scenario::FlowExit::release;
+  return flow_step(s, a_inertia, a_macro, Mode::flow, random);
 }
 
 template <class Env>
@@ -80,17 +123,23 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
   int s = environment.reset(random()).cell;
   int m = macro_states_->of(s);
   MacroAction macro;
-  // Entering a macro-state: choose a^macro by the current policy; R3 checks it against the flow at once, with
-  // a^macro itself as the direction to keep.
+  in_flow_ = false;
+  int action = -1;  // the action last executed
+  // Entering a macro-state, Section 4's mode 1: choose a^macro by the current policy; R3 checks it against
+  // the flow at once. If the flow takes over, pi_TF keeps the direction of the motion that made the
+  // transition (Definition 1's a_{t-1}) or, as before, a^macro itself (learning.cfq.entry_direction).
   const auto enter = [&](int state, int macro_state) {
     macro.start(macro_state, epsilon_greedy(q_, macro_state, epsilon, random));
-    mode_ = Mode::macro;
+    in_flow_ = false;
+    mode_ = Mode::choose;
+    if (!parameters_.check_entry) return macro.action;
+    const bool keep_motion = parameters_.entry_direction == scenario::EntryDirection::motion && action >= 0;
     const int chosen =
-        parameters_.check_entry ? control(state, macro.action, macro.action, random) : macro.action;
+        control(state, macro.action, macro.action, keep_motion ? action : macro.action, random);
     if (mode_ == Mode::macro) mode_ = Mode::choose;
     return chosen;
   };
-  int action = enter(s, m);
+  action = enter(s, m);
   while (true) {
     const world::StepResult step = environment.step(action);
     record(stats, step);
@@ -122,7 +171,7 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
       if (learn) update_macro(q_, macro, m, alpha);
       action = enter(s_next, m);
     } else {
-      action = control(s_next, macro.action, action, random);
+      action = control(s_next, macro.action, action, action, random);
     }
     if (step.truncated) {
       if (learn && macro.steps > 0) update_macro(q_, macro, m, alpha);
@@ -149,11 +198,19 @@ std::string_view CfqLearning::decision_mode() const {
 void CfqLearning::save_tables(const std::filesystem::path& dir) const {
   save_table(q_, "q", dir / "q.txt");
   flow_->save(dir / "flow.txt");
+  // On-line CFQ's straight runs are learnt too; an off-line flow's come from the map.
+  if (own_flow_ && !own_flow_->runs().empty()) own_flow_->runs().save(dir / "runs.txt");
 }
 
 void CfqLearning::load_tables(const std::filesystem::path& dir) {
   q_ = load_table("q", q_.rows(), q_.cols(), dir / "q.txt");
-  if (own_flow_) own_flow_->load_values(dir / "flow.txt");
+  if (!own_flow_) return;
+  own_flow_->load_values(dir / "flow.txt");
+  if (std::filesystem::exists(dir / "runs.txt")) {
+    StraightRuns runs = own_flow_->runs();
+    runs.load(dir / "runs.txt");
+    own_flow_->set_runs(std::move(runs));
+  }
 }
 
 EpisodeStats CfqLearning::learn_episode(world::Environment& environment, core::Random& random,
@@ -182,6 +239,10 @@ CfqParameters parameters_of(const AgentContext& context) {
           : automatic_macro_timeouts(layout.lattice(), *context.macro_states);
   parameters.flow_gamma = learning.flow.gamma;
   parameters.flow_alpha = learning.flow.alpha;
+  parameters.release = learning.cfq.release;
+  parameters.flow_exit = learning.cfq.flow_exit;
+  parameters.entry_direction = learning.cfq.entry_direction;
+  parameters.release_moves = release_moves(layout.lattice(), learning);
   return parameters;
 }
 
@@ -194,9 +255,9 @@ Learner cfq_learner() {
   return {"cfq", "CFQ-Learning with the flow given before it starts (learning.flow.source)", traits,
           [](const AgentContext& context) -> std::unique_ptr<Agent> {
             if (!context.flow) throw std::invalid_argument("off-line CFQ needs a flow");
-            const auto& learning = context.layout->scenario().learning;
+            const auto& scenario = context.layout->scenario();
             return std::make_unique<CfqLearning>(context.macro_states, context.flow, parameters_of(context),
-                                                 learning_alpha(learning), learning_epsilon(learning));
+                                                 learning_alpha(scenario), learning_epsilon(scenario));
           }};
 }
 
@@ -205,10 +266,10 @@ Learner cfq_online_learner() {
   traits.tables_on_macro_states = true;  // and learns its flow itself
   return {"cfq-online", "CFQ-Learning that learns the flow from its own collisions (Section 5)", traits,
           [](const AgentContext& context) -> std::unique_ptr<Agent> {
-            const auto& learning = context.layout->scenario().learning;
+            const auto& scenario = context.layout->scenario();
             return std::make_unique<CfqLearning>(context.macro_states, make_online_flow(*context.layout),
-                                                 parameters_of(context), learning_alpha(learning),
-                                                 learning_epsilon(learning));
+                                                 parameters_of(context), learning_alpha(scenario),
+                                                 learning_epsilon(scenario));
           }};
 }
 

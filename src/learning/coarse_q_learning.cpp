@@ -66,10 +66,9 @@ Learner coarse_q_learner() {
   traits.tables_on_macro_states = true;
   return {"coarse-q", "Q-learning on M with macro actions", traits,
           [](const AgentContext& context) -> std::unique_ptr<Agent> {
-            const auto& learning = context.layout->scenario().learning;
-            return std::make_unique<CoarseQLearning>(context.macro_states,
-                                                     context.layout->lattice().num_actions(),
-                                                     learning_alpha(learning), learning_epsilon(learning));
+            return std::make_unique<CoarseQLearning>(
+                context.macro_states, context.layout->lattice().num_actions(),
+                learning_alpha(context.layout->scenario()), learning_epsilon(context.layout->scenario()));
           }};
 }
 

@@ -51,14 +51,16 @@ void CompulsoryFlow::fill(double value) {
   std::fill(mean_.begin(), mean_.end(), value);
 }
 
-int CompulsoryFlow::pi_tf(int s, int a_previous, core::Random& random) const {
+int CompulsoryFlow::pi_tf(int s, int a_previous, core::Random& random, int a_macro) const {
   const int a_count = num_actions();
-  const auto choose = [&](bool skip_colliding, bool keep_direction = true) {
+  const bool aim = rule_ == scenario::PiTfRule::aimed && a_macro >= 0 && compatible(a_previous, a_macro);
+  const auto choose = [&](bool skip_colliding, bool keep_direction = true, bool toward_macro = false) {
     int best = -1;
     double best_distance = std::numeric_limits<double>::infinity();
     int ties = 0;
     for (int a = 0; a < a_count; ++a) {
       if (keep_direction && !compatible(a_previous, a)) continue;
+      if (toward_macro && !compatible(a_macro, a)) continue;
       if (skip_colliding && n_(s, a) < 1.0) continue;
       const double distance = std::abs(n_(s, a) - n_min_);
       if (distance < best_distance) {
@@ -71,7 +73,10 @@ int CompulsoryFlow::pi_tf(int s, int a_previous, core::Random& random) const {
     }
     return best;
   };
-  if (rule_ == scenario::PiTfRule::safe) {
+  if (aim) {
+    if (const int a = choose(true, true, true); a >= 0) return a;
+  }
+  if (rule_ != scenario::PiTfRule::literal) {
     if (const int a = choose(true); a >= 0) return a;
     // Every action within 90 degrees collides (a dead end ahead): turning back beats pushing into the wall.
     if (const int a = choose(true, false); a >= 0) return a;
@@ -82,6 +87,7 @@ int CompulsoryFlow::pi_tf(int s, int a_previous, core::Random& random) const {
 void CompulsoryFlow::update(int s, int a, bool collided, int s_next, double alpha, double gamma) {
   const double target = collided ? 0.0 : 1.0 + gamma * mean_[s_next];
   set(s, a, n_(s, a) + alpha * (target - n_(s, a)));
+  if (!runs_.empty()) runs_.observe(s, a, collided, s_next);
 }
 
 void CompulsoryFlow::save(const std::filesystem::path& file) const {

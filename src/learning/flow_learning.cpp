@@ -2,6 +2,8 @@
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace cfq::learning {
@@ -54,22 +56,12 @@ CompulsoryFlow learn_flow(world::Environment& environment, const scenario::FlowC
   return flow;
 }
 
-CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfig& config,
-                          scenario::PiTfRule rule) {
+std::vector<std::uint8_t> flow_model_blocked(const world::Layout& layout) {
   const auto& s = layout.scenario();
-  const auto& free_space = layout.free_space();
-  const int n = free_space.num_cells();
-  const int a_count = free_space.num_actions();
-  const double gamma = config.gamma;
-
-  // Averaged over the uniformly random action, each executed direction is equally likely whatever the slip,
-  // so
-  //   V(s) = (1/|A|) sum_e [free(s, e)] (1 + gamma V(s_e)),  i.e.  (|A| I - gamma M) V = d
-  // with M the (symmetric) matrix of free moves and d(s) the number of free moves from s.
-  // A cliff's cells (a reset_to_start patch) are left out like walls: a move into one ends the walk like a
-  // collision, and the moves between the remaining cells stay symmetric.
-  // On Box2D the robot's centre never reaches a cell whose centre is nearer a wall than the robot's radius:
-  // those cells are obstacles of the model too (reading F2).
+  const int n = layout.lattice().num_cells();
+  // A cliff's cells (a reset_to_start patch) end a walk like walls. On Box2D the robot's centre never reaches
+  // a cell whose centre is nearer a wall than the robot's radius: those cells are obstacles of the model too
+  // (reading F2).
   const bool disc = s.physics.backend == scenario::Backend::box2d;
   std::vector<std::uint8_t> blocked(n, 0);
   for (int cell = 0; cell < n; ++cell) {
@@ -78,14 +70,34 @@ CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfi
     const bool no_room = disc && !s.world.has_clearance(layout.lattice().centre(cell), s.robot.radius);
     blocked[cell] = cliff || no_room ? 1 : 0;
   }
+  return blocked;
+}
+
+namespace {
+
+// The random-policy values V(s) = mean_a N(s, a) of the move model (free moves of `free_space` into cells not
+// `blocked`), and N(s, a) from them with the slip of each cell.
+CompulsoryFlow solve_flow(const discretisation::Lattice& lattice, const discretisation::FreeSpace& free_space,
+                          const std::vector<std::uint8_t>& blocked, const std::vector<double>& slip,
+                          const scenario::FlowConfig& config, scenario::PiTfRule rule) {
+  const int n = free_space.num_cells();
+  const int a_count = free_space.num_actions();
+  const double gamma = config.gamma;
+
+  // Averaged over the uniformly random action, each executed direction is equally likely whatever the slip,
+  // so
+  //   V(s) = (1/|A|) sum_e [free(s, e)] (1 + gamma V(s_e)),  i.e.  (|A| I - gamma M) V = d
+  // with M the (symmetric) matrix of free moves and d(s) the number of free moves from s.
+  // Blocked cells are left out like walls: a move into one ends the walk like a collision, and the moves
+  // between the remaining cells stay symmetric.
   const auto target = [&](int cell, int e) {
     const int next = free_space.move_target(cell, e);
-    return next < 0 || blocked[next] ? -1 : next;
+    return next < 0 || (!blocked.empty() && blocked[next] != 0) ? -1 : next;
   };
   std::vector<int> index(n, -1);
   int unknowns = 0;
   for (int cell = 0; cell < n; ++cell) {
-    if (free_space.is_free(cell) && !blocked[cell]) index[cell] = unknowns++;
+    if (free_space.is_free(cell) && (blocked.empty() || blocked[cell] == 0)) index[cell] = unknowns++;
   }
   std::vector<Eigen::Triplet<double>> entries;
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
@@ -114,12 +126,7 @@ CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfi
         "the exact flow's system did not converge: some free region has no wall to reach");
   }
 
-  std::vector<double> slip(n, s.physics.slip);
-  for (int cell = 0; cell < n; ++cell) {
-    const int patch = layout.patch_of_cell(cell);
-    if (patch >= 0 && s.world.ground.patches[patch].slip) slip[cell] = *s.world.ground.patches[patch].slip;
-  }
-  CompulsoryFlow flow(layout.lattice(), config.n_min, rule);
+  CompulsoryFlow flow(lattice, config.n_min, rule);
   std::vector<double> outcome(a_count);
   for (int cell = 0; cell < n; ++cell) {
     if (index[cell] < 0) continue;
@@ -136,6 +143,40 @@ CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfi
     }
   }
   return flow;
+}
+
+}  // namespace
+
+CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfig& config,
+                          scenario::PiTfRule rule) {
+  const auto& s = layout.scenario();
+  const int n = layout.lattice().num_cells();
+  std::vector<double> slip(n, s.physics.slip);
+  for (int cell = 0; cell < n; ++cell) {
+    const int patch = layout.patch_of_cell(cell);
+    if (patch >= 0 && s.world.ground.patches[patch].slip) slip[cell] = *s.world.ground.patches[patch].slip;
+  }
+  return solve_flow(layout.lattice(), layout.free_space(), flow_model_blocked(layout), slip, config, rule);
+}
+
+int straight_wall_depth(scenario::LatticeKind kind, const scenario::FlowConfig& config) {
+  // A half-plane: a lattice wide enough that its side borders are far from the middle column, tall enough
+  // that its top border is far above the band; the bottom border is the wall.
+  const int rows = std::clamp(
+      static_cast<int>(std::ceil(12.0 / std::sqrt(1.0 - std::min(config.gamma, 0.9999)))), 24, 400);
+  const int cols = 2 * rows + 1;
+  const discretisation::Lattice lattice(kind, scenario::Rect{0.0, 0.0, 1.0 * cols, 1.0 * rows}, cols, rows);
+  const discretisation::FreeSpace free_space(lattice, std::vector<std::uint8_t>(lattice.num_cells(), 1));
+  const CompulsoryFlow flow =
+      solve_flow(lattice, free_space, {}, std::vector<double>(lattice.num_cells(), 0.0), config,
+                 scenario::PiTfRule::safe);
+  int depth = 0;
+  while (depth < rows / 2 && flow.in_rtf(lattice.index(cols / 2, depth))) ++depth;
+  return depth;
+}
+
+StraightRuns model_runs(const world::Layout& layout) {
+  return StraightRuns(layout.free_space(), flow_model_blocked(layout));
 }
 
 namespace {
@@ -162,6 +203,8 @@ CompulsoryFlow flow_of_source(std::shared_ptr<const world::Layout> layout, core:
 CompulsoryFlow make_flow(std::shared_ptr<const world::Layout> layout, core::Random& random) {
   CompulsoryFlow flow = flow_of_source(layout, random);
   flow.set_map_digest(layout->map_digest());  // what the files it is saved to say of their map
+  // Off-line CFQ knows the map: the straight runs of the flow's own move model, whatever its source.
+  flow.set_runs(model_runs(*layout));
   return flow;
 }
 

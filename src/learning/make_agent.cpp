@@ -6,18 +6,22 @@ namespace cfq::learning {
 
 std::shared_ptr<const discretisation::MacroStates> make_macro_states(const world::Layout& layout) {
   return std::make_shared<const discretisation::MacroStates>(discretisation::MacroStates::build(
-      layout.lattice(), layout.free_space(), layout.scenario().macro_states));
+      layout.lattice(), layout.free_space(), layout.scenario().macro_states, layout.goal_cells()));
 }
 
 CompulsoryFlow make_online_flow(const world::Layout& layout) {
   const auto& learning = layout.scenario().learning;
-  if (learning.flow.source == scenario::FlowSource::file) {
-    return CompulsoryFlow::load(learning.flow.file, layout.lattice(), learning.flow.n_min, learning.cfq.pi_tf,
-                                layout.map_digest());
+  CompulsoryFlow flow = learning.flow.source == scenario::FlowSource::file
+                            ? CompulsoryFlow::load(learning.flow.file, layout.lattice(), learning.flow.n_min,
+                                                   learning.cfq.pi_tf, layout.map_digest())
+                            : CompulsoryFlow(layout.lattice(), learning.flow.n_min, learning.cfq.pi_tf);
+  if (learning.flow.source != scenario::FlowSource::file) {
+    flow.set_map_digest(layout.map_digest());
+    flow.fill(learning.flow.n_min + learning.flow.online_epsilon);
   }
-  CompulsoryFlow flow(layout.lattice(), learning.flow.n_min, learning.cfq.pi_tf);
-  flow.set_map_digest(layout.map_digest());
-  flow.fill(learning.flow.n_min + learning.flow.online_epsilon);
+  // The robot has not sensed the map: every straight run is taken to be clear until a move says otherwise.
+  flow.set_runs(
+      StraightRuns(layout.lattice().num_cells(), layout.lattice().num_actions(), StraightRuns::cap));
   return flow;
 }
 

@@ -43,9 +43,9 @@ EpisodeStats QLearning::greedy_episode(world::Environment& environment, core::Ra
 Learner q_learning_learner() {
   return {"q", "Q-learning on S", {}, [](const AgentContext& context) -> std::unique_ptr<Agent> {
             const world::Layout& layout = *context.layout;
-            const auto& learning = layout.scenario().learning;
             return std::make_unique<QLearning>(layout.num_states(), layout.lattice().num_actions(),
-                                               learning_alpha(learning), learning_epsilon(learning));
+                                               learning_alpha(layout.scenario()),
+                                               learning_epsilon(layout.scenario()));
           }};
 }
 

@@ -17,12 +17,21 @@ Schedule::Schedule(std::string what, double initial, double decay, bool initial_
   }
 }
 
-Schedule learning_alpha(const scenario::LearningConfig& learning) {
-  return {"learning.alpha", learning.alpha.initial, learning.alpha.decay, false};
+Schedule schedule_over(std::string what, const scenario::ScheduleConfig& config, long long episodes,
+                       bool initial_may_be_zero) {
+  const double decay = config.over_run && episodes > 0
+                           ? std::pow(config.decay, static_cast<double>(scenario::paper_episodes) /
+                                                        static_cast<double>(episodes))
+                           : config.decay;
+  return {std::move(what), config.initial, decay, initial_may_be_zero};
 }
 
-Schedule learning_epsilon(const scenario::LearningConfig& learning) {
-  return {"learning.epsilon", learning.epsilon.initial, learning.epsilon.decay, true};
+Schedule learning_alpha(const scenario::Scenario& scenario) {
+  return schedule_over("learning.alpha", scenario.learning.alpha, scenario.experiment.episodes, false);
+}
+
+Schedule learning_epsilon(const scenario::Scenario& scenario) {
+  return schedule_over("learning.epsilon", scenario.learning.epsilon, scenario.experiment.episodes, true);
 }
 
 }  // namespace cfq::learning

@@ -75,7 +75,11 @@ class Writer {
   void schedule(const ScheduleConfig& s) {
     begin_flow_map();
     entry("initial", s.initial);
-    entry("decay", s.decay);
+    if (s.over_run) {
+      entry("decay", std::string_view("auto"));
+    } else {
+      entry("decay", s.decay);
+    }
     end_map();
   }
 
@@ -293,6 +297,7 @@ void discretisation(Writer& w, const DiscretisationConfig& d, const MacroStatesC
       w.begin_flow_map();
       w.entry("target", m.auto_target);
       w.entry("method", name_of(auto_method_names, m.auto_method));
+      w.entry("split_goal", m.auto_split_goal);
       w.end_map();
       break;
   }
@@ -350,6 +355,15 @@ void learning(Writer& w, const LearningConfig& l) {
   } else {
     w.value(std::string_view("auto"));
   }
+  w.entry("release", name_of(release_rule_names, l.cfq.release));
+  w.key("release_distance");
+  if (l.cfq.release_distance) {
+    w.value(*l.cfq.release_distance);
+  } else {
+    w.value(std::string_view("auto"));
+  }
+  w.entry("flow_exit", name_of(flow_exit_names, l.cfq.flow_exit));
+  w.entry("entry_direction", name_of(entry_direction_names, l.cfq.entry_direction));
   w.end_map();
   w.end_map();
 }

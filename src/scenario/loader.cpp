@@ -337,13 +337,22 @@ DiscretisationConfig read_discretisation(const Node* node, const PhysicsConfig& 
   return d;
 }
 
+// A schedule; `paper` is the decay that `decay: auto` stretches over the run (none: auto is refused).
 ScheduleConfig read_schedule(const Node* node, const std::string& path, ScheduleConfig fallback,
-                             Range initial_range) {
+                             Range initial_range, std::optional<double> paper = std::nullopt) {
   if (node == nullptr) return fallback;
   MapReader reader(*node, path);
-  ScheduleConfig s;
+  ScheduleConfig s = fallback;
   s.initial = reader.number("initial", fallback.initial, initial_range);
-  s.decay = reader.number("decay", fallback.decay, half_open_unit);
+  if (const Node* decay = reader.optional("decay"); decay != nullptr) {
+    if (paper && decay->is_scalar() && decay->scalar == "auto") {
+      s.decay = *paper;
+      s.over_run = true;
+    } else {
+      s.decay = as_number(*decay, path + ".decay", half_open_unit);
+      s.over_run = false;
+    }
+  }
   reader.finish();
   return s;
 }
@@ -361,8 +370,10 @@ LearningConfig read_learning(const Node* node) {
       unit != nullptr && !(unit->is_scalar() && unit->scalar == "auto")) {
     l.time_unit = as_number(*unit, "learning.time_unit", positive);
   }
-  l.alpha = read_schedule(reader.optional("alpha"), "learning.alpha", l.alpha, half_open_unit);
-  l.epsilon = read_schedule(reader.optional("epsilon"), "learning.epsilon", l.epsilon, unit_interval);
+  l.alpha = read_schedule(reader.optional("alpha"), "learning.alpha", l.alpha, half_open_unit,
+                          LearningConfig{}.alpha.decay);
+  l.epsilon = read_schedule(reader.optional("epsilon"), "learning.epsilon", l.epsilon, unit_interval,
+                            LearningConfig{}.epsilon.decay);
   if (const Node* flow = reader.optional("flow")) {
     MapReader f(*flow, "learning.flow");
     l.flow.n_min = f.number("n_min", l.flow.n_min, positive);
@@ -405,6 +416,13 @@ LearningConfig read_learning(const Node* node) {
         timeout != nullptr && !(timeout->is_scalar() && timeout->scalar == "auto")) {
       l.cfq.macro_timeout = as_integer(*timeout, "learning.cfq.macro_timeout", Range{0, 1e12});
     }
+    l.cfq.release = c.choice("release", l.cfq.release, release_rule_names);
+    if (const Node* distance = c.optional("release_distance");
+        distance != nullptr && !(distance->is_scalar() && distance->scalar == "auto")) {
+      l.cfq.release_distance = as_number(*distance, "learning.cfq.release_distance", positive);
+    }
+    l.cfq.flow_exit = c.choice("flow_exit", l.cfq.flow_exit, flow_exit_names);
+    l.cfq.entry_direction = c.choice("entry_direction", l.cfq.entry_direction, entry_direction_names);
     c.finish();
   }
   reader.finish();
@@ -534,7 +552,7 @@ void check_against_lattice(Scenario& s, const Node& document, const std::optiona
              " free cells that reach the goal, got " + std::to_string(s.macro_states.auto_target));
   }
   try {
-    (void)discretisation::MacroStates::build(lattice, free_space, s.macro_states);
+    (void)discretisation::MacroStates::build(lattice, free_space, s.macro_states, goal_cells);
   } catch (const discretisation::PartitionError& e) {
     const Node& where =
         macro_node != nullptr && !macro_node->entries.empty() ? macro_node->entries.front().value : document;
@@ -562,6 +580,7 @@ MacroStatesConfig read_macro_states(const Node* node, const std::string& base_fi
     MapReader a(*automatic, "macro_states.auto");
     m.auto_target = static_cast<int>(a.integer("target", m.auto_target, Range{1, 1e6}));
     m.auto_method = a.choice("method", m.auto_method, auto_method_names);
+    m.auto_split_goal = a.boolean("split_goal", m.auto_split_goal);
     a.finish();
     return m;
   }

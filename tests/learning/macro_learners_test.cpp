@@ -62,6 +62,7 @@ TEST_CASE("CFQ-Learning: exact arithmetic of Table 1 where the flow stays out", 
   flow->fill(100.0);  // no state in R_TF
   CfqParameters parameters;
   parameters.macro_timeout = {0, 0};
+  parameters.release_moves = release_moves(layout->lattice(), layout->scenario().learning);
   CfqLearning agent(macro, flow, parameters, alpha_half(), no_exploration());
   expect_corridor_updates(agent, agent.q(), *layout);
   CHECK(agent.flow_decisions() == 0);
@@ -77,6 +78,7 @@ TEST_CASE("CFQ-Learning: a macro action that outlasts its timeout is updated in 
   flow->fill(100.0);
   CfqParameters parameters;
   parameters.macro_timeout = {2, 2};
+  parameters.release_moves = release_moves(layout->lattice(), layout->scenario().learning);
   CfqLearning agent(macro, flow, parameters, alpha_half(), no_exploration());
   agent.q()(0, 2) = 1.0;  // square4: E N W S, so W is 2
   const auto env = world::make_environment(layout);
@@ -108,6 +110,9 @@ TEST_CASE("after learning on the house, CFQ collides far less than Coarse Q, and
                          Schedule("epsilon", 0.2, 0.99975, true));
   CfqParameters parameters;
   parameters.macro_timeout = automatic_macro_timeouts(layout->lattice(), *macro);
+  parameters.release_moves = release_moves(layout->lattice(), layout->scenario().learning);
+  // R5 as it was, mode 2 ending on leaving R_TF: the flow acts only in R_TF.
+  parameters.flow_exit = scenario::FlowExit::region;
   CfqLearning cfq(macro, flow, parameters, Schedule("alpha", 0.3, 0.9999, false),
                   Schedule("epsilon", 0.2, 0.99975, true));
   const double coarse_collisions = collisions_after_learning(coarse);
@@ -202,6 +207,7 @@ macro_states: {uniform: [2, 2]}
   const auto collisions = [&](bool guard) {
     CfqParameters parameters;
     parameters.macro_timeout = automatic_macro_timeouts(lattice, *macro);
+    parameters.release_moves = release_moves(lattice, layout->scenario().learning);
     parameters.guard = guard;
     CfqLearning cfq(macro, flow, parameters, Schedule("alpha", 0.3, 0.9999, false),
                     Schedule("epsilon", 0.2, 0.99975, true));

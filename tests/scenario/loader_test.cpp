@@ -76,7 +76,14 @@ TEST_CASE("defaults are filled when only the required keys are given", "[scenari
   CHECK(s.learning.flow.alpha->initial == 0.5);
   CHECK(s.learning.flow.alpha->decay == 1.0);
   CHECK(s.learning.flow.online_epsilon == 1e-3);
-  CHECK(s.learning.cfq.pi_tf == cfq::scenario::PiTfRule::safe);
+  CHECK(s.learning.cfq.pi_tf == cfq::scenario::PiTfRule::aimed);
+  CHECK(s.learning.cfq.release == cfq::scenario::ReleaseRule::gate);
+  CHECK(!s.learning.cfq.release_distance);
+  CHECK(s.learning.cfq.flow_exit == cfq::scenario::FlowExit::release);
+  CHECK(s.learning.cfq.entry_direction == cfq::scenario::EntryDirection::motion);
+  CHECK(s.learning.alpha.over_run);
+  CHECK(s.learning.epsilon.over_run);
+  CHECK(s.macro_states.auto_split_goal);
   CHECK(s.learning.cfq.check_entry);
   CHECK_FALSE(s.learning.cfq.macro_timeout.has_value());  // auto
   CHECK(s.experiment.runs == 200);

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cfq/experiment/recording_environment.hpp"
+#include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
@@ -69,8 +70,10 @@ void run_learnt(experiment::RecordingEnvironment& environment,
   std::shared_ptr<const learning::CompulsoryFlow> flow;
   const auto& learning = layout->scenario().learning;
   if (learning::learner(learning.algorithm).traits.needs_precomputed_flow) {
-    flow = std::make_shared<const learning::CompulsoryFlow>(learning::CompulsoryFlow::load(
-        dir / "flow.txt", layout->lattice(), learning.flow.n_min, learning.cfq.pi_tf));
+    learning::CompulsoryFlow loaded = learning::CompulsoryFlow::load(dir / "flow.txt", layout->lattice(),
+                                                                     learning.flow.n_min, learning.cfq.pi_tf);
+    loaded.set_runs(learning::model_runs(*layout));  // as make_flow gives every off-line flow
+    flow = std::make_shared<const learning::CompulsoryFlow>(std::move(loaded));
   }
   const auto agent = learning::make_agent({layout, macro_states, flow});
   agent->load_tables(dir);

@@ -19,8 +19,9 @@
 namespace cfq::discretisation {
 
 // The table m(s): every free cell in one macro-state, the wall cells of a macro-state's rectangle in it, the
-// other wall cells -1. Throws PartitionError when target < 1 or above the free cells.
+// other wall cells -1. With goal cells, the blocks that hold them are cut along the goal's bounding box.
+// Throws PartitionError when target < 1 or above the free cells.
 [[nodiscard]] std::vector<int> rooms_partition(const Lattice& lattice, const FreeSpace& free_space,
-                                               int target);
+                                               int target, const std::vector<int>& goal_cells = {});
 
 }  // namespace cfq::discretisation

@@ -24,9 +24,11 @@ class MacroStates {
   // a wall
   //        cell at most once; an uncovered wall cell has no macro-state);
   // labels: one macro-state per grey level of an image spread over the bounds, numbered by ascending level;
-  // automatic: derived from the map (auto_partition.hpp).
+  // automatic: derived from the map (auto_partition.hpp), cut along the bounding box of `goal_cells` where
+  // they lie when auto.split_goal.
   static MacroStates build(const Lattice& lattice, const FreeSpace& free_space,
-                           const scenario::MacroStatesConfig& config);
+                           const scenario::MacroStatesConfig& config,
+                           const std::vector<int>& goal_cells = {});
   // From an explicit table (-1 = none), for tests.
   explicit MacroStates(std::vector<int> table);
 

@@ -19,6 +19,10 @@ struct CfqParameters {
   bool check_entry = true;       // R3: the action chosen on entry passes the flow's test as well
   bool flow_only_in_rtf = true;  // R5: pi_TF takes control only inside R_TF (Section 4's mode 2)
   bool guard = true;             // R7: ... except for a macro action that collides at once (N_TF < 1)
+  scenario::ReleaseRule release = scenario::ReleaseRule::gate;  // R8: a clear straight run releases too
+  std::vector<int> release_moves;  // R8: per action, the moves of a straight run that release it
+  scenario::FlowExit flow_exit = scenario::FlowExit::release;  // R9: mode 2 lasts until the release
+  scenario::EntryDirection entry_direction = scenario::EntryDirection::motion;  // R3: what pi_TF keeps
   std::vector<long long>
       macro_timeout;  // R4: per macro-state, S steps before a macro action ends in place; 0 = never
   // On-line CFQ (Section 5): the flow is learnt by Eq. 5 from the agent's own transitions.
@@ -26,6 +30,11 @@ struct CfqParameters {
   double flow_gamma = 1.0;
   std::optional<scenario::ScheduleConfig> flow_alpha;  // empty: 1 / n(s, a)
 };
+
+// R8's threshold per action: the moves of a straight run of learning.cfq.release_distance (auto: R_TF's
+// depth beside a straight wall plus one cell), at least one.
+[[nodiscard]] std::vector<int> release_moves(const discretisation::Lattice& lattice,
+                                             const scenario::LearningConfig& learning);
 
 // R4's automatic timeout: twice the width plus height, in cells, of each macro-state's bounding box: long
 // enough to cross it along any wall-following path the flow may take, short enough to end a loop.
@@ -72,9 +81,13 @@ class CfqLearning final : public Agent {
   template <class Env>
   EpisodeStats run(Env& environment, core::Random& random, double alpha, double epsilon, bool learn,
                    long long episode);
-  // The S-level action in state s under macro action a_macro after executing a_previous (Table 1's "else
-  // if").
-  int control(int s, int a_macro, int a_previous, core::Random& random);
+  enum class Mode { choose, macro, flow, guard };
+  // The S-level action in state s under macro action a_macro (Section 4's modes, Table 1's "else if"):
+  // a_compare is the direction the release test compares a_macro with (the action just executed, or a_macro
+  // itself on entry), a_inertia the one pi_TF keeps.
+  int control(int s, int a_macro, int a_compare, int a_inertia, core::Random& random);
+  [[nodiscard]] bool released(int s, int a_macro, int a_compare) const;
+  int flow_step(int s, int a_inertia, int a_macro, Mode mode, core::Random& random);
 
   std::shared_ptr<const discretisation::MacroStates> macro_states_;
   std::shared_ptr<const CompulsoryFlow> flow_;
@@ -86,8 +99,8 @@ class CfqLearning final : public Agent {
   Schedule epsilon_;
   long long flow_decisions_ = 0;
   long long flow_outside_rtf_ = 0;
-  enum class Mode { choose, macro, flow, guard };
   Mode mode_ = Mode::choose;  // who chose the last action (decision_mode)
+  bool in_flow_ = false;      // mode 2: the flow has control until the release test passes (R9)
 };
 
 // learning.algorithm: cfq — off-line CFQ-Learning, the flow given before it starts (learning.flow.source);

@@ -9,6 +9,7 @@
 
 #include "cfq/discretisation/lattice.hpp"
 #include "cfq/learning/q_table.hpp"
+#include "cfq/learning/straight_runs.hpp"
 #include "cfq/scenario/config.hpp"
 
 namespace cfq::learning {
@@ -44,12 +45,22 @@ class CompulsoryFlow {
   // broken uniformly. The safe rule leaves out actions with N_TF(s, a) < 1 (they collide at once: an action
   // into a wall has N_TF = 0, at distance exactly N_TF^min, and can win beside a thin wall); when every
   // compatible action collides it turns back, to the best action that does not collide, whatever its
-  // direction; only when every action collides does it fall back to the literal rule.
-  [[nodiscard]] int pi_tf(int s, int a_previous, core::Random& random) const;
+  // direction; only when every action collides does it fall back to the literal rule. The aimed rule (R10)
+  // first keeps to the actions within 90 degrees of the macro action a_macro as well (when a_prev and a_macro
+  // are themselves within 90 degrees and one such action does not collide), so that the flow gets the robot
+  // round an obstacle towards where the macro action leads and never turns it back through a doorway; else
+  // it is the safe rule. a_macro < 0: no macro action (the safe rule).
+  [[nodiscard]] int pi_tf(int s, int a_previous, core::Random& random, int a_macro = -1) const;
 
   // Eq. 5: N(s, a) += alpha [r + gamma mean_a' N(s', a') - N(s, a)] with r = 1 without collision; on a
-  // collision r = 0 and the walk ends (no bootstrap).
+  // collision r = 0 and the walk ends (no bootstrap). The straight runs, when the flow has them, learn the
+  // same move.
   void update(int s, int a, bool collided, int s_next, double alpha, double gamma);
+
+  // How far each action goes straight on from each cell (the release test at a gate, R8); empty when the
+  // flow was made without them.
+  [[nodiscard]] const StraightRuns& runs() const { return runs_; }
+  void set_runs(StraightRuns runs) { runs_ = std::move(runs); }
 
   // The map the flow is for (world::Layout::map_digest; 0 = unknown), written to and checked against files.
   [[nodiscard]] std::uint64_t map_digest() const { return map_digest_; }
@@ -78,6 +89,7 @@ class CompulsoryFlow {
   scenario::PiTfRule rule_;
   std::string lattice_tag_;
   std::uint64_t map_digest_ = 0;
+  StraightRuns runs_;
 };
 
 }  // namespace cfq::learning

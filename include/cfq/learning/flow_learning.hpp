@@ -24,7 +24,19 @@ namespace cfq::learning {
 [[nodiscard]] CompulsoryFlow exact_flow(const world::Layout& layout, const scenario::FlowConfig& config,
                                         scenario::PiTfRule rule);
 
-// The flow the scenario asks for (learning.flow.source): exact, learn, or file.
+// The cells the flow's move model treats as obstacles besides walls: cliffs (reset_to_start patches) and, on
+// Box2D, cells without room for the robot's disc (reading F2).
+[[nodiscard]] std::vector<std::uint8_t> flow_model_blocked(const world::Layout& layout);
+
+// The straight runs of the flow's move model (the release test at a gate, reading R8).
+[[nodiscard]] StraightRuns model_runs(const world::Layout& layout);
+
+// How many cells deep R_TF is beside a long straight wall in the open, for a lattice of this kind and this
+// flow's n_min and gamma: the exact flow of a half-plane, counted up from the wall along its middle column.
+[[nodiscard]] int straight_wall_depth(scenario::LatticeKind kind, const scenario::FlowConfig& config);
+
+// The flow the scenario asks for (learning.flow.source): exact, learn, or file; with the straight runs of
+// its move model.
 [[nodiscard]] CompulsoryFlow make_flow(std::shared_ptr<const world::Layout> layout, core::Random& random);
 
 }  // namespace cfq::learning

@@ -1,5 +1,6 @@
 // The paper's schedules (Section 5): a value that decays multiplicatively each episode,
-// value(k) = initial * decay^k (alpha 0.3 x 0.9999^k, epsilon 0.2 x 0.99975^k).
+// value(k) = initial * decay^k (alpha 0.3 x 0.9999^k, epsilon 0.2 x 0.99975^k), by default stretched over the
+// run's length (docs/algorithms.md, reading S1).
 #pragma once
 
 #include <cmath>
@@ -26,8 +27,13 @@ class Schedule {
   double decay_;
 };
 
-// A scenario's learning.alpha and learning.epsilon as schedules.
-[[nodiscard]] Schedule learning_alpha(const scenario::LearningConfig& learning);
-[[nodiscard]] Schedule learning_epsilon(const scenario::LearningConfig& learning);
+// A schedule over a run of `episodes` episodes: with config.over_run (`decay: auto`) the per-episode decay
+// is config.decay^(paper_episodes / episodes), the paper's schedule stretched or compressed to the run.
+[[nodiscard]] Schedule schedule_over(std::string what, const scenario::ScheduleConfig& config,
+                                     long long episodes, bool initial_may_be_zero);
+
+// A scenario's learning.alpha and learning.epsilon as schedules over its experiment.episodes.
+[[nodiscard]] Schedule learning_alpha(const scenario::Scenario& scenario);
+[[nodiscard]] Schedule learning_epsilon(const scenario::Scenario& scenario);
 
 }  // namespace cfq::learning

@@ -183,6 +183,9 @@ struct MacroStatesConfig {
   int blocks_y = 4;
   int auto_target = 24;  // auto: about this many macro-states
   AutoMethod auto_method = AutoMethod::rooms;
+  // auto: the macro-state holding the goal is cut along the goal's bounding box, so that from each piece one
+  // direction leads to the goal (docs/maps.md)
+  bool auto_split_goal = true;
   std::vector<Rect> rects;
   LabelImage labels;
   std::string labels_file;  // the label image (absolute)
@@ -194,11 +197,16 @@ struct RewardConfig {
   double goal_reward = 0.0;     // once, on reaching the goal
 };
 
-// value(k) = initial * decay^k for episode k (0-based).
+// value(k) = initial * decay^k for episode k (0-based). With `over_run` (`decay: auto`) the schedule is the
+// paper's stretched over the run: decay^(k * paper_episodes / episodes), so that a run of any length ends at
+// the value the paper's schedule reaches after its 10,000 episodes (learning/schedule.hpp).
 struct ScheduleConfig {
   double initial = 0.3;
   double decay = 1.0;
+  bool over_run = false;
 };
+// The paper's run length (Section 5), which `decay: auto` maps onto the run's.
+inline constexpr long long paper_episodes = 10'000;
 
 enum class FlowSource { exact, learn, file };
 inline constexpr std::array<std::string_view, 3> flow_source_names{"exact", "learn", "file"};
@@ -216,24 +224,43 @@ struct FlowConfig {
 };
 
 // Readings of Table 1 where the literal text does not work (docs/algorithms.md, ../NOTES traps 1-3).
-enum class PiTfRule { safe, literal };
-inline constexpr std::array<std::string_view, 2> pi_tf_rule_names{"safe", "literal"};
+// safe: pi_TF never picks an action that collides at once (N_TF < 1, R2); aimed: safe, among the actions also
+// within 90 degrees of the macro action where there are such (R10); literal: Definition 1 as written.
+enum class PiTfRule { safe, literal, aimed };
+inline constexpr std::array<std::string_view, 3> pi_tf_rule_names{"safe", "literal", "aimed"};
+// When the flow lets the macro action go on (Table 1's release test, docs/algorithms.md R8): table1, N_TF(s,
+// a_macro) > min(n_min, mean N_TF(s)); gate, that or a clear straight run of a_macro (through a doorway).
+enum class ReleaseRule { table1, gate };
+inline constexpr std::array<std::string_view, 2> release_rule_names{"table1", "gate"};
+// When mode 2 (the flow) ends (R9): at the release test, or as soon as the robot leaves R_TF.
+enum class FlowExit { release, region };
+inline constexpr std::array<std::string_view, 2> flow_exit_names{"release", "region"};
+// The direction pi_TF keeps when the action chosen on entering a macro-state is handed to the flow (R3):
+// the motion that made the transition (Definition 1's a_{t-1}), or the new macro action itself.
+enum class EntryDirection { motion, action };
+inline constexpr std::array<std::string_view, 2> entry_direction_names{"motion", "action"};
 
 struct CfqConfig {
-  PiTfRule pi_tf = PiTfRule::safe;  // safe: pi_TF never picks an action that collides at once (N_TF < 1)
-  bool check_entry = true;          // the action chosen on entering a macro-state passes the flow's test too
-  bool flow_only_in_rtf = true;     // pi_TF takes control only inside R_TF (else Table 1's test everywhere)
-  bool guard = true;                // R7: outside R_TF, a macro action that collides at once goes to pi_TF
+  PiTfRule pi_tf = PiTfRule::aimed;
+  bool check_entry = true;       // the action chosen on entering a macro-state passes the flow's test too
+  bool flow_only_in_rtf = true;  // pi_TF takes control only inside R_TF (else Table 1's test everywhere)
+  bool guard = true;             // R7: outside R_TF, a macro action that collides at once goes to pi_TF
   std::optional<long long>
       macro_timeout;  // S steps a macro action may last in one macro-state; empty = auto, 0 = off
+  ReleaseRule release = ReleaseRule::gate;
+  // m: a straight run at least this long releases the macro action (gate); empty = auto, the depth of R_TF
+  // beside a straight wall plus one cell.
+  std::optional<double> release_distance;
+  FlowExit flow_exit = FlowExit::release;
+  EntryDirection entry_direction = EntryDirection::motion;
 };
 
 struct LearningConfig {
-  std::string algorithm = "cfq";    // a registered learner's name (learning/learners.hpp)
-  double gamma = 0.99;              // per time unit
-  std::optional<double> time_unit;  // s; empty = auto (cell size / speed; grid world: one step)
-  ScheduleConfig alpha{0.3, 0.9999};
-  ScheduleConfig epsilon{0.2, 0.99975};
+  std::string algorithm = "cfq";            // a registered learner's name (learning/learners.hpp)
+  double gamma = 0.99;                      // per time unit
+  std::optional<double> time_unit;          // s; empty = auto (cell size / speed; grid world: one step)
+  ScheduleConfig alpha{0.3, 0.9999, true};  // the paper's schedules, stretched over the run (decay: auto)
+  ScheduleConfig epsilon{0.2, 0.99975, true};
   FlowConfig flow;
   CfqConfig cfq;
 };
