@@ -80,8 +80,11 @@ def save(fig, path, written):
 
 
 def plot_curves(out, summary, written, figure="curves", pattern=None):
-    fig, ax = plt.subplots(figsize=(8, 5))
+    # Steps above, the share of episodes that reached the goal below: a flat line at the step cap is an
+    # episode that never reached it.
+    fig, (ax, goal_ax) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True, gridspec_kw={"height_ratios": [3, 1]})
     references = []
+    caps = set()
     for variant in summary["variants"]:
         if pattern is not None and not re.search(pattern, variant["name"]):
             continue
@@ -97,6 +100,10 @@ def plot_curves(out, summary, written, figure="curves", pattern=None):
         line, = ax.plot(x, y, label=label, linewidth=1.2)
         ax.fill_between(x, [a - b for a, b in zip(y, e)], [a + b for a, b in zip(y, e)], color=line.get_color(),
                         alpha=0.25, linewidth=0)
+        if "reached_goal" in curve[0]:
+            goal_ax.plot(x, [100.0 * p["reached_goal"] for p in curve], color=line.get_color(), linewidth=1.2)
+        if "max_steps" in variant:
+            caps.add(variant["max_steps"])
         reference = variant.get("reference", {})
         for key, name in (("optimal_mean_steps", "optimum"), ("best_q_mean_steps", "Best Q-learning")):
             if key in reference and (name, reference[key]) not in references:
@@ -104,7 +111,13 @@ def plot_curves(out, summary, written, figure="curves", pattern=None):
     for name, value in references:
         ax.axhline(value, linestyle="--", color="black" if name == "optimum" else "grey", linewidth=1.0,
                    label=f"{name} ({value:.1f})")
-    ax.set_xlabel("episode")
+    for cap in sorted(caps):
+        ax.axhline(cap, linestyle=":", color="red", linewidth=1.0,
+                   label=f"step cap ({cap}): the goal not reached")
+    goal_ax.set_xlabel("episode")
+    goal_ax.set_ylabel("reached the goal (%)")
+    goal_ax.set_ylim(-5, 105)
+    goal_ax.grid(True, alpha=0.3)
     ax.set_ylabel("steps per episode (mean over runs and block)")
     ax.set_yscale("log")
     ax.grid(True, which="both", alpha=0.3)

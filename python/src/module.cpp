@@ -475,7 +475,7 @@ py::dict variant_curves(const experiment::VariantResult& v) {
   const std::size_t blocks = runs == 0 ? 0 : v.runs.front().blocks.size();
   std::vector<long long> end(blocks);
   std::vector<double> steps(runs * blocks), time(runs * blocks), reward(runs * blocks),
-      collisions(runs * blocks), restarts(runs * blocks);
+      collisions(runs * blocks), restarts(runs * blocks), reached(runs * blocks);
   for (std::size_t r = 0; r < runs; ++r) {
     for (std::size_t b = 0; b < blocks; ++b) {
       const experiment::BlockMeans& m = v.runs[r].blocks[b];
@@ -485,6 +485,7 @@ py::dict variant_curves(const experiment::VariantResult& v) {
       reward[r * blocks + b] = m.means.reward;
       collisions[r * blocks + b] = m.means.collisions;
       restarts[r * blocks + b] = m.means.restarts;
+      reached[r * blocks + b] = m.means.reached_goal;
     }
   }
   const auto shape =
@@ -496,6 +497,7 @@ py::dict variant_curves(const experiment::VariantResult& v) {
   d["return"] = array_of(reward, shape);
   d["collisions"] = array_of(collisions, shape);
   d["restarts"] = array_of(restarts, shape);
+  d["reached_goal"] = array_of(reached, shape);
   return d;
 }
 
@@ -511,6 +513,7 @@ py::dict final_stats(const experiment::VariantResult& v) {
   put("return", &experiment::EpisodeMeans::reward);
   put("collisions", &experiment::EpisodeMeans::collisions);
   put("restarts", &experiment::EpisodeMeans::restarts);
+  put("reached_goal", &experiment::EpisodeMeans::reached_goal);
   if (v.optimal_mean_steps) d["optimal_steps"] = *v.optimal_mean_steps;
   if (!v.best_q_runs.empty()) d["best_q_steps"] = experiment::mean_and_error(v.best_q_runs).mean;
   d["states"] = v.states;

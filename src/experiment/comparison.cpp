@@ -23,10 +23,11 @@ void write_comparison(const std::vector<GroundResult>& grounds, const std::files
   std::ostringstream csv;
   std::ostringstream md;
   csv << "ground,variant,algorithm,mean_time_s,mean_time_s_stderr,collisions,collisions_stderr,restarts,"
-         "restarts_stderr,mean_steps,mean_steps_stderr,mean_return,mean_return_stderr\n";
+         "restarts_stderr,mean_steps,mean_steps_stderr,mean_return,mean_return_stderr,reached_goal,reached_"
+         "goal_stderr\n";
   md << "| ground | variant | algorithm | time to goal (s) | collisions per episode | restarts per episode | "
-        "steps per episode | return |\n"
-        "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: |\n";
+        "steps per episode | return | reached the goal |\n"
+        "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const GroundResult& g : grounds) {
     for (const VariantResult& v : g.result.variants) {
       const MeanError time = final_mean(v, &EpisodeMeans::time);
@@ -34,18 +35,20 @@ void write_comparison(const std::vector<GroundResult>& grounds, const std::files
       const MeanError steps = final_mean(v, &EpisodeMeans::steps);
       const MeanError restarts = final_mean(v, &EpisodeMeans::restarts);
       const MeanError reward = final_mean(v, &EpisodeMeans::reward);
+      const MeanError reached = final_mean(v, &EpisodeMeans::reached_goal);
       const std::string algorithm = v.scenario.learning.algorithm;
       csv << g.ground << ',' << v.scenario.variant << ',' << algorithm << ',' << number(time.mean) << ','
           << number(time.error) << ',' << number(collisions.mean) << ',' << number(collisions.error) << ','
           << number(restarts.mean) << ',' << number(restarts.error) << ',' << number(steps.mean) << ','
-          << number(steps.error) << ',' << number(reward.mean) << ',' << number(reward.error) << '\n';
+          << number(steps.error) << ',' << number(reward.mean) << ',' << number(reward.error) << ','
+          << number(reached.mean) << ',' << number(reached.error) << '\n';
       char row[512];
-      std::snprintf(
-          row, sizeof row,
-          "| %s | %s | %s | %.1f +- %.1f | %.2f +- %.2f | %.2f +- %.2f | %.0f +- %.0f | %.1f +- %.1f |\n",
-          g.ground.c_str(), v.scenario.variant.c_str(), algorithm.c_str(), time.mean, time.error,
-          collisions.mean, collisions.error, restarts.mean, restarts.error, steps.mean, steps.error,
-          reward.mean, reward.error);
+      std::snprintf(row, sizeof row,
+                    "| %s | %s | %s | %.1f +- %.1f | %.2f +- %.2f | %.2f +- %.2f | %.0f +- %.0f | %.1f +- "
+                    "%.1f | %.0f%% |\n",
+                    g.ground.c_str(), v.scenario.variant.c_str(), algorithm.c_str(), time.mean, time.error,
+                    collisions.mean, collisions.error, restarts.mean, restarts.error, steps.mean, steps.error,
+                    reward.mean, reward.error, 100.0 * reached.mean);
       md << row;
     }
   }

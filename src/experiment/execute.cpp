@@ -85,7 +85,8 @@ void execute_run(const Plan& plan, const Job& job, const RunnerOptions& options,
   for (long long e = 0; e < variant.experiment.episodes; ++e) {
     if (options.stop != nullptr && options.stop->load()) return;
     const learning::EpisodeStats stats = agent->learn_episode(*environment, random, e);
-    recorder.add(stats.steps, stats.time, stats.total_reward, stats.collisions, stats.restarts);
+    recorder.add(stats.steps, stats.time, stats.total_reward, stats.collisions, stats.restarts,
+                 stats.reached_goal);
     if (variant.output.episodes)
       outcome.episodes.push_back({stats.steps, stats.time, stats.total_reward, stats.collisions,
                                   stats.restarts, stats.reached_goal});

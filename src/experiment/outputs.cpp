@@ -4,6 +4,7 @@
 #include "cfq/learning/learners.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -44,7 +45,8 @@ nlohmann::json means_json(const std::vector<RunRecord>& runs, const EpisodeMeans
   for (const auto& [key, member] :
        {std::pair{"mean_steps", &EpisodeMeans::steps}, std::pair{"mean_time_s", &EpisodeMeans::time},
         std::pair{"mean_return", &EpisodeMeans::reward}, std::pair{"collisions", &EpisodeMeans::collisions},
-        std::pair{"restarts", &EpisodeMeans::restarts}}) {
+        std::pair{"restarts", &EpisodeMeans::restarts},
+        std::pair{"reached_goal", &EpisodeMeans::reached_goal}}) {
     const auto [mean, error] = field(member);
     j[key] = mean;
     j[std::string(key) + "_stderr"] = error;
@@ -64,6 +66,7 @@ nlohmann::json curve_json(const VariantResult& v) {
     const MeanError reward = block(&EpisodeMeans::reward);
     const MeanError collisions = block(&EpisodeMeans::collisions);
     const MeanError restarts = block(&EpisodeMeans::restarts);
+    const MeanError reached = block(&EpisodeMeans::reached_goal);
     curve.push_back({{"block_end_episode", v.runs.front().blocks[b].end_episode},
                      {"mean_steps", steps.mean},
                      {"mean_steps_stderr", steps.error},
@@ -74,7 +77,9 @@ nlohmann::json curve_json(const VariantResult& v) {
                      {"collisions", collisions.mean},
                      {"collisions_stderr", collisions.error},
                      {"restarts", restarts.mean},
-                     {"restarts_stderr", restarts.error}});
+                     {"restarts_stderr", restarts.error},
+                     {"reached_goal", reached.mean},
+                     {"reached_goal_stderr", reached.error}});
   }
   return curve;
 }
@@ -158,7 +163,8 @@ void write_episodes(const ExperimentResult& result, const std::filesystem::path&
 
 void write_outputs(const ExperimentResult& result, const std::filesystem::path& out) {
   std::ostringstream curves;
-  curves << "variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions,restarts\n";
+  curves << "variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions,restarts,reached_"
+            "goal\n";
   nlohmann::json summary;
   summary["variants"] = nlohmann::json::array();
   std::vector<scenario::Scenario> scenarios;
@@ -168,7 +174,8 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
       for (const BlockMeans& b : v.runs[r].blocks) {
         curves << csv_field(v.scenario.variant) << ',' << r << ',' << b.end_episode << ','
                << format(b.means.steps) << ',' << format(b.means.time) << ',' << format(b.means.reward) << ','
-               << format(b.means.collisions) << ',' << format(b.means.restarts) << '\n';
+               << format(b.means.collisions) << ',' << format(b.means.restarts) << ','
+               << format(b.means.reached_goal) << '\n';
       }
     }
     const auto& e = v.scenario.experiment;
@@ -183,6 +190,7 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
                      {"episodes", e.episodes},
                      {"block", e.block},
                      {"final_window", e.final_window},
+                     {"max_steps", e.max_steps},
                      {"curve", curve_json(v)},
                      {"final", means_json(v.runs, &RunRecord::final_window)}};
     nlohmann::json reference = nlohmann::json::object();
@@ -215,28 +223,42 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
 }
 
 std::string summary_table(const ExperimentResult& result) {
-  std::ostringstream out;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-24s %-10s %6s %6s %16s %14s %12s\n", "variant", "algorithm", "|S|",
-                "|M|", "final steps", "collisions", "reference");
-  out << line;
+  // One row per variant; columns as wide as their widest entry, so that long names keep the table aligned.
+  std::vector<std::array<std::string, 8>> rows{
+      {"variant", "algorithm", "|S|", "|M|", "final steps", "goal", "collisions", "reference"}};
   for (const VariantResult& v : result.variants) {
     const MeanError steps = over_runs(v.runs, [](const RunRecord& r) { return r.final_window.steps; });
+    const MeanError reached =
+        over_runs(v.runs, [](const RunRecord& r) { return r.final_window.reached_goal; });
     const MeanError collisions =
         over_runs(v.runs, [](const RunRecord& r) { return r.final_window.collisions; });
     std::string reference = "-";
     if (v.optimal_mean_steps) reference = "opt " + format(std::round(*v.optimal_mean_steps * 10.0) / 10.0);
     char steps_text[48];
+    char reached_text[16];
     char collisions_text[48];
     std::snprintf(steps_text, sizeof steps_text, "%.1f +- %.1f", steps.mean, steps.error);
+    // The share of the final window's episodes that reached the goal: the others ended at the step cap.
+    std::snprintf(reached_text, sizeof reached_text, "%.0f%%", 100.0 * reached.mean);
     std::snprintf(collisions_text, sizeof collisions_text, "%.2f +- %.2f", collisions.mean, collisions.error);
-    // Q-learning learns on S: its macro-states are not used.
+    // Learners on S (Q-learning, the planners) do not use the macro-states.
     const bool on_cells = !learning::learner(v.scenario.learning.algorithm).traits.tables_on_macro_states;
-    const std::string macro = on_cells ? "-" : std::to_string(v.macro_states);
-    std::snprintf(line, sizeof line, "%-24s %-10s %6d %6s %16s %14s %12s\n", v.scenario.variant.c_str(),
-                  algorithm_of(v.scenario).c_str(), v.states, macro.c_str(), steps_text, collisions_text,
-                  reference.c_str());
-    out << line;
+    rows.push_back({v.scenario.variant, algorithm_of(v.scenario), std::to_string(v.states),
+                    on_cells ? "-" : std::to_string(v.macro_states), steps_text, reached_text,
+                    collisions_text, reference});
+  }
+  std::array<std::size_t, 8> width{};
+  for (const auto& row : rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+  }
+  std::ostringstream out;
+  for (const auto& row : rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      // Names to the left, numbers to the right.
+      const std::string pad(width[c] - row[c].size(), ' ');
+      out << (c == 0 ? "" : "  ") << (c < 2 ? row[c] + pad : pad + row[c]);
+    }
+    out << '\n';
   }
   return out.str();
 }

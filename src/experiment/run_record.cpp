@@ -10,26 +10,28 @@
 
 namespace cfq::experiment {
 
-void RunRecorder::Sums::add(long long s, double t, double r, long long c, long long k) {
+void RunRecorder::Sums::add(long long s, double t, double r, long long c, long long k, bool goal) {
   ++episodes;
   steps += static_cast<double>(s);
   time += t;
   reward += r;
   collisions += static_cast<double>(c);
   restarts += static_cast<double>(k);
+  reached += goal ? 1.0 : 0.0;
 }
 
 EpisodeMeans RunRecorder::Sums::means() const {
   const double n = episodes > 0 ? static_cast<double>(episodes) : 1.0;
-  return {episodes, steps / n, time / n, reward / n, collisions / n, restarts / n};
+  return {episodes, steps / n, time / n, reward / n, collisions / n, restarts / n, reached / n};
 }
 
 RunRecorder::RunRecorder(long long episodes, int block, int final_window)
     : episodes_(episodes), block_(block), final_start_(std::max<long long>(0, episodes - final_window)) {}
 
-void RunRecorder::add(long long steps, double time, double reward, long long collisions, long long restarts) {
-  block_sums_.add(steps, time, reward, collisions, restarts);
-  if (seen_ >= final_start_) final_sums_.add(steps, time, reward, collisions, restarts);
+void RunRecorder::add(long long steps, double time, double reward, long long collisions, long long restarts,
+                      bool reached_goal) {
+  block_sums_.add(steps, time, reward, collisions, restarts, reached_goal);
+  if (seen_ >= final_start_) final_sums_.add(steps, time, reward, collisions, restarts, reached_goal);
   record_.decisions += steps;
   ++seen_;
   if (block_sums_.episodes == block_ || seen_ == episodes_) {
@@ -47,11 +49,12 @@ namespace {
 
 void write_means(std::ostream& out, const EpisodeMeans& m) {
   out << m.episodes << ' ' << m.steps << ' ' << m.time << ' ' << m.reward << ' ' << m.collisions << ' '
-      << m.restarts;
+      << m.restarts << ' ' << m.reached_goal;
 }
 
 bool read_means(std::istream& in, EpisodeMeans& m) {
-  return static_cast<bool>(in >> m.episodes >> m.steps >> m.time >> m.reward >> m.collisions >> m.restarts);
+  return static_cast<bool>(in >> m.episodes >> m.steps >> m.time >> m.reward >> m.collisions >> m.restarts >>
+                           m.reached_goal);
 }
 
 }  // namespace
@@ -69,7 +72,7 @@ std::string record_text(const RunRecord& record, std::uint64_t fingerprint, int 
   body << '\n';
   const std::string text = body.str();
   std::ostringstream out;
-  out << "cfq-run 3 " << fingerprint << ' ' << run << ' ' << record.decisions << ' ' << record.blocks.size()
+  out << "cfq-run 4 " << fingerprint << ' ' << run << ' ' << record.decisions << ' ' << record.blocks.size()
       << ' ' << core::fnv1a(text) << '\n'
       << text;
   return out.str();
@@ -104,8 +107,8 @@ LoadedRecord parse_record(std::uint64_t fingerprint, int run, const std::string&
   long long blocks = 0;
   std::uint64_t checksum = 0;
   header >> magic >> version >> saved >> saved_run >> decisions >> blocks >> checksum;
-  if (!header || magic != "cfq-run" || version != 3 || header_end == std::string::npos) {
-    loaded.problem = "not a cfq run record (version 3)";
+  if (!header || magic != "cfq-run" || version != 4 || header_end == std::string::npos) {
+    loaded.problem = "not a cfq run record (version 4)";
     return loaded;
   }
   // A foreign record is the user's to keep or remove: refused, not redone.

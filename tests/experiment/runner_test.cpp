@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -120,14 +121,15 @@ TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
   REQUIRE(j["variants"].size() == 4);
   for (const auto& v : j["variants"]) {
     for (const char* key : {"name", "algorithm", "states", "macro_states", "actions", "runs", "episodes",
-                            "block", "curve", "final", "reference", "timing"}) {
+                            "block", "max_steps", "curve", "final", "reference", "timing"}) {
       INFO(key);
       CHECK(v.contains(key));
     }
     CHECK(v["runs"] == 6);
     CHECK(v["curve"].size() == 5);  // 120 episodes in blocks of 25: 25, 50, 75, 100, 120
     CHECK(v["curve"].back()["block_end_episode"] == 120);
-    for (const char* key : {"mean_steps", "mean_time_s", "mean_return", "collisions", "mean_steps_stderr"}) {
+    for (const char* key :
+         {"mean_steps", "mean_time_s", "mean_return", "collisions", "mean_steps_stderr", "reached_goal"}) {
       INFO(key);
       CHECK(v["final"].contains(key));
     }
@@ -142,7 +144,8 @@ TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
   CHECK(j["variants"][2]["macro_states"] == 16);
   // The curve's points are means over runs of curves.csv's rows.
   const std::string curves = read(dir.path() / "curves.csv");
-  CHECK(curves.rfind("variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions,restarts\n",
+  CHECK(curves.rfind("variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions,restarts,"
+                     "reached_goal\n",
                      0) == 0);
 }
 
@@ -308,6 +311,53 @@ variants:
   CHECK(curve == Approx(restarts));
   CHECK(v["final"]["restarts"].get<double>() == Approx(last_window / 40.0));
   const std::string curves = read(dir.path() / "out" / "curves.csv");
-  CHECK(curves.rfind("variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions,restarts\n",
+  CHECK(curves.rfind("variant,run,block_end_episode,mean_steps,mean_time_s,mean_return,collisions,restarts,"
+                     "reached_goal\n",
                      0) == 0);
+}
+
+TEST_CASE("the share of episodes that reach the goal is in the curves, the final window and the table",
+          "[experiment][runner]") {
+  // Q-learning from scratch on the house with a cap of 300 steps: early episodes end at the cap, later ones
+  // reach the goal (the optimum is 63.6 steps), so the share lies strictly between 0 and 1.
+  test::TempDir dir;
+  std::vector<scenario::Scenario> variants = scenario::load_scenarios(
+      test::source_dir() / "scenarios/house.yaml",
+      {"physics.backend=grid", "experiment.runs=2", "experiment.episodes=60", "experiment.block=20",
+       "experiment.final_window=20", "experiment.max_steps=300", "output.episodes=true"});
+  variants.erase(std::remove_if(variants.begin(), variants.end(),
+                                [](const scenario::Scenario& v) { return v.learning.algorithm != "q"; }),
+                 variants.end());
+  REQUIRE(variants.size() == 1);
+  const experiment::ExperimentResult result = run(variants, dir.path() / "out", 2);
+  std::istringstream lines(read(dir.path() / "out" / "episodes.csv"));
+  std::string line;
+  std::getline(lines, line);
+  double reached = 0.0;
+  double last_window = 0.0;
+  double capped = 0.0;
+  for (; std::getline(lines, line);) {
+    std::vector<std::string> fields;
+    std::istringstream in(line);
+    for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
+    REQUIRE(fields.size() == 9);
+    const bool goal = fields[8] == "1";
+    reached += goal ? 1.0 : 0.0;
+    capped += std::stoll(fields[3]) == 300 && !goal ? 1.0 : 0.0;
+    if (std::stoll(fields[2]) >= 40) last_window += goal ? 1.0 : 0.0;
+  }
+  INFO("reached " << reached << " capped " << capped);
+  CHECK(reached > 0.0);
+  CHECK(capped > 0.0);
+  CHECK(reached + capped == 120.0);  // every episode either reached the goal or ended at the cap
+  const nlohmann::json summary = nlohmann::json::parse(read(dir.path() / "out" / "summary.json"));
+  const auto& v = summary["variants"][0];
+  double curve = 0.0;
+  for (const auto& block : v["curve"]) curve += block["reached_goal"].get<double>() * 20.0 * 2.0;
+  CHECK(curve == Approx(reached));
+  CHECK(v["final"]["reached_goal"].get<double>() == Approx(last_window / 40.0));
+  CHECK(v["max_steps"] == 300);
+  char percent[16];
+  std::snprintf(percent, sizeof percent, "%.0f%%", 100.0 * last_window / 40.0);
+  CHECK(experiment::summary_table(result).find(percent) != std::string::npos);
 }

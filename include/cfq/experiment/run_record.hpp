@@ -18,7 +18,8 @@ struct EpisodeMeans {
   double time = 0.0;
   double reward = 0.0;
   double collisions = 0.0;
-  double restarts = 0.0;  // resets to a start by a reset_to_start patch
+  double restarts = 0.0;      // resets to a start by a reset_to_start patch
+  double reached_goal = 0.0;  // the share of the episodes that reached the goal (the others hit the step cap)
 };
 
 struct BlockMeans {
@@ -50,14 +51,15 @@ struct RunRecord {
 class RunRecorder {
  public:
   RunRecorder(long long episodes, int block, int final_window);
-  void add(long long steps, double time, double reward, long long collisions, long long restarts);
+  void add(long long steps, double time, double reward, long long collisions, long long restarts,
+           bool reached_goal);
   [[nodiscard]] RunRecord finish();
 
  private:
   struct Sums {
     long long episodes = 0;
-    double steps = 0.0, time = 0.0, reward = 0.0, collisions = 0.0, restarts = 0.0;
-    void add(long long s, double t, double r, long long c, long long k);
+    double steps = 0.0, time = 0.0, reward = 0.0, collisions = 0.0, restarts = 0.0, reached = 0.0;
+    void add(long long s, double t, double r, long long c, long long k, bool goal);
     [[nodiscard]] EpisodeMeans means() const;
   };
   long long episodes_;
@@ -84,7 +86,7 @@ struct LoadedRecord {
   std::string problem;
 };
 
-// Records are text: a header `cfq-run 3 FINGERPRINT RUN DECISIONS BLOCKS CHECKSUM` (FNV-1a of the body), then
+// Records are text: a header `cfq-run 4 FINGERPRINT RUN DECISIONS BLOCKS CHECKSUM` (FNV-1a of the body), then
 // one line per block and the final window. A record of another run index (files swapped or copied) is
 // unusable. Throws std::runtime_error when the fingerprint differs (the record belongs to another
 // configuration: refused, never overwritten silently).
