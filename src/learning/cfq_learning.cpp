@@ -60,6 +60,11 @@ CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macr
     throw std::invalid_argument("the gate release needs release_moves for every action");
   }
   parameters_.online = own_flow_ != nullptr;
+  for (int d = 0; d < flow_->num_actions(); ++d) {
+    ActionSet set = 0;
+    for (int a = 0; a < flow_->num_actions(); ++a) set |= flow_->compatible(d, a) ? ActionSet{1} << a : 0;
+    forward_.push_back(set);
+  }
   if (own_flow_) flow_visits_.assign(static_cast<std::size_t>(flow_->num_states()) * flow_->num_actions(), 0);
 }
 
@@ -128,8 +133,8 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
   // Entering a macro-state, Section 4's mode 1: choose a^macro by the current policy; R3 checks it against
   // the flow at once. If the flow takes over, pi_TF keeps the direction of the motion that made the
   // transition (Definition 1's a_{t-1}) or, as before, a^macro itself (learning.cfq.entry_direction).
-  const auto enter = [&](int state, int macro_state) {
-    macro.start(macro_state, epsilon_greedy(q_, macro_state, epsilon, random));
+  const auto enter = [&](int state, int macro_state, ActionSet choices) {
+    macro.start(macro_state, epsilon_greedy_among(q_, macro_state, epsilon, choices, random));
     in_flow_ = false;
     mode_ = Mode::choose;
     if (!parameters_.check_entry) return macro.action;
@@ -139,7 +144,8 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
     if (mode_ == Mode::macro) mode_ = Mode::choose;
     return chosen;
   };
-  action = enter(s, m);
+  const ActionSet every_action = all_actions(flow_->num_actions());
+  action = enter(s, m, every_action);
   while (true) {
     const world::StepResult step = environment.step(action);
     record(stats, step);
@@ -162,14 +168,18 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
     const int m_next = macro_states_->of(s_next);
     const long long timeout = parameters_.macro_timeout[m];
     if (m_next >= 0 && m_next != m) {
-      // Table 1, step 5: a macro-state transition ends the macro action.
-      if (learn) update_macro(q_, macro, m_next, alpha);
+      // Table 1, step 5: a macro-state transition ends the macro action. R11: the new one is chosen among the
+      // actions that do not turn back on the border, and the update bootstraps from those.
+      const ActionSet choices =
+          parameters_.entry_choice == scenario::EntryChoice::forward ? forward_[action] : every_action;
+      if (learn) update_macro(q_, macro, m_next, alpha, choices);
       m = m_next;
-      action = enter(s_next, m);
+      action = enter(s_next, m, choices);
     } else if (timeout > 0 && macro.steps >= timeout) {
-      // R4: a macro action that stays too long in one macro-state ends in place.
+      // R4: a macro action that stays too long in one macro-state ends in place, and any other action may
+      // follow (the one that timed out would repeat its loop: the greedy policy learns nothing to leave it).
       if (learn) update_macro(q_, macro, m, alpha);
-      action = enter(s_next, m);
+      action = enter(s_next, m, every_action & ~(ActionSet{1} << macro.action));
     } else {
       action = control(s_next, macro.action, action, action, random);
     }
@@ -242,6 +252,7 @@ CfqParameters parameters_of(const AgentContext& context) {
   parameters.release = learning.cfq.release;
   parameters.flow_exit = learning.cfq.flow_exit;
   parameters.entry_direction = learning.cfq.entry_direction;
+  parameters.entry_choice = learning.cfq.entry_choice;
   parameters.release_moves = release_moves(layout.lattice(), learning);
   return parameters;
 }

@@ -364,6 +364,7 @@ void learning(Writer& w, const LearningConfig& l) {
   }
   w.entry("flow_exit", name_of(flow_exit_names, l.cfq.flow_exit));
   w.entry("entry_direction", name_of(entry_direction_names, l.cfq.entry_direction));
+  w.entry("entry_choice", name_of(entry_choice_names, l.cfq.entry_choice));
   w.end_map();
   w.end_map();
 }

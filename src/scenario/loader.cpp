@@ -423,6 +423,7 @@ LearningConfig read_learning(const Node* node) {
     }
     l.cfq.flow_exit = c.choice("flow_exit", l.cfq.flow_exit, flow_exit_names);
     l.cfq.entry_direction = c.choice("entry_direction", l.cfq.entry_direction, entry_direction_names);
+    l.cfq.entry_choice = c.choice("entry_choice", l.cfq.entry_choice, entry_choice_names);
     c.finish();
   }
   reader.finish();

@@ -81,6 +81,7 @@ TEST_CASE("defaults are filled when only the required keys are given", "[scenari
   CHECK(!s.learning.cfq.release_distance);
   CHECK(s.learning.cfq.flow_exit == cfq::scenario::FlowExit::release);
   CHECK(s.learning.cfq.entry_direction == cfq::scenario::EntryDirection::motion);
+  CHECK(s.learning.cfq.entry_choice == cfq::scenario::EntryChoice::forward);
   CHECK(s.learning.alpha.over_run);
   CHECK(s.learning.epsilon.over_run);
   CHECK(s.macro_states.auto_split_goal);

@@ -23,6 +23,7 @@ struct CfqParameters {
   std::vector<int> release_moves;  // R8: per action, the moves of a straight run that release it
   scenario::FlowExit flow_exit = scenario::FlowExit::release;  // R9: mode 2 lasts until the release
   scenario::EntryDirection entry_direction = scenario::EntryDirection::motion;  // R3: what pi_TF keeps
+  scenario::EntryChoice entry_choice = scenario::EntryChoice::forward;  // R11: no turning back on a border
   std::vector<long long>
       macro_timeout;  // R4: per macro-state, S steps before a macro action ends in place; 0 = never
   // On-line CFQ (Section 5): the flow is learnt by Eq. 5 from the agent's own transitions.
@@ -99,8 +100,9 @@ class CfqLearning final : public Agent {
   Schedule epsilon_;
   long long flow_decisions_ = 0;
   long long flow_outside_rtf_ = 0;
-  Mode mode_ = Mode::choose;  // who chose the last action (decision_mode)
-  bool in_flow_ = false;      // mode 2: the flow has control until the release test passes (R9)
+  Mode mode_ = Mode::choose;        // who chose the last action (decision_mode)
+  bool in_flow_ = false;            // mode 2: the flow has control until the release test passes (R9)
+  std::vector<ActionSet> forward_;  // per direction of motion, the actions within 90 degrees of it (R11)
 };
 
 // learning.algorithm: cfq — off-line CFQ-Learning, the flow given before it starts (learning.flow.source);

@@ -27,9 +27,12 @@ struct MacroAction {
 };
 
 // Table 1, step 5: Q(m, a^macro) += alpha [R^macro + gamma^(t - t^macro) max_a Q(m', a) - Q(m, a^macro)],
-// with no bootstrap when the goal ended the episode (m' < 0).
-inline void update_macro(QTable& q, const MacroAction& macro, int next_macro_state, double alpha) {
-  const double bootstrap = next_macro_state < 0 ? 0.0 : macro.discount * max_value(q, next_macro_state);
+// with no bootstrap when the goal ended the episode (m' < 0); the max over the actions `next_choices` the
+// agent may choose in m' (all of them unless a rule narrows them, CFQ's R11).
+inline void update_macro(QTable& q, const MacroAction& macro, int next_macro_state, double alpha,
+                         ActionSet next_choices = ~ActionSet{0}) {
+  const double bootstrap =
+      next_macro_state < 0 ? 0.0 : macro.discount * max_value_among(q, next_macro_state, next_choices);
   double& value = q(macro.macro_state, macro.action);
   value += alpha * (macro.reward + bootstrap - value);
 }

@@ -5,7 +5,10 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <string_view>
 
 #include "cfq/core/random.hpp"
@@ -49,6 +52,56 @@ using QTable = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowM
   double best = row[0];
   for (Eigen::Index a = 1; a < q.cols(); ++a) best = std::max(best, row[a]);
   return best;
+}
+
+// A set of actions as bits (action a is bit a; at most 32 actions): the choices a rule leaves open.
+using ActionSet = std::uint32_t;
+[[nodiscard]] constexpr ActionSet all_actions(int num_actions) {
+  return num_actions >= 32 ? ~ActionSet{0} : (ActionSet{1} << num_actions) - 1;
+}
+[[nodiscard]] constexpr bool contains(ActionSet set, int action) {
+  return ((set >> action) & 1U) != 0;
+}
+
+// greedy_action, max_value and epsilon_greedy over the actions of a non-empty set only.
+[[nodiscard]] inline int greedy_action_among(const QTable& q, int state, ActionSet set,
+                                             core::Random& random) {
+  const double* row = q.data() + static_cast<Eigen::Index>(state) * q.cols();
+  int best_action = -1;
+  double best = 0.0;
+  int ties = 0;
+  for (int a = 0; a < static_cast<int>(q.cols()); ++a) {
+    if (!contains(set, a)) continue;
+    if (best_action < 0 || row[a] > best) {
+      best = row[a];
+      best_action = a;
+      ties = 1;
+    } else if (row[a] == best && random.below(static_cast<std::uint32_t>(++ties)) == 0) {
+      best_action = a;
+    }
+  }
+  return best_action;
+}
+
+[[nodiscard]] inline double max_value_among(const QTable& q, int state, ActionSet set) {
+  const double* row = q.data() + static_cast<Eigen::Index>(state) * q.cols();
+  double best = -std::numeric_limits<double>::infinity();
+  for (int a = 0; a < static_cast<int>(q.cols()); ++a) {
+    if (contains(set, a)) best = std::max(best, row[a]);
+  }
+  return best;
+}
+
+[[nodiscard]] inline int epsilon_greedy_among(const QTable& q, int state, double epsilon, ActionSet set,
+                                              core::Random& random) {
+  if (epsilon > 0.0 && random.bernoulli(epsilon)) {
+    const int count = std::popcount(set & all_actions(static_cast<int>(q.cols())));
+    int pick = static_cast<int>(random.below(static_cast<std::uint32_t>(count)));
+    for (int a = 0; a < static_cast<int>(q.cols()); ++a) {
+      if (contains(set, a) && pick-- == 0) return a;
+    }
+  }
+  return greedy_action_among(q, state, set, random);
 }
 
 // A table as text: the line `cfq-table 1 KIND ROWS COLS`, then one line of values per row, 17 significant

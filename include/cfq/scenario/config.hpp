@@ -239,6 +239,10 @@ inline constexpr std::array<std::string_view, 2> flow_exit_names{"release", "reg
 // the motion that made the transition (Definition 1's a_{t-1}), or the new macro action itself.
 enum class EntryDirection { motion, action };
 inline constexpr std::array<std::string_view, 2> entry_direction_names{"motion", "action"};
+// Which actions a macro-state transition may choose (R11): those within 90 degrees of the motion that made it
+// (the agent does not turn back on a border), or any.
+enum class EntryChoice { forward, any };
+inline constexpr std::array<std::string_view, 2> entry_choice_names{"forward", "any"};
 
 struct CfqConfig {
   PiTfRule pi_tf = PiTfRule::aimed;
@@ -253,6 +257,7 @@ struct CfqConfig {
   std::optional<double> release_distance;
   FlowExit flow_exit = FlowExit::release;
   EntryDirection entry_direction = EntryDirection::motion;
+  EntryChoice entry_choice = EntryChoice::forward;
 };
 
 struct LearningConfig {
