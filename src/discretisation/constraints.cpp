@@ -93,28 +93,32 @@ LevelReport check_cells(const Lattice& lattice, const FreeSpace& free_space) {
   return report;
 }
 
-// C1, first half: the macro-state's cells (free and wall) form a convex region of the lattice.
-bool is_compact(const Lattice& lattice, const std::vector<int>& cells, std::string& why) {
-  if (lattice.kind() != LatticeKind::hex6) {
-    const CellBox bounds = bounding_box(lattice, cells);
-    const long long box = static_cast<long long>(bounds.cols()) * bounds.rows();
-    if (box == static_cast<long long>(cells.size())) return true;
-    why = "its " + std::to_string(cells.size()) + " cells are not a rectangle (bounding box of " +
-          std::to_string(box) + " cells)";
-    return false;
-  }
-  std::vector<Vec2> vertices;
+// C1, first half (Section 2.2: the states mapped to one discrete state form a compact, i.e. convex, set):
+// walls are no states of X, so a macro-state is convex when no free cell of another macro-state lies inside
+// the convex hull of its free cells. Rectangles of cells hold it, and so do rooms at any angle.
+bool is_compact(const Lattice& lattice, const FreeSpace& free_space, const MacroStates& macro, int m,
+                const std::vector<int>& cells, std::string& why) {
+  std::vector<Vec2> centres;
   for (const int c : cells) {
-    const Polygon p = lattice.polygon(c);
-    vertices.insert(vertices.end(), p.vertices.begin(), p.vertices.end());
+    if (free_space.is_free(c)) centres.push_back(lattice.centre(c));
   }
-  const double ratio =
-      static_cast<double>(cells.size()) * lattice.cell_area() / scenario::convex_hull_area(vertices);
-  if (ratio >= hex_compactness_tolerance) return true;
-  std::ostringstream out;
-  out << "convex-hull area ratio " << ratio << " < " << hex_compactness_tolerance;
-  why = out.str();
-  return false;
+  const Polygon hull = scenario::convex_hull(std::move(centres));
+  if (hull.vertices.size() < 3) return true;
+  // The cells that can lie inside the hull: its bounding box in lattice rows and columns, one more each way.
+  const CellBox box = bounding_box(lattice, cells);
+  const double margin = 1e-6 * lattice.step_length();
+  for (int row = std::max(0, box.row_min - 1); row <= std::min(lattice.rows() - 1, box.row_max + 1); ++row) {
+    for (int col = std::max(0, box.col_min - 1); col <= std::min(lattice.cols() - 1, box.col_max + 1);
+         ++col) {
+      const int cell = lattice.index(col, row);
+      if (!free_space.is_free(cell) || macro.of(cell) == m) continue;
+      if (!scenario::strictly_inside_convex(hull, lattice.centre(cell), margin)) continue;
+      why = "not convex: " + cell_name(lattice, cell) + " of m" + std::to_string(macro.of(cell)) +
+            " lies inside the convex hull of its free cells";
+      return false;
+    }
+  }
+  return true;
 }
 
 // C1, second half: the free cells of each macro-state are connected by moves that stay inside it. Counts the
@@ -181,7 +185,8 @@ LevelReport check_macro_level(const Lattice& lattice, const FreeSpace& free_spac
     ++report.free_states;
     centroid[m] /= free_cells[m];
     std::string why;
-    if (!is_compact(lattice, cells[m], why)) offend(report.c1, m, macro_name(m) + ": " + why);
+    if (!is_compact(lattice, free_space, macro, m, cells[m], why))
+      offend(report.c1, m, macro_name(m) + ": " + why);
     const int components = components_of[m];
     if (components > 1) {
       offend(report.c1, m,
@@ -219,9 +224,8 @@ LevelReport check_macro_level(const Lattice& lattice, const FreeSpace& free_spac
                  " neighbours cannot each have an action of their own");
     }
   }
-  report.c1.summary = lattice.kind() == LatticeKind::hex6
-                          ? "each macro-state has a convex-hull area ratio >= 0.8 and connected free cells"
-                          : "each macro-state is a rectangle of cells with connected free cells";
+  report.c1.summary =
+      "each macro-state's free cells are connected and no other macro-state's lie inside their convex hull";
   report.c2.summary =
       std::to_string(pairs / 2) +
       " neighbouring pairs; an S move crosses only into a neighbouring macro-state (structural)";

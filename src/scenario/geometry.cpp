@@ -81,8 +81,8 @@ Polygon thick_segment(const Vec2& a, const Vec2& b, double thickness) {
   return Polygon{{a - offset, b - offset, b + offset, a + offset}};
 }
 
-double convex_hull_area(std::vector<Vec2> points) {
-  if (points.size() < 3) return 0.0;
+Polygon convex_hull(std::vector<Vec2> points) {
+  if (points.size() < 3) return Polygon{points};
   std::sort(points.begin(), points.end(),
             [](const Vec2& p, const Vec2& q) { return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y()); });
   const auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
@@ -99,7 +99,25 @@ double convex_hull_area(std::vector<Vec2> points) {
     hull[k++] = points[i];
   }
   hull.resize(k - 1);
-  return std::abs(Polygon{hull}.signed_area());
+  return Polygon{hull};
+}
+
+double convex_hull_area(std::vector<Vec2> points) {
+  if (points.size() < 3) return 0.0;
+  return std::abs(convex_hull(std::move(points)).signed_area());
+}
+
+bool strictly_inside_convex(const Polygon& hull, const Vec2& p, double margin) {
+  const std::size_t n = hull.vertices.size();
+  if (n < 3) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = hull.vertices[i];
+    const Vec2& b = hull.vertices[(i + 1) % n];
+    const Vec2 edge = b - a;
+    // Counter-clockwise: inside is to the left of every edge, by more than `margin`.
+    if ((edge.x() * (p.y() - a.y()) - edge.y() * (p.x() - a.x())) / edge.norm() <= margin) return false;
+  }
+  return true;
 }
 
 }  // namespace cfq::scenario

@@ -54,8 +54,35 @@ TEST_CASE("an L-shaped macro-state violates C1", "[constraints]") {
   const ConstraintReport report = check_constraints(lattice, free_space, MacroStates(table));
   CHECK_FALSE(report.m.c1.holds);
   REQUIRE_FALSE(report.m.c1.offenders.empty());
-  CHECK_THAT(report.m.c1.offenders.front(), Catch::StartsWith("m0: ") && Catch::Contains("not a rectangle"));
+  CHECK_THAT(report.m.c1.offenders.front(), Catch::StartsWith("m0: ") && Catch::Contains("not convex"));
   CHECK(report.s.all_hold());
+}
+
+TEST_CASE("C1 holds for macro-states that are convex but not rectangles: a floor cut along a diagonal",
+          "[constraints]") {
+  // Two triangles of a 12 x 12 floor, the cut along col + row = 11 (a wall at 45 degrees in a rotated
+  // building): each is convex, neither is a rectangle of cells.
+  const Lattice lattice(LatticeKind::square8, bounds, 12, 12);
+  const FreeSpace free_space(lattice, std::vector<std::uint8_t>(144, 1));
+  std::vector<int> table(144);
+  for (int c = 0; c < 144; ++c) table[c] = lattice.col_of(c) + lattice.row_of(c) < 12 ? 0 : 1;
+  CHECK(check_constraints(lattice, free_space, MacroStates(table)).m.c1.holds);
+  // One cell of the lower triangle given to the upper one makes it reach inside the lower's hull.
+  table[lattice.index(3, 3)] = 1;
+  const ConstraintReport report = check_constraints(lattice, free_space, MacroStates(table));
+  CHECK_FALSE(report.m.c1.holds);
+}
+
+TEST_CASE("C1: walls inside the hull of a macro-state are no states, an L of free cells round a wall holds",
+          "[constraints]") {
+  // The L of the test above, with the other cells walls: no state of another macro-state lies in its hull.
+  const Lattice lattice(LatticeKind::square8, bounds, 6, 6);
+  std::vector<std::uint8_t> free(36, 0);
+  for (int c = 0; c < 36; ++c) free[c] = lattice.row_of(c) == 0 || lattice.col_of(c) == 0 ? 1 : 0;
+  const FreeSpace free_space(lattice, free);
+  std::vector<int> table(36, -1);
+  for (int c = 0; c < 36; ++c) table[c] = free[c] != 0 ? 0 : -1;
+  CHECK(check_constraints(lattice, free_space, MacroStates(table)).m.c1.holds);
 }
 
 TEST_CASE("a macro-state split by a wall violates C1", "[constraints]") {

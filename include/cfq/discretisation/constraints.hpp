@@ -17,11 +17,6 @@
 
 namespace cfq::discretisation {
 
-// The convex-hull area ratio above which a hex macro-state counts as compact: the area of its cells over the
-// area of their convex hull. Straight blocks of the hex lattice score above 0.85 once they are 3 cells wide;
-// an L-shape of two equal arms scores about 0.75 at best.
-inline constexpr double hex_compactness_tolerance = 0.8;
-
 struct ConstraintCheck {
   bool holds = true;
   std::string summary;                 // one line: what was checked and what was found

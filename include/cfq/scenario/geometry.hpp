@@ -55,7 +55,12 @@ struct Region {
 // The rectangle covering a thick segment from a to b, as a polygon (four vertices).
 [[nodiscard]] Polygon thick_segment(const Vec2& a, const Vec2& b, double thickness);
 
-// Area of the convex hull of a point set (Andrew's monotone chain).
+// The convex hull of a point set, counter-clockwise, without collinear points (Andrew's monotone chain); the
+// points themselves when fewer than three.
+[[nodiscard]] Polygon convex_hull(std::vector<Vec2> points);
+// Area of the convex hull of a point set.
 [[nodiscard]] double convex_hull_area(std::vector<Vec2> points);
+// True when p lies inside the counter-clockwise convex polygon by more than `margin` from every edge.
+[[nodiscard]] bool strictly_inside_convex(const Polygon& hull, const Vec2& p, double margin);
 
 }  // namespace cfq::scenario
