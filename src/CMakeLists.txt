@@ -18,6 +18,8 @@ add_library(cfq
   discretisation/lattice.cpp
   discretisation/macro_states.cpp
   discretisation/occupancy.cpp
+  discretisation/room_segmentation.cpp
+  discretisation/segmentation_score.cpp
   world/box2d_world.cpp
   world/environment.cpp
   world/grid_world.cpp

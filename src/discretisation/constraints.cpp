@@ -95,7 +95,8 @@ LevelReport check_cells(const Lattice& lattice, const FreeSpace& free_space) {
 
 // C1, first half (Section 2.2: the states mapped to one discrete state form a compact, i.e. convex, set):
 // walls are no states of X, so a macro-state is convex when no free cell of another macro-state lies inside
-// the convex hull of its free cells. Rectangles of cells hold it, and so do rooms at any angle.
+// the convex hull of its free cells, by more than convexity_margin of a cell (the border of two regions
+// drawn in cells steps across a doorway). Rectangles of cells hold it, and so do rooms at any angle.
 bool is_compact(const Lattice& lattice, const FreeSpace& free_space, const MacroStates& macro, int m,
                 const std::vector<int>& cells, std::string& why) {
   std::vector<Vec2> centres;
@@ -106,7 +107,7 @@ bool is_compact(const Lattice& lattice, const FreeSpace& free_space, const Macro
   if (hull.vertices.size() < 3) return true;
   // The cells that can lie inside the hull: its bounding box in lattice rows and columns, one more each way.
   const CellBox box = bounding_box(lattice, cells);
-  const double margin = 1e-6 * lattice.step_length();
+  const double margin = convexity_margin * lattice.step_length();
   for (int row = std::max(0, box.row_min - 1); row <= std::min(lattice.rows() - 1, box.row_max + 1); ++row) {
     for (int col = std::max(0, box.col_min - 1); col <= std::min(lattice.cols() - 1, box.col_max + 1);
          ++col) {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cfq/discretisation/auto_partition.hpp"
+#include "cfq/discretisation/room_segmentation.hpp"
 
 namespace cfq::discretisation {
 
@@ -108,10 +109,26 @@ MacroStates MacroStates::build(const Lattice& lattice, const FreeSpace& free_spa
     case scenario::MacroKind::labels:
       return MacroStates(label_table(lattice, config.labels));
     case scenario::MacroKind::automatic:
+      if (config.auto_method == scenario::AutoMethod::distance) {
+        return MacroStates(distance_partition(lattice, free_space, config.auto_target,
+                                              config.auto_split_goal ? goal_cells : std::vector<int>{}));
+      }
       return MacroStates(rooms_partition(lattice, free_space, config.auto_target,
                                          config.auto_split_goal ? goal_cells : std::vector<int>{}));
   }
   throw PartitionError("unknown macro-state kind");
+}
+
+std::string target_note(const scenario::MacroStatesConfig& config, int count) {
+  if (config.kind != scenario::MacroKind::automatic) return {};
+  const double ratio = static_cast<double>(count) / config.auto_target;
+  if (ratio <= 1.5 && ratio >= 1.0 / 1.5) return {};
+  return "macro_states.auto.target " + std::to_string(config.auto_target) + " gives " +
+         std::to_string(count) + " macro-states: " +
+         (ratio > 1.0
+              ? "the floor's rooms and corridors are never merged across a doorway, and C1-C3 cut some "
+                "further (a larger target costs nothing more)"
+              : "the free space has no more structure to cut at, and smaller pieces would be slivers");
 }
 
 std::vector<std::vector<int>> MacroStates::cells_of_each() const {

@@ -40,6 +40,9 @@ template <typename Warn>
 void check_macro_constraints(const scenario::Scenario& variant, const VariantSpace& space, bool strict,
                              Warn warn) {
   if (!learning::learner(variant.learning.algorithm).traits.tables_on_macro_states) return;
+  if (const std::string note = discretisation::target_note(variant.macro_states, space.macro_states->count());
+      !note.empty())
+    warn("variant " + variant.variant + ": " + note);
   const discretisation::LevelReport m = discretisation::check_macro_level(
       space.layout->lattice(), space.layout->free_space(), *space.macro_states);
   for (const auto& [name, check] : {std::pair{"C1", &m.c1}, std::pair{"C2", &m.c2}, std::pair{"C3", &m.c3}}) {

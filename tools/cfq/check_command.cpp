@@ -125,8 +125,10 @@ std::string s_text(const VariantCheck& check) {
 }
 
 std::string m_text(const VariantCheck& check) {
-  return "|M| = " + std::to_string(check.macro_states->count()) + "\n" +
-         discretisation::to_text(check.report.m);
+  const std::string note =
+      discretisation::target_note(check.layout->scenario().macro_states, check.macro_states->count());
+  return "|M| = " + std::to_string(check.macro_states->count()) + (note.empty() ? "" : " (" + note + ")") +
+         "\n" + discretisation::to_text(check.report.m);
 }
 
 void print_sample(const VariantCheck& check) {

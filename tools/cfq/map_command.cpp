@@ -1,9 +1,14 @@
 // cfq map FILE --out DIR: pictures of each variant's scenario as cfq sees it (walls and unknown space,
 // patches, goal, reachable starts, cut-off pockets, macro-states), drawn by tools/plot.py from
 // DIR/VARIANT/cells.csv.
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
+#include "cfq/scenario/image.hpp"
+
+#include "cfq/discretisation/segmentation_score.hpp"
 #include "cfq/experiment/runner.hpp"
 #include "cfq/experiment/scenario_map.hpp"
 #include "cfq/learning/make_agent.hpp"
@@ -18,8 +23,47 @@ namespace {
 struct MapOptions {
   ScenarioOptions scenario;
   std::string out = "map";
+  std::string truth;  // a ground-truth room image of the map (the benchmark's NAME-rooms.png)
   bool quiet = false;
 };
+
+// The benchmark's true rooms: the white (>= 250 of 255) regions of an image of the map's size, specks under
+// a square metre left out; placed as the map's image is.
+discretisation::RoomRaster read_truth(const std::filesystem::path& file, const scenario::WorldConfig& world) {
+  if (!world.raster || world.map_file.empty())
+    throw std::invalid_argument("--truth needs a scenario whose world.map is a map image");
+  const scenario::MapImage image = scenario::read_map_image(file);
+  const scenario::Raster& map = *world.raster;
+  if (image.width != map.width || image.height != map.height) {
+    throw std::invalid_argument("--truth " + file.string() + ": the image is " + std::to_string(image.width) +
+                                " x " + std::to_string(image.height) + " pixels, the map " +
+                                std::to_string(map.width) + " x " + std::to_string(map.height));
+  }
+  // Rows of the image run top to bottom, the raster's bottom to top.
+  std::vector<std::uint8_t> white(static_cast<std::size_t>(image.width) * image.height, 0);
+  for (int row = 0; row < image.height; ++row) {
+    for (int x = 0; x < image.width; ++x) {
+      const float shade = image.shade[static_cast<std::size_t>(image.height - 1 - row) * image.width + x];
+      white[static_cast<std::size_t>(row) * image.width + x] = shade >= 250.0f / 255.0f ? 1 : 0;
+    }
+  }
+  const int min_pixels = static_cast<int>(std::ceil(1.0 / (map.resolution * map.resolution)));
+  return discretisation::rooms_of(white, image.width, image.height, map.origin, map.resolution, min_pixels);
+}
+
+void print_score(const discretisation::SegmentationScore& score, int macro_states) {
+  std::cout << "true rooms: " << score.rooms.size() << ", macro-states: " << macro_states << "\n";
+  std::cout << "room   area (m2)   best macro-state   recall\n";
+  for (const discretisation::RoomMatch& r : score.rooms) {
+    char line[96];
+    std::snprintf(line, sizeof line, "%4d %11.1f %18d %8.2f\n", r.room, r.area, r.best_macro_state, r.recall);
+    std::cout << line;
+  }
+  char line[128];
+  std::snprintf(line, sizeof line, "mean recall %.3f, mean precision %.3f (over %d macro-states in rooms)\n",
+                score.mean_recall, score.mean_precision, score.macro_states_scored);
+  std::cout << line;
+}
 
 int run(const MapOptions& options) {
   std::vector<std::string> plot_arguments{"--map"};
@@ -37,6 +81,11 @@ int run(const MapOptions& options) {
                 << " macro-states\n";
     }
     plot_arguments.push_back(dir.string());
+    if (!options.truth.empty()) {
+      print_score(discretisation::score_segmentation(layout->lattice(), *macro_states,
+                                                     read_truth(options.truth, layout->scenario().world)),
+                  macro_states->count());
+    }
   }
   draw_plots(plot_arguments, options.quiet);
   return 0;
@@ -50,6 +99,10 @@ Subcommand add_map(CLI::App& app) {
       app.add_subcommand("map", "Draw each variant's scenario and macro-states as cfq sees them");
   add_scenario_options(*command, options->scenario);
   command->add_option("--out", options->out, "output directory");
+  command->add_option(
+      "--truth", options->truth,
+      "a ground-truth room image of the map (white rooms): print the macro-states' per-room recall "
+      "and precision by area, as the room-segmentation benchmark scores them");
   command->add_flag("--quiet", options->quiet, "print only the figures' paths");
   return {command, [options](const Context&) { return run(*options); }};
 }

@@ -17,6 +17,10 @@
 
 namespace cfq::discretisation {
 
+// C1 on M: how far (in cells) a free cell of another macro-state may lie inside the convex hull of one's
+// free cells; the digitised border of two convex regions steps by up to half a cell.
+inline constexpr double convexity_margin = 0.5;
+
 struct ConstraintCheck {
   bool holds = true;
   std::string summary;                 // one line: what was checked and what was found

@@ -17,6 +17,11 @@ class PartitionError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// For macro-states derived from the map: "" when their count is near auto.target (within a factor of 1.5),
+// else a sentence that says how far and why (the rooms are never merged across a doorway; C1-C3 cut
+// further).
+[[nodiscard]] std::string target_note(const scenario::MacroStatesConfig& config, int count);
+
 class MacroStates {
  public:
   // uniform: blocks_x x blocks_y near-equal blocks of lattice columns and rows, boundaries at floor(i * n /

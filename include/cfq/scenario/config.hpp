@@ -174,8 +174,10 @@ struct LabelImage {
 
 enum class MacroKind { uniform, rects, labels, automatic };
 // How macro_states.auto derives the partition from the map (discretisation/auto_partition.hpp).
-enum class AutoMethod { rooms };
-inline constexpr std::array<std::string_view, 1> auto_method_names{"rooms"};
+// rooms: guillotine cuts along walls and doorways into rectangles; distance: rooms from the clearance (a
+// distance-transform segmentation) cut into convex pieces (discretisation/room_segmentation.hpp).
+enum class AutoMethod { rooms, distance };
+inline constexpr std::array<std::string_view, 2> auto_method_names{"rooms", "distance"};
 
 struct MacroStatesConfig {
   MacroKind kind = MacroKind::uniform;
