@@ -9,6 +9,7 @@ add_executable(cfq_tests
   scenario/loader_test.cpp
   scenario/occupancy_grid_test.cpp
   discretisation/auto_partition_test.cpp
+  discretisation/room_segmentation_test.cpp
   discretisation/constraints_test.cpp
   experiment/runner_test.cpp
   discretisation/free_space_test.cpp
@@ -16,6 +17,7 @@ add_executable(cfq_tests
   discretisation/lattice_test.cpp
   discretisation/macro_states_test.cpp
   learning/compulsory_flow_test.cpp
+  learning/door_test.cpp
   learning/macro_learners_test.cpp
   learning/planner_test.cpp
   learning/ground_planner_test.cpp

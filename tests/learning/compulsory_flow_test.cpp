@@ -159,3 +159,48 @@ TEST_CASE("a flow is saved, loaded and rejected for another lattice", "[learning
   CHECK_THROWS_WITH(CompulsoryFlow::load(dir.path() / "flow.txt", other, 17.0, PiTfRule::safe),
                     Catch::Contains("square8 10 10 8"));
 }
+
+TEST_CASE("straight runs: the moves a direction goes on from each cell, from the model and learnt on-line",
+          "[learning][flow]") {
+  // A 6 x 1 corridor of square4 cells with a wall cell at column 4: east from column 0 runs 3 moves, west
+  // from column 3 runs 3; from column 5 nothing runs west (the wall) or east (the border).
+  const discretisation::Lattice lattice(scenario::LatticeKind::square4, scenario::Rect{0, 0, 6, 1}, 6, 1);
+  const discretisation::FreeSpace free_space(lattice, {1, 1, 1, 1, 0, 1});
+  const StraightRuns runs(free_space, {});
+  const int east = 0;
+  const int west = 2;
+  CHECK(runs.run(0, east) == 3);
+  CHECK(runs.run(2, east) == 1);
+  CHECK(runs.run(3, east) == 0);
+  CHECK(runs.run(3, west) == 3);
+  CHECK(runs.run(5, west) == 0);
+  CHECK(runs.run(5, east) == 0);
+  // A blocked cell (a cliff, a cell without room for the disc) ends a run like a wall.
+  const StraightRuns cliff(free_space, {0, 0, 1, 0, 0, 0});
+  CHECK(cliff.run(0, east) == 1);
+  // On-line: every run starts at the cap and learns from the moves made.
+  StraightRuns learnt(lattice.num_cells(), lattice.num_actions(), StraightRuns::cap);
+  learnt.observe(3, east, true, 3);  // blocked
+  learnt.observe(2, east, false, 3);
+  CHECK(learnt.run(3, east) == 0);
+  CHECK(learnt.run(2, east) == 1);
+  CHECK(learnt.run(1, east) == StraightRuns::cap);
+  test::TempDir dir;
+  learnt.save(dir.path() / "runs.txt");
+  StraightRuns loaded(lattice.num_cells(), lattice.num_actions(), 0);
+  loaded.load(dir.path() / "runs.txt");
+  CHECK(loaded.run(2, east) == 1);
+  CHECK(loaded.run(1, east) == StraightRuns::cap);
+  StraightRuns other(3, 4, 0);
+  CHECK_THROWS_WITH(other.load(dir.path() / "runs.txt"), Catch::Contains("not a straight-run table"));
+}
+
+TEST_CASE("R_TF's depth beside a straight wall grows with n_min and the flow's gamma", "[learning][flow]") {
+  scenario::FlowConfig config;  // n_min 17, gamma 0.97: two cells (docs/algorithms.md)
+  CHECK(straight_wall_depth(scenario::LatticeKind::square8, config) == 2);
+  config.gamma = 0.95;
+  CHECK(straight_wall_depth(scenario::LatticeKind::square8, config) == 5);
+  config.gamma = 0.97;
+  config.n_min = 25.0;
+  CHECK(straight_wall_depth(scenario::LatticeKind::square8, config) > 2);
+}
