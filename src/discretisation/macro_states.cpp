@@ -127,7 +127,7 @@ std::string target_note(const scenario::MacroStatesConfig& config, int count) {
          std::to_string(count) + " macro-states: " +
          (ratio > 1.0
               ? "the floor's rooms and corridors are never merged across a doorway, and C1-C3 cut some "
-                "further (a larger target costs nothing more)"
+                "further"
               : "the free space has no more structure to cut at, and smaller pieces would be slivers");
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -32,13 +33,45 @@ CompulsoryFlow::CompulsoryFlow(const discretisation::Lattice& lattice, double n_
   if (!(n_min > 0.0)) throw std::invalid_argument("n_min must be > 0, got " + std::to_string(n_min));
   const int a_count = lattice.num_actions();
   compatible_.resize(static_cast<std::size_t>(a_count) * a_count);
+  ahead_.resize(compatible_.size());
+  across_.resize(compatible_.size());
+  opposite_.assign(a_count, -1);
   for (int a = 0; a < a_count; ++a) {
     for (int b = 0; b < a_count; ++b) {
       // <a, b> >= 0 with a tolerance for the exact right angles of square8 and square4.
-      compatible_[a * a_count + b] =
-          lattice.action_direction(a).dot(lattice.action_direction(b)) >= -1e-9 ? 1 : 0;
+      const double dot = lattice.action_direction(a).dot(lattice.action_direction(b));
+      compatible_[a * a_count + b] = dot >= -1e-9 ? 1 : 0;
+      ahead_[a * a_count + b] = dot >= std::cos(std::numbers::pi / 4.0) - 1e-9 ? 1 : 0;
+      if (dot < -1.0 + 1e-9) opposite_[a] = b;
+      // At right angles on square lattices; on hex6, whose axes are 60 degrees apart, every other axis.
+      across_[a * a_count + b] = std::abs(dot) < (a_count == 6 ? 0.75 : 1e-6) ? 1 : 0;
     }
   }
+}
+
+bool CompulsoryFlow::in_gate(int s) const {
+  if (runs_.empty() || gate_width_ <= 0) return false;
+  // A passage: along some axis (an action and its opposite) the free space through s is at most gate_width
+  // cells across, while across every axis at right angles to it (on hex6, every other axis) it is wider and
+  // open both ways: not a corner, where a diagonal is short too but one way along the wall is closed.
+  const int a_count = num_actions();
+  for (int a = 0; a < a_count; ++a) {
+    const int b = opposite_[a];
+    if (b < a) continue;  // each axis once
+    const int width = runs_.run(s, a) + runs_.run(s, b) + 1;
+    if (width > gate_width_) continue;
+    bool open_across = true;
+    bool any_across = false;
+    for (int c = 0; c < a_count && open_across; ++c) {
+      const int d = opposite_[c];
+      if (d < c || c == a || !across_[a * a_count + c]) continue;
+      any_across = true;
+      open_across =
+          runs_.run(s, c) >= 1 && runs_.run(s, d) >= 1 && runs_.run(s, c) + runs_.run(s, d) + 1 > width;
+    }
+    if (any_across && open_across) return true;
+  }
+  return false;
 }
 
 void CompulsoryFlow::set(int s, int a, double value) {
@@ -73,6 +106,15 @@ int CompulsoryFlow::pi_tf(int s, int a_previous, core::Random& random, int a_mac
     }
     return best;
   };
+  if (aim && in_gate(s)) {
+    // A gate (R10): on through it, the action within 45 degrees of the motion that goes on farthest.
+    int best = -1;
+    for (int a = 0; a < a_count; ++a) {
+      if (ahead_[a_previous * a_count + a] == 0 || n_(s, a) < 1.0) continue;
+      if (best < 0 || runs_.run(s, a) > runs_.run(s, best)) best = a;
+    }
+    if (best >= 0) return best;
+  }
   if (aim) {
     if (const int a = choose(true, true, true); a >= 0) return a;
   }

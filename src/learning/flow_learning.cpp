@@ -175,6 +175,10 @@ int straight_wall_depth(scenario::LatticeKind kind, const scenario::FlowConfig& 
   return depth;
 }
 
+int gate_width(scenario::LatticeKind kind, const scenario::FlowConfig& config) {
+  return 2 * straight_wall_depth(kind, config) + 1;
+}
+
 StraightRuns model_runs(const world::Layout& layout) {
   return StraightRuns(layout.free_space(), flow_model_blocked(layout));
 }
@@ -205,6 +209,7 @@ CompulsoryFlow make_flow(std::shared_ptr<const world::Layout> layout, core::Rand
   flow.set_map_digest(layout->map_digest());  // what the files it is saved to say of their map
   // Off-line CFQ knows the map: the straight runs of the flow's own move model, whatever its source.
   flow.set_runs(model_runs(*layout));
+  flow.set_gate_width(gate_width(layout->lattice().kind(), layout->scenario().learning.flow));
   return flow;
 }
 

@@ -1,5 +1,6 @@
 #include "cfq/learning/make_agent.hpp"
 
+#include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/learners.hpp"
 
 namespace cfq::learning {
@@ -22,6 +23,7 @@ CompulsoryFlow make_online_flow(const world::Layout& layout) {
   // The robot has not sensed the map: every straight run is taken to be clear until a move says otherwise.
   flow.set_runs(
       StraightRuns(layout.lattice().num_cells(), layout.lattice().num_actions(), StraightRuns::cap));
+  flow.set_gate_width(gate_width(layout.lattice().kind(), learning.flow));
   return flow;
 }
 

@@ -155,6 +155,8 @@ TEST_CASE("hex macro-states: straight blocks are compact, an L is not", "[constr
 TEST_CASE("every shipped scenario loads and satisfies all constraints on S and M", "[constraints]") {
   int files = 0;
   for (const std::filesystem::path& file : cfq::test::shipped_scenarios(cfq::test::Named::in_the_file)) {
+    // The floors study's plans are checked below, with each method of deriving macro-states.
+    if (file.parent_path().filename() == "floors") continue;
     ++files;
     for (auto& s : cfq::scenario::load_scenarios(file)) {
       INFO(file.string() << " variant " << s.variant);
@@ -167,4 +169,29 @@ TEST_CASE("every shipped scenario loads and satisfies all constraints on S and M
     }
   }
   CHECK(files >= 8);
+}
+
+TEST_CASE(
+    "the floors study: macro-states derived by the distance method hold C1-C3 on every floor, the rooms "
+    "method on all but the rotated lab's C3 (docs/maps.md)",
+    "[constraints]") {
+  int floors = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(cfq::test::source_dir() / "scenarios/floors")) {
+    if (entry.path().extension() != ".yaml" || entry.path().string().find("-map.yaml") != std::string::npos)
+      continue;
+    ++floors;
+    for (const char* method : {"rooms", "distance"}) {
+      const cfq::world::Layout layout(
+          cfq::scenario::load_scenarios(entry.path(), {std::string("macro_states.auto.method=") + method})
+              .front());
+      const ConstraintReport report =
+          check_constraints(layout.lattice(), layout.free_space(), *cfq::learning::make_macro_states(layout));
+      INFO(entry.path().filename().string() << " " << method << "\n" << to_text(report));
+      const bool staircase = std::string(method) == "rooms" && entry.path().filename() == "rotated-lab.yaml";
+      CHECK(report.m.c1.holds);
+      CHECK(report.m.c3.holds != staircase);
+    }
+  }
+  CHECK(floors == 5);
 }

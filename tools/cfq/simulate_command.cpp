@@ -73,6 +73,7 @@ void run_learnt(experiment::RecordingEnvironment& environment,
     learning::CompulsoryFlow loaded = learning::CompulsoryFlow::load(dir / "flow.txt", layout->lattice(),
                                                                      learning.flow.n_min, learning.cfq.pi_tf);
     loaded.set_runs(learning::model_runs(*layout));  // as make_flow gives every off-line flow
+    loaded.set_gate_width(learning::gate_width(layout->lattice().kind(), learning.flow));
     flow = std::make_shared<const learning::CompulsoryFlow>(std::move(loaded));
   }
   const auto agent = learning::make_agent({layout, macro_states, flow});

@@ -49,7 +49,8 @@ class CompulsoryFlow {
   // first keeps to the actions within 90 degrees of the macro action a_macro as well (when a_prev and a_macro
   // are themselves within 90 degrees and one such action does not collide), so that the flow gets the robot
   // round an obstacle towards where the macro action leads and never turns it back through a doorway; else
-  // it is the safe rule. a_macro < 0: no macro action (the safe rule).
+  // it is the safe rule; in a gate (in_gate), the aimed rule goes on through it: the non-colliding action
+  // within 45 degrees of a_prev with the longest straight run. a_macro < 0: no macro action (the safe rule).
   [[nodiscard]] int pi_tf(int s, int a_previous, core::Random& random, int a_macro = -1) const;
 
   // Eq. 5: N(s, a) += alpha [r + gamma mean_a' N(s', a') - N(s, a)] with r = 1 without collision; on a
@@ -61,6 +62,12 @@ class CompulsoryFlow {
   // flow was made without them.
   [[nodiscard]] const StraightRuns& runs() const { return runs_; }
   void set_runs(StraightRuns runs) { runs_ = std::move(runs); }
+
+  // A gate (R10): the free space through s is at most `gate_width` cells across along some axis, and wider
+  // along another (a doorway, a narrow corridor). 0: no gates. Needs the straight runs.
+  void set_gate_width(int cells) { gate_width_ = cells; }
+  [[nodiscard]] int gate_width() const { return gate_width_; }
+  [[nodiscard]] bool in_gate(int s) const;
 
   // The map the flow is for (world::Layout::map_digest; 0 = unknown), written to and checked against files.
   [[nodiscard]] std::uint64_t map_digest() const { return map_digest_; }
@@ -85,6 +92,10 @@ class CompulsoryFlow {
   QTable n_;
   std::vector<double> mean_;
   std::vector<std::uint8_t> compatible_;  // <a, b> >= 0, |A| x |A|
+  std::vector<std::uint8_t> ahead_;       // b within 45 degrees of a
+  std::vector<std::uint8_t> across_;      // b's axis across a's (at right angles; hex6: the other axes)
+  std::vector<int> opposite_;             // the action opposite each, or -1
+  int gate_width_ = 0;
   double n_min_;
   scenario::PiTfRule rule_;
   std::string lattice_tag_;

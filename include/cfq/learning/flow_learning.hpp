@@ -35,6 +35,10 @@ namespace cfq::learning {
 // flow's n_min and gamma: the exact flow of a half-plane, counted up from the wall along its middle column.
 [[nodiscard]] int straight_wall_depth(scenario::LatticeKind kind, const scenario::FlowConfig& config);
 
+// A gate is a passage at most this many cells across (R10): one that R_TF covers from both sides, twice its
+// depth beside a straight wall and the cell between.
+[[nodiscard]] int gate_width(scenario::LatticeKind kind, const scenario::FlowConfig& config);
+
 // The flow the scenario asks for (learning.flow.source): exact, learn, or file; with the straight runs of
 // its move model.
 [[nodiscard]] CompulsoryFlow make_flow(std::shared_ptr<const world::Layout> layout, core::Random& random);
