@@ -12,3 +12,7 @@ discretisation: {lattice: square8, cells: [150, 100]}
 macro_states: {auto: {}}
 experiment: {runs: 2, episodes: 3000, block: 50, max_steps: 50000, final_window: 500, reference: {optimal: true}}
 output: {dir: results/floors/cluttered-warehouse}
+variants:
+  - {name: cfq, learning: {algorithm: cfq}}
+  - {name: coarse-q, learning: {algorithm: coarse-q}}
+  - {name: q, learning: {algorithm: q}}

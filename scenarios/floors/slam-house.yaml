@@ -12,3 +12,7 @@ discretisation: {lattice: square8, cells: [90, 70]}
 macro_states: {auto: {}}
 experiment: {runs: 2, episodes: 3000, block: 50, max_steps: 50000, final_window: 500, reference: {optimal: true}}
 output: {dir: results/floors/slam-house}
+variants:
+  - {name: cfq, learning: {algorithm: cfq}}
+  - {name: coarse-q, learning: {algorithm: coarse-q}}
+  - {name: q, learning: {algorithm: q}}

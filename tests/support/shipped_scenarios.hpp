@@ -21,11 +21,13 @@ enum class Named { after_includes, in_the_file };
 // Every scenario file (fragments for include and ROS map files are left out), in a stable order. Left out
 // too: the later tasks of a sequence, which read an earlier run's output (`../../results/...`,
 // scenarios/transfer) that a fresh clone does not have; tools/transfer.py --check and the transfer tests
-// cover them.
+// cover them. And the benchmark's floors (scenarios/floors/ipa), which read their maps from
+// ../shared/maps/ipa beside the repository: test data of the workplace, not of the repository (docs/maps.md).
 inline std::vector<std::filesystem::path> shipped_scenarios(Named named = Named::after_includes) {
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(source_dir() / "scenarios")) {
     if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "depot") continue;
+    if (entry.path().parent_path().filename() == "ipa") continue;
     if (scenario::load_document(entry.path()).find("name") == nullptr) continue;
     std::ifstream in(entry.path());
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -70,6 +70,10 @@ discretisation: {{lattice: square8, cells: [{cells[0]}, {cells[1]}]}}
 macro_states: {{auto: {{}}}}
 experiment: {{runs: 2, episodes: 3000, block: 50, max_steps: 50000, final_window: 500, reference: {{optimal: true}}}}
 output: {{dir: results/floors/{name}}}
+variants:
+  - {{name: cfq, learning: {{algorithm: cfq}}}}
+  - {{name: coarse-q, learning: {{algorithm: coarse-q}}}}
+  - {{name: q, learning: {{algorithm: q}}}}
 """)
         print(name, w, "x", h, "pixels,", int((self.px == FREE).sum()), "free")
 
