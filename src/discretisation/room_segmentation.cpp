@@ -662,7 +662,7 @@ std::vector<int> distance_partition(const Lattice& lattice, const FreeSpace& fre
     std::vector<int> goal = goal_cells;
     std::sort(goal.begin(), goal.end());
     const bool holds = violations(lattice, free_space, pieces).empty();
-    for (const auto [by_cols, by_rows] :
+    for (const auto& [by_cols, by_rows] :
          {std::pair{true, true}, std::pair{true, false}, std::pair{false, true}}) {
       std::vector<Piece> split = finish(split_at_goal(lattice, segmenter, cut_rooms, goal, by_cols, by_rows));
       if (violations(lattice, free_space, split).empty() || !holds) {
