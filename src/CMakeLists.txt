@@ -27,6 +27,7 @@ add_library(cfq
   world/sampling.cpp
   world/vector_environment.cpp
   core/atomic_file.cpp
+  core/folder_lock.cpp
   core/io_error.cpp
   core/read_file.cpp
   experiment/best_q_record.cpp

@@ -11,6 +11,7 @@ add_executable(cfq_tests
   discretisation/auto_partition_test.cpp
   discretisation/room_segmentation_test.cpp
   discretisation/constraints_test.cpp
+  experiment/run_record_test.cpp
   experiment/runner_test.cpp
   discretisation/free_space_test.cpp
   discretisation/headings_test.cpp
@@ -71,7 +72,7 @@ add_test(NAME cli.run.progress_counts_best_q
                  ${CFQ} ${CMAKE_CURRENT_BINARY_DIR}/run-progress ${SCENARIOS}/house.yaml)
 cfq_cli_test(simulate.bad_constant 2 "^cfq: --policy constant:abc: the action must be in \\[0, 8\\)$"
              simulate ${SCENARIOS}/house.yaml --policy constant:abc --episodes 1)
-cfq_cli_test(run.unwritable_out 3 "^cfq: cannot use '/proc/cfq-no-such-folder/runs/q-100x100': No such file or directory$"
+cfq_cli_test(run.unwritable_out 3 "^cfq: cannot create the folder '/proc/cfq-no-such-folder': No such file or directory \\(ENOENT\\)$"
              run ${SCENARIOS}/house.yaml --runs 1 --episodes 2 --no-plots --quiet --set physics.backend=grid
              --out /proc/cfq-no-such-folder)
 # Results are never replaced silently: a second run into the same folder is refused without --resume or --force.

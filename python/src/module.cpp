@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -110,17 +111,29 @@ py::dict describe(const Space& space) {
   return d;
 }
 
+// Calls from several Python threads into one world take turns: the mutex is taken with the GIL released, so
+// a thread that waits for it never holds the GIL that the holder needs to finish (Box2D's allocator aborted
+// under concurrent steps).
+std::unique_lock<std::mutex> take_turn(std::mutex& turn) {
+  py::gil_scoped_release release;
+  return std::unique_lock<std::mutex>(turn);
+}
+
 // One environment, stepped from Python one decision at a time.
 class World {
  public:
   explicit World(const scenario::Scenario& s)
       : space_(s), environment_(world::make_environment(space_.layout)) {}
 
-  py::tuple reset(std::optional<std::uint64_t> seed) { return observation(environment_->reset(seed)); }
+  py::tuple reset(std::optional<std::uint64_t> seed) {
+    const auto turn = take_turn(turn_);
+    return observation(environment_->reset(seed));
+  }
 
   // (position, velocity, cell, patch, time, reward, discount, tau, terminated, truncated, collided, contacts,
   // restarted)
   py::tuple step(int action) {
+    const auto turn = take_turn(turn_);
     world::StepResult r;
     {
       py::gil_scoped_release release;
@@ -132,7 +145,14 @@ class World {
                           r.discount, r.tau, r.terminated, r.truncated, r.collided, r.contacts, r.restarted);
   }
 
-  int macro_state_of(int cell) const { return cell < 0 ? -1 : space_.macro_states->of(cell); }
+  int macro_state_of(int cell) const {
+    if (cell < 0) return -1;
+    if (cell >= space_.layout->lattice().num_cells()) {
+      throw std::out_of_range("cell " + std::to_string(cell) + " is not a cell of the lattice, which has " +
+                              std::to_string(space_.layout->lattice().num_cells()));
+    }
+    return space_.macro_states->of(cell);
+  }
   [[nodiscard]] const Space& space() const { return space_; }
 
  private:
@@ -143,6 +163,7 @@ class World {
 
   Space space_;
   std::unique_ptr<world::Environment> environment_;
+  std::mutex turn_;
 };
 
 // N environments stepped in C++ in one call; a step returns Gymnasium's tuple (observations, rewards,
@@ -159,6 +180,7 @@ class VectorWorld {
         copy_(copy) {}
 
   py::tuple reset(std::optional<std::uint64_t> seed) {
+    const auto turn = take_turn(turn_);
     {
       py::gil_scoped_release release;
       environments_.reset(seed, batch_);
@@ -168,6 +190,7 @@ class VectorWorld {
 
   // int64, numpy's default integer, so that the usual actions array crosses without a converted copy.
   py::tuple step(const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& actions) {
+    const auto turn = take_turn(turn_);
     if (actions.ndim() != 1 || actions.shape(0) != environments_.count()) {
       throw std::invalid_argument("actions must be a 1-D array of " + std::to_string(environments_.count()) +
                                   " integers, got shape " + shape_text(actions));
@@ -305,6 +328,7 @@ class VectorWorld {
   std::vector<int> actions_;
   bool copy_;
   py::tuple kept_;  // copy=False: the outcome handed out at every step
+  std::mutex turn_;
 };
 
 // A learner written in Python (docs/python.md: the cfq.Agent protocol), run by cfq's runner on cfq's worlds.

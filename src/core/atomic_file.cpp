@@ -1,5 +1,6 @@
 #include "cfq/core/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -30,32 +31,95 @@ std::filesystem::path file_to_replace(const std::filesystem::path& target) {
   return resolved;
 }
 
+std::filesystem::path temporary_beside(const std::filesystem::path& target) {
+  std::filesystem::path temporary = target;
+  temporary += ".tmp." + std::to_string(::getpid());
+  return temporary;
+}
+
+int open_for_writing(const std::filesystem::path& temporary, const std::filesystem::path& target) {
+  std::error_code ec;
+  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path(), ec);
+  if (ec) throw io_error("create the folder of", target, ec.value());
+  const int descriptor = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (descriptor < 0) throw io_error("write", target, errno);
+  return descriptor;
+}
+
 }  // namespace
 
-AtomicFile::AtomicFile(std::filesystem::path target) : target_(file_to_replace(target)) {
-  std::error_code ec;
-  if (target_.has_parent_path()) std::filesystem::create_directories(target_.parent_path(), ec);
-  if (ec) throw io_error("create the folder of", target_, ec.value());
-  temporary_ = target_;
-  temporary_ += ".tmp." + std::to_string(::getpid());
-  errno = 0;
-  out_.open(temporary_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw io_error("write", target_, errno);
+DescriptorBuffer::DescriptorBuffer(int descriptor) : descriptor_(descriptor) {
+  setp(buffer_.data(), buffer_.data() + buffer_.size());
+}
+
+bool DescriptorBuffer::write_all(const char* data, std::size_t count) {
+  if (error_ != 0) return false;
+  while (count > 0) {
+    const ssize_t written = ::write(descriptor_, data, count);
+    if (written < 0 && errno == EINTR) continue;
+    if (written <= 0) {
+      error_ = written < 0 ? errno : EIO;
+      return false;
+    }
+    data += written;
+    count -= static_cast<std::size_t>(written);
+  }
+  return true;
+}
+
+bool DescriptorBuffer::drain() {
+  const bool ok = write_all(pbase(), static_cast<std::size_t>(pptr() - pbase()));
+  setp(buffer_.data(), buffer_.data() + buffer_.size());
+  return ok;
+}
+
+DescriptorBuffer::int_type DescriptorBuffer::overflow(int_type c) {
+  if (!drain()) return traits_type::eof();
+  if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+  *pptr() = traits_type::to_char_type(c);
+  pbump(1);
+  return c;
+}
+
+std::streamsize DescriptorBuffer::xsputn(const char* data, std::streamsize count) {
+  if (count <= epptr() - pptr()) {
+    traits_type::copy(pptr(), data, static_cast<std::size_t>(count));
+    pbump(static_cast<int>(count));
+    return count;
+  }
+  if (!drain() || !write_all(data, static_cast<std::size_t>(count))) return 0;
+  return count;
+}
+
+int DescriptorBuffer::sync() {
+  return drain() ? 0 : -1;
+}
+
+AtomicFile::AtomicFile(std::filesystem::path target)
+    : target_(file_to_replace(target)),
+      temporary_(temporary_beside(target_)),
+      descriptor_(open_for_writing(temporary_, target_)),
+      buffer_(descriptor_),
+      out_(&buffer_) {}
+
+void AtomicFile::close_descriptor() {
+  if (descriptor_ < 0) return;
+  const int descriptor = descriptor_;
+  descriptor_ = -1;
+  if (::close(descriptor) != 0) throw io_error("write", target_, errno);
 }
 
 AtomicFile::~AtomicFile() {
+  if (descriptor_ >= 0) ::close(descriptor_);
   if (committed_) return;
-  out_.close();
   std::error_code ec;
   std::filesystem::remove(temporary_, ec);
 }
 
 void AtomicFile::commit() {
-  errno = 0;
   out_.flush();
-  if (!out_) throw io_error("write", target_, errno);
-  out_.close();
-  if (!out_) throw io_error("write", target_, errno);
+  if (buffer_.error() != 0 || !out_) throw io_error("write", target_, buffer_.error());
+  close_descriptor();
   std::error_code ec;
   std::filesystem::rename(temporary_, target_, ec);
   if (ec) throw io_error("rename '" + temporary_.string() + "' to", target_, ec.value());

@@ -79,7 +79,8 @@ void unpack(const Plan& plan, const std::string& text, std::vector<JobOutcome>& 
     if (job.reference >= 0) {
       outcome.best_q_mean_steps = std::strtod(payload.c_str(), nullptr);
     } else {
-      LoadedRecord loaded = parse_record(plan.spaces[job.variant].fingerprint, job.run, payload);
+      LoadedRecord loaded = parse_record(plan.spaces[job.variant].fingerprint, job.run,
+                                         record_shape_of(plan.variants[job.variant]), payload);
       if (!loaded.record) throw std::logic_error("a rank sent an unusable record: " + loaded.problem);
       outcome.record = std::move(*loaded.record);
     }

@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 #include <atomic>
 #include <chrono>
 #include <exception>
@@ -112,7 +114,9 @@ std::vector<JobOutcome> execute_jobs(const Plan& plan, const RunnerOptions& opti
   const auto stopped = [&] { return halted.load() || (options.stop != nullptr && options.stop->load()); };
 
   world::Box2DWorld::prepare_for_threads();  // Box2D's lazily built contact table, before any worker starts
-#pragma omp parallel for schedule(dynamic, 1) num_threads(plan.result.threads)
+  // No more threads than jobs: results do not depend on the count, and idle threads cost their stacks.
+  const int threads = std::max(1, std::min(plan.result.threads, static_cast<int>(plan.jobs.size())));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t j = 0; j < plan.jobs.size(); ++j) {
     if (!mine(j) || stopped()) continue;
     const Job& job = plan.jobs[j];

@@ -145,7 +145,7 @@ void write_episodes(const ExperimentResult& result, const std::filesystem::path&
                                [](const VariantResult& v) { return v.scenario.output.episodes; });
   if (!any) return;
   core::AtomicFile file(out / "episodes.csv");
-  std::ofstream& stream = file.stream();
+  std::ostream& stream = file.stream();
   stream << "variant,run,episode,steps,time_s,return,collisions,restarts,reached_goal\n";
   for (const VariantResult& v : result.variants) {
     if (!v.scenario.output.episodes) continue;
@@ -220,6 +220,8 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
       out / "config.yaml",
       "# The effective scenario of this output, every default filled (cfq run can run it).\n" +
           scenario::to_yaml(scenarios));
+  // The folder is complete: another run may use it (it is refused without --resume or --force).
+  if (result.folder_lock) result.folder_lock->release();
 }
 
 std::string summary_table(const ExperimentResult& result) {

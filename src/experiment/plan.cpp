@@ -19,6 +19,11 @@ namespace cfq::experiment {
 namespace {
 
 int resolved_threads(const std::vector<scenario::Scenario>& variants, const RunnerOptions& options) {
+  // The limit the CLI and the scenario key apply, for every caller of the library (Python's cfq.run too).
+  if (options.threads < 0 || options.threads > scenario::max_threads) {
+    throw std::invalid_argument("threads must be in [0, " + std::to_string(scenario::max_threads) +
+                                "], got " + std::to_string(options.threads));
+  }
   int threads =
       options.threads > 0 ? options.threads : (variants.empty() ? 0 : variants.front().experiment.threads);
   if (threads <= 0) threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
@@ -90,9 +95,10 @@ void plan_runs(Plan& plan, int v, const RunnerOptions& options, PlanRole role, W
     if (!options.resume) std::filesystem::remove_all(s.runs_dir);
     std::filesystem::create_directories(s.runs_dir);
   }
+  const RecordShape shape = record_shape_of(variant);
   for (int r = 0; r < variant.experiment.runs; ++r) {
     const auto load = [&](const std::filesystem::path& file) {
-      LoadedRecord loaded = load_record(s.fingerprint, r, file);
+      LoadedRecord loaded = load_record(s.fingerprint, r, shape, file);
       if (!loaded.problem.empty())
         warn("run record '" + file.string() + "' is unusable (" + loaded.problem + "): run redone");
       return std::move(loaded.record);
@@ -163,12 +169,39 @@ void plan_best_q(Plan& plan, int v, const RunnerOptions& options, PlanRole role,
 
 }  // namespace
 
+RecordShape record_shape_of(const scenario::Scenario& variant) {
+  const scenario::ExperimentConfig& e = variant.experiment;
+  return record_shape(e.episodes, e.block, e.final_window, e.max_steps);
+}
+
+namespace {
+
+// A file written atomically is FILE.tmp.PID until it is complete (core::AtomicFile). Under the folder's lock,
+// one that is there is left by a run that was killed: removed, so that a resumed folder holds only outputs.
+void remove_stale_temporaries(const std::filesystem::path& out) {
+  std::error_code ec;
+  std::vector<std::filesystem::path> stale;
+  for (auto it = std::filesystem::recursive_directory_iterator(out, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const std::size_t at = name.rfind(".tmp.");
+    if (at == std::string::npos || at + 5 == name.size() || !it->is_regular_file(ec)) continue;
+    if (name.find_first_not_of("0123456789", at + 5) == std::string::npos) stale.push_back(it->path());
+  }
+  for (const std::filesystem::path& file : stale) std::filesystem::remove(file, ec);
+}
+
+}  // namespace
+
 Plan plan_experiment(const std::vector<scenario::Scenario>& variants, const RunnerOptions& options,
                      PlanRole role) {
-  // Results are never replaced silently (the README's third example used to replace the first's).
-  if (role == PlanRole::writer && !options.resume && !options.force && holds_results(options.out))
-    throw OutputExists(options.out);
   Plan plan;
+  if (role == PlanRole::writer) {
+    plan.result.folder_lock = std::make_shared<core::FolderLock>(options.out);
+    // Results are never replaced silently (the README's third example used to replace the first's).
+    if (!options.resume && !options.force && holds_results(options.out)) throw OutputExists(options.out);
+    remove_stale_temporaries(options.out);
+  }
   plan.variants = variants;
   plan.result.threads = resolved_threads(variants, options);
   // Warnings are said as they arise and kept in the result, by the writer only.

@@ -1,5 +1,7 @@
 #include "cfq/experiment/run_record.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -57,7 +59,58 @@ bool read_means(std::istream& in, EpisodeMeans& m) {
                            m.reached_goal);
 }
 
+// The part of the header the checksum covers with the body: a changed decision or block count is caught too.
+std::uint64_t record_checksum(long long decisions, std::size_t blocks, const std::string& body) {
+  return core::fnv1a(std::to_string(decisions) + ' ' + std::to_string(blocks) + '\n' + body);
+}
+
+std::string means_problem(const EpisodeMeans& m, long long expected_episodes, long long max_steps) {
+  if (m.episodes != expected_episodes)
+    return "it holds " + std::to_string(m.episodes) + " episodes where " + std::to_string(expected_episodes) +
+           " belong";
+  const bool finite = std::isfinite(m.steps) && std::isfinite(m.time) && std::isfinite(m.reward) &&
+                      std::isfinite(m.collisions) && std::isfinite(m.restarts) &&
+                      std::isfinite(m.reached_goal);
+  if (!finite) return "it holds a value that is not a finite number";
+  if (m.steps < 0.0 || m.steps > static_cast<double>(max_steps))
+    return "it holds a mean of steps outside [0, " + std::to_string(max_steps) + "] (the step cap)";
+  if (m.time < 0.0 || m.collisions < 0.0 || m.restarts < 0.0) return "it holds a negative time or count";
+  if (m.reached_goal < 0.0 || m.reached_goal > 1.0) return "it holds a share of goals outside [0, 1]";
+  return {};
+}
+
 }  // namespace
+
+RecordShape record_shape(long long episodes, int block, int final_window, long long max_steps) {
+  return {episodes, std::max(block, 1), final_window, max_steps};
+}
+
+std::string shape_problem(const RunRecord& record, const RecordShape& shape) {
+  const long long expected_blocks = (shape.episodes + shape.block - 1) / shape.block;
+  if (static_cast<long long>(record.blocks.size()) != expected_blocks)
+    return "it holds " + std::to_string(record.blocks.size()) + " blocks where " +
+           std::to_string(expected_blocks) + " belong";
+  long long previous_end = 0;
+  double steps = 0.0;
+  for (const BlockMeans& b : record.blocks) {
+    const long long end = std::min(previous_end + shape.block, shape.episodes);
+    if (b.end_episode != end)
+      return "a block ends at episode " + std::to_string(b.end_episode) + ", not at " + std::to_string(end);
+    if (std::string problem = means_problem(b.means, end - previous_end, shape.max_steps); !problem.empty())
+      return problem;
+    steps += b.means.steps * static_cast<double>(end - previous_end);
+    previous_end = end;
+  }
+  const long long final_episodes =
+      shape.episodes - std::max<long long>(0, shape.episodes - shape.final_window);
+  if (std::string problem = means_problem(record.final_window, final_episodes, shape.max_steps);
+      !problem.empty())
+    return "final window: " + problem;
+  // The means are of whole steps: they add up to the decisions up to rounding of 17 significant digits.
+  if (std::abs(steps - static_cast<double>(record.decisions)) > 0.5 + 1e-12 * steps)
+    return "its decisions do not add up to its blocks' steps";
+  return {};
+}
 
 std::string record_text(const RunRecord& record, std::uint64_t fingerprint, int run) {
   std::ostringstream body;
@@ -72,8 +125,8 @@ std::string record_text(const RunRecord& record, std::uint64_t fingerprint, int 
   body << '\n';
   const std::string text = body.str();
   std::ostringstream out;
-  out << "cfq-run 4 " << fingerprint << ' ' << run << ' ' << record.decisions << ' ' << record.blocks.size()
-      << ' ' << core::fnv1a(text) << '\n'
+  out << "cfq-run 5 " << fingerprint << ' ' << run << ' ' << record.decisions << ' ' << record.blocks.size()
+      << ' ' << record_checksum(record.decisions, record.blocks.size(), text) << '\n'
       << text;
   return out.str();
 }
@@ -83,19 +136,21 @@ void save_record(const RunRecord& record, std::uint64_t fingerprint, int run,
   core::write_file_atomically(file, record_text(record, fingerprint, run));
 }
 
-LoadedRecord load_record(std::uint64_t fingerprint, int run, const std::filesystem::path& file) {
+LoadedRecord load_record(std::uint64_t fingerprint, int run, const RecordShape& shape,
+                         const std::filesystem::path& file) {
   LoadedRecord loaded;
   const std::optional<std::string> bytes = core::read_record_file(file, max_record_bytes, loaded.problem);
   if (!bytes) return loaded;
   try {
-    return parse_record(fingerprint, run, *bytes);
+    return parse_record(fingerprint, run, shape, *bytes);
   } catch (const std::runtime_error&) {
     throw std::runtime_error("'" + file.string() +
                              "' was written with another configuration; run without --resume to start over");
   }
 }
 
-LoadedRecord parse_record(std::uint64_t fingerprint, int run, const std::string& bytes) {
+LoadedRecord parse_record(std::uint64_t fingerprint, int run, const RecordShape& shape,
+                          const std::string& bytes) {
   LoadedRecord loaded;
   const std::size_t header_end = bytes.find('\n');
   std::istringstream header(bytes.substr(0, header_end));
@@ -107,8 +162,8 @@ LoadedRecord parse_record(std::uint64_t fingerprint, int run, const std::string&
   long long blocks = 0;
   std::uint64_t checksum = 0;
   header >> magic >> version >> saved >> saved_run >> decisions >> blocks >> checksum;
-  if (!header || magic != "cfq-run" || version != 4 || header_end == std::string::npos) {
-    loaded.problem = "not a cfq run record (version 4)";
+  if (!header || magic != "cfq-run" || version != 5 || header_end == std::string::npos) {
+    loaded.problem = "not a cfq run record (version 5)";
     return loaded;
   }
   // A foreign record is the user's to keep or remove: refused, not redone.
@@ -119,7 +174,7 @@ LoadedRecord parse_record(std::uint64_t fingerprint, int run, const std::string&
     return loaded;
   }
   const std::string body = bytes.substr(header_end + 1);
-  if (core::fnv1a(body) != checksum) {
+  if (blocks < 0 || record_checksum(decisions, static_cast<std::size_t>(blocks), body) != checksum) {
     loaded.problem = "its content does not match its checksum (edited or corrupt)";
     return loaded;
   }
@@ -143,7 +198,8 @@ LoadedRecord parse_record(std::uint64_t fingerprint, int run, const std::string&
     loaded.problem = "it is truncated";
     return loaded;
   }
-  loaded.record = std::move(record);
+  loaded.problem = shape_problem(record, shape);
+  if (loaded.problem.empty()) loaded.record = std::move(record);
   return loaded;
 }
 

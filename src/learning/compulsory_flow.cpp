@@ -134,7 +134,7 @@ void CompulsoryFlow::update(int s, int a, bool collided, int s_next, double alph
 
 void CompulsoryFlow::save(const std::filesystem::path& file) const {
   core::AtomicFile out(file);
-  std::ofstream& stream = out.stream();
+  std::ostream& stream = out.stream();
   stream << "cfq-flow 2 " << lattice_tag_ << ' ' << n_min_ << ' ' << map_digest_ << '\n';
   stream.precision(17);
   for (int s = 0; s < num_states(); ++s) {

@@ -12,7 +12,7 @@ namespace cfq::learning {
 
 void save_table(const QTable& table, std::string_view kind, const std::filesystem::path& file) {
   core::AtomicFile out(file);
-  std::ofstream& stream = out.stream();
+  std::ostream& stream = out.stream();
   stream << "cfq-table 1 " << kind << ' ' << table.rows() << ' ' << table.cols() << '\n';
   stream.precision(17);
   for (Eigen::Index r = 0; r < table.rows(); ++r) {

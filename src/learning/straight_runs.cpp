@@ -53,7 +53,7 @@ void StraightRuns::observe(int s, int a, bool stopped, int s_next) {
 
 void StraightRuns::save(const std::filesystem::path& file) const {
   core::AtomicFile out(file);
-  std::ofstream& stream = out.stream();
+  std::ostream& stream = out.stream();
   const std::size_t states = num_actions_ == 0 ? 0 : runs_.size() / num_actions_;
   stream << "cfq-runs 1 " << states << ' ' << num_actions_ << '\n';
   for (std::size_t s = 0; s < states; ++s) {

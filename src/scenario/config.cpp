@@ -58,4 +58,41 @@ bool WorldConfig::has_clearance(const Vec2& p, double distance) const {
   return true;
 }
 
+std::vector<Rect> merged_rects(const Raster& raster) {
+  struct Run {
+    int col0, col1, row0;
+  };
+  std::vector<Rect> rects;
+  const auto close = [&](const Run& r, int row_end) {
+    const double res = raster.resolution;
+    rects.push_back({raster.origin.x() + r.col0 * res, raster.origin.y() + r.row0 * res,
+                     raster.origin.x() + r.col1 * res, raster.origin.y() + row_end * res});
+  };
+  std::vector<Run> open;  // the runs of the row below, by column: extended while a row repeats them
+  std::vector<Run> next;
+  for (int row = 0; row < raster.height; ++row) {
+    next.clear();
+    std::size_t below = 0;
+    const std::uint8_t* cells = raster.occupied.data() + static_cast<std::size_t>(row) * raster.width;
+    for (int col = 0; col < raster.width;) {
+      if (cells[col] == 0) {
+        ++col;
+        continue;
+      }
+      const int start = col;
+      while (col < raster.width && cells[col] != 0) ++col;
+      Run run{start, col, row};
+      // Both lists are sorted by column: the runs of the row below that start before this one are closed.
+      while (below < open.size() && open[below].col0 < start) close(open[below++], row);
+      if (below < open.size() && open[below].col0 == start && open[below].col1 == col)
+        run.row0 = open[below++].row0;
+      next.push_back(run);
+    }
+    while (below < open.size()) close(open[below++], row);
+    std::swap(open, next);
+  }
+  for (const Run& r : open) close(r, raster.height);
+  return rects;
+}
+
 }  // namespace cfq::scenario

@@ -1,9 +1,13 @@
 #include "cfq/scenario/image.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "cfq/core/checksum.hpp"
 #include "cfq/core/read_file.hpp"
 #include "cfq/scenario/pgm.hpp"
 
@@ -63,6 +67,55 @@ MapImage from_pgm(const std::filesystem::path& file, const std::string& bytes) {
   return image;
 }
 
+std::uint32_t big_endian(const std::string& bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (std::size_t k = 0; k < 4; ++k) v = (v << 8U) | static_cast<unsigned char>(bytes[at + k]);
+  return v;
+}
+
+std::uint32_t adler32(const char* data, std::size_t length) {
+  std::uint32_t a = 1, b = 0;
+  for (std::size_t i = 0; i < length; ++i) {
+    a = (a + static_cast<unsigned char>(data[i])) % 65521U;
+    b = (b + a) % 65521U;
+  }
+  return (b << 16U) | a;
+}
+
+// What stb_image does not check (it skips both): every chunk's CRC-32 and the Adler-32 of the image data, so
+// that a corrupt file is refused rather than loaded with changed pixels; and image data that is there at all
+// (an empty IDAT made stb_image pass a null pointer to memcpy). Throws std::runtime_error with the reason.
+void check_png_integrity(const std::string& bytes, long long width, long long height) {
+  std::size_t at = 8;
+  std::string image_data;
+  bool ended = false;
+  for (int chunk = 0; !ended; ++chunk) {
+    if (at + 12 > bytes.size()) throw std::runtime_error("it is truncated (no IEND chunk)");
+    const std::uint32_t length = big_endian(bytes, at);
+    if (length > bytes.size() - at - 12) throw std::runtime_error("a chunk runs past the end of the file");
+    const std::string type = bytes.substr(at + 4, 4);
+    if (chunk == 0 && type != "IHDR") throw std::runtime_error("its first chunk is not IHDR");
+    if (core::crc32(std::string_view(bytes).substr(at + 4, 4 + length)) != big_endian(bytes, at + 8 + length))
+      throw std::runtime_error("the CRC of its " + type + " chunk is wrong (the file is corrupt)");
+    if (type == "IDAT") image_data.append(bytes, at + 8, length);
+    ended = type == "IEND";
+    at += 12 + length;
+  }
+  if (image_data.size() < 6) throw std::runtime_error("it holds no image data (an empty IDAT)");
+  // The longest the inflated data can be (16-bit RGBA and a filter byte a row): what stb_image allocates.
+  const long long most = height * (1 + width * 8);
+  int inflated_length = 0;
+  const std::unique_ptr<char, void (*)(void*)> inflated(
+      stbi_zlib_decode_malloc_guesssize_headerflag(image_data.data(), static_cast<int>(image_data.size()),
+                                                   static_cast<int>(std::min<long long>(most, 1 << 30)),
+                                                   &inflated_length, 1),
+      stbi_image_free);
+  if (!inflated) throw std::runtime_error("its image data does not inflate (the file is corrupt)");
+  if (adler32(inflated.get(), static_cast<std::size_t>(inflated_length)) !=
+      big_endian(image_data, image_data.size() - 4))
+    throw std::runtime_error("the Adler-32 of its image data is wrong (the file is corrupt)");
+}
+
 MapImage from_png(const std::filesystem::path& file, const std::string& bytes) {
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int length = static_cast<int>(bytes.size());
@@ -72,6 +125,11 @@ MapImage from_png(const std::filesystem::path& file, const std::string& bytes) {
   if (stbi_info_from_memory(data, length, &width, &height, &channels) == 0)
     throw std::runtime_error("'" + file.string() + "' is not a valid PNG image: " + stbi_failure_reason());
   check_size(file, width, height);  // before decoding: the header alone says how much memory it takes
+  try {
+    check_png_integrity(bytes, width, height);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("'" + file.string() + "' is not a valid PNG image: " + e.what());
+  }
   const std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
       stbi_load_from_memory(data, length, &width, &height, &channels, 0), stbi_image_free);
   if (!pixels)

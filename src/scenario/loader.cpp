@@ -62,7 +62,8 @@ Circle as_circle(const Node& node, const std::string& path) {
   MapReader reader(node, path);
   Circle circle;
   circle.center = as_point(reader.required("center"), reader.child_path("center"));
-  circle.radius = as_number(reader.required("radius"), reader.child_path("radius"), positive);
+  circle.radius = as_number(reader.required("radius"), reader.child_path("radius"),
+                            Range{0.0, 2 * max_world_extent, true, false});
   reader.finish();
   return circle;
 }
@@ -199,10 +200,10 @@ std::vector<Patch> read_patches(const Node& node, const std::string& path, doubl
     if (const Node* mask = reader.optional("mask"))
       patch.mask = read_patch_mask(*mask, reader.child_path("mask"));
     patch.friction = reader.number("friction", floor_friction, non_negative);
-    patch.cost_rate = reader.number("cost_rate", patch.cost_rate, non_negative);
+    patch.cost_rate = reader.number("cost_rate", patch.cost_rate, reward_term);
     if (const Node* slip = reader.optional("slip"))
       patch.slip = as_number(*slip, reader.child_path("slip"), unit_interval);
-    patch.entry_cost = reader.number("entry_cost", patch.entry_cost, non_negative);
+    patch.entry_cost = reader.number("entry_cost", patch.entry_cost, reward_term);
     patch.reset_to_start = reader.boolean("reset_to_start", patch.reset_to_start);
     reader.finish();
     patches.push_back(std::move(patch));
@@ -335,6 +336,55 @@ DiscretisationConfig read_discretisation(const Node* node, const PhysicsConfig& 
   d.rest_speed = reader.number("rest_speed", d.rest_speed, Range{0, 1e308});
   reader.finish();
   return d;
+}
+
+// Box2D gets one box for every merged rectangle of a map's walls: counted before it is built, so that a map
+// of speckles (a checkerboard: one box per pixel) is refused at the check rather than exhausting memory.
+void check_wall_boxes(const Node& document, const Scenario& s) {
+  if (s.physics.backend != Backend::box2d) return;
+  long long boxes = static_cast<long long>(s.world.walls.size());
+  for (const Raster* raster : s.world.rasters()) {
+    if (raster != nullptr) boxes += static_cast<long long>(merged_rects(*raster).size());
+  }
+  if (boxes <= max_wall_boxes) return;
+  const Node* world = document.find("world");
+  const Node* map = world != nullptr ? world->find("map") : nullptr;
+  const Node* ascii = world != nullptr ? world->find("ascii") : nullptr;
+  const Node& where = map != nullptr     ? *map
+                      : ascii != nullptr ? *ascii
+                      : world != nullptr ? *world
+                                         : document;
+  const std::string key = map != nullptr ? "world.map" : ascii != nullptr ? "world.ascii" : "world";
+  fail(where, key,
+       "the walls make " + std::to_string(boxes) + " Box2D boxes (about " +
+           std::to_string(boxes * 800 / 1000000) + " MB), above the limit of " +
+           std::to_string(max_wall_boxes) +
+           ": the map is speckled (clean it, or coarsen its pixels), or use physics.backend: grid");
+}
+
+// The longest decision in physics steps, refused beyond max_physics_steps_per_decision where it is set: at
+// the interval that makes it long, else at physics.dt (a tiny dt with the default intervals).
+void check_decision_length(const Node& document, const Scenario& s) {
+  if (s.physics.backend != Backend::box2d) return;
+  const DiscretisationConfig& d = s.discretisation;
+  const bool fixed = d.hold == Hold::fixed;
+  const double longest = fixed ? d.interval : d.max_interval;
+  const double steps = longest / s.physics.dt;
+  if (steps <= static_cast<double>(max_physics_steps_per_decision)) return;
+  const char* interval_key = fixed ? "interval" : "max_interval";
+  const Node* discretisation = document.find("discretisation");
+  const Node* interval = discretisation != nullptr ? discretisation->find(interval_key) : nullptr;
+  const Node* physics = document.find("physics");
+  const Node* dt = physics != nullptr ? physics->find("dt") : nullptr;
+  const bool at_dt = interval == nullptr && dt != nullptr;
+  const Node& where = interval != nullptr ? *interval : at_dt ? *dt : document;
+  std::ostringstream message;
+  message << "a decision of up to " << longest << " s at physics.dt " << s.physics.dt << " s is " << steps
+          << " physics steps (about " << steps * 8 / (1024 * 1024)
+          << " MB of discount table and as many Box2D"
+          << " steps per decision), above the limit of " << max_physics_steps_per_decision << ": "
+          << (at_dt ? "raise physics.dt" : "lower it or raise physics.dt");
+  fail(where, at_dt ? "physics.dt" : std::string("discretisation.") + interval_key, message.str());
 }
 
 // A schedule; `paper` is the decay that `decay: auto` stretches over the run (none: auto is refused).
@@ -623,7 +673,10 @@ MacroStatesConfig read_macro_states(const Node* node, const std::string& base_fi
 
 }  // namespace
 
-Scenario parse_scenario(const Node& document) {
+namespace {
+
+// Every key of a document read and range-checked; what needs the lattice is checked by parse_scenario.
+Scenario parse_fields(const Node& document, std::optional<AsciiMap>& ascii) {
   MapReader top(document, "");
   Scenario s;
   s.source_file = document.where.file;
@@ -658,6 +711,8 @@ Scenario parse_scenario(const Node& document) {
     p.finish();
   }
   s.discretisation = read_discretisation(top.optional("discretisation"), s.physics);
+  check_decision_length(document, s);
+  check_wall_boxes(document, s);
   s.macro_states = read_macro_states(top.optional("macro_states"), s.source_file);
 
   if (const Node* goal = top.optional("goal")) {
@@ -695,9 +750,9 @@ Scenario parse_scenario(const Node& document) {
 
   if (const Node* reward = top.optional("reward")) {
     MapReader r(*reward, "reward");
-    s.reward.time_cost = r.number("time_cost", s.reward.time_cost, non_negative);
-    s.reward.collision_cost = r.number("collision_cost", s.reward.collision_cost, non_negative);
-    s.reward.goal_reward = r.number("goal_reward", s.reward.goal_reward, any_number);
+    s.reward.time_cost = r.number("time_cost", s.reward.time_cost, reward_term);
+    s.reward.collision_cost = r.number("collision_cost", s.reward.collision_cost, reward_term);
+    s.reward.goal_reward = r.number("goal_reward", s.reward.goal_reward, signed_reward_term);
     r.finish();
   }
   s.learning = read_learning(top.optional("learning"));
@@ -714,8 +769,16 @@ Scenario parse_scenario(const Node& document) {
   }
   (void)top.optional("variants");  // expanded before parsing
   top.finish();
+  ascii = std::move(world.ascii);
+  return s;
+}
 
-  check_against_lattice(s, document, world.ascii);
+}  // namespace
+
+Scenario parse_scenario(const Node& document) {
+  std::optional<AsciiMap> ascii;
+  Scenario s = parse_fields(document, ascii);
+  check_against_lattice(s, document, ascii);
   return s;
 }
 
@@ -873,6 +936,16 @@ std::vector<std::pair<Node, std::vector<SweepCoordinate>>> expanded_documents(
       Node name_node = *name;
       document.set("variant", name->where, name_node);
       documents.push_back(std::move(document));
+    }
+  }
+  // A bad value in the file is refused at its place even when an override replaces it: the file is the
+  // user's to mend, and `cfq check FILE` would refuse it too. Its sweep is checked point by point below.
+  if (!overrides.empty()) {
+    for (const Node& document : documents) {
+      Node unswept = document;
+      unswept.erase("sweep");
+      std::optional<AsciiMap> ascii;
+      (void)parse_fields(unswept, ascii);
     }
   }
   // Overrides first, so that --set can give a sweep too; the swept keys then take the sweep's values.

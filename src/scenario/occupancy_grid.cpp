@@ -49,7 +49,7 @@ OccupancyGrid load_ros_map(const Node& node, const std::string& key_path) {
   const Node& image_node = reader.required("image");
   const double resolution = as_number(reader.required("resolution"), "resolution", map_cell_size);
   const Node& origin_node = reader.required("origin");
-  const std::vector<double> origin = as_numbers(origin_node, "origin", 3);
+  const std::vector<double> origin = as_numbers(origin_node, "origin", 3, coordinate);
   if (origin[2] != 0.0) fail(origin_node.items[2], "origin[2]", "rotated maps (yaw != 0) are not supported");
   MapThresholds thresholds;
   thresholds.negate = reader.integer("negate", 0, Range{0, 1}) != 0;

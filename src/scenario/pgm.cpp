@@ -38,6 +38,12 @@ class Cursor {
 
   [[nodiscard]] std::size_t position() const { return pos_; }
 
+  // Nothing but white space and comments from here to the end.
+  [[nodiscard]] bool at_end() {
+    skip_space_and_comments();
+    return pos_ == bytes_.size();
+  }
+
  private:
   void skip_space_and_comments() {
     while (pos_ < bytes_.size()) {
@@ -62,6 +68,8 @@ GreyImage read_pgm(const std::filesystem::path& file) {
 }
 
 GreyImage parse_pgm(const std::string& bytes, const std::string& name) {
+  static const std::string trailing_data =
+      "more pixel data than its header's width x height (the header's size does not match the data)";
   if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '2' && bytes[1] != '5')) {
     throw std::runtime_error("'" + name + "' is not a PGM image (P2 or P5)");
   }
@@ -82,12 +90,17 @@ GreyImage parse_pgm(const std::string& bytes, const std::string& name) {
         if (v > image.max_value) throw std::runtime_error("pixel above max value");
         p = static_cast<std::uint16_t>(v);
       }
+      if (!cursor.at_end()) throw std::runtime_error(trailing_data);
       return image;
     }
     cursor.skip_single_space();
     const std::size_t bytes_per_pixel = image.max_value > 255 ? 2 : 1;
     const std::size_t start = cursor.position();
     if (bytes.size() < start + count * bytes_per_pixel) throw std::runtime_error("truncated pixel data");
+    // Raw pixels have no separators: bytes beyond width x height other than a final line break mean the
+    // header's size is wrong (an image read with one column too few came out sheared).
+    for (std::size_t k = start + count * bytes_per_pixel; k < bytes.size(); ++k)
+      if (!std::isspace(static_cast<unsigned char>(bytes[k]))) throw std::runtime_error(trailing_data);
     for (std::size_t i = 0; i < count; ++i) {
       const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(bytes[start + k]); };
       const unsigned v = bytes_per_pixel == 1 ? byte(i) : (byte(2 * i) << 8U) | byte(2 * i + 1);

@@ -120,12 +120,12 @@ std::vector<double> as_numbers(const Node& node, const std::string& path, std::s
 }
 
 Vec2 as_point(const Node& node, const std::string& path) {
-  const std::vector<double> v = as_numbers(node, path, 2);
+  const std::vector<double> v = as_numbers(node, path, 2, coordinate);
   return {v[0], v[1]};
 }
 
 Rect as_rect(const Node& node, const std::string& path) {
-  const std::vector<double> v = as_numbers(node, path, 4);
+  const std::vector<double> v = as_numbers(node, path, 4, coordinate);
   const Rect rect{v[0], v[1], v[2], v[3]};
   if (!(rect.xmax > rect.xmin) || !(rect.ymax > rect.ymin)) {
     fail(node, path, "expected [xmin, ymin, xmax, ymax] with xmax > xmin and ymax > ymin");

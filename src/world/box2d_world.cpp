@@ -15,49 +15,6 @@ Vec2 from_b2(const b2Vec2& v) {
   return {v.x, v.y};
 }
 
-// Occupied raster cells merged into rectangles: runs along each row, then runs of equal rows stacked.
-std::vector<scenario::Rect> merge_raster(const scenario::Raster& raster) {
-  struct Run {
-    int col0, col1, row0, row1;
-  };
-  std::vector<Run> open;
-  std::vector<Run> done;
-  for (int row = 0; row < raster.height; ++row) {
-    std::vector<Run> runs;
-    for (int col = 0; col < raster.width;) {
-      if (raster.occupied[static_cast<std::size_t>(row) * raster.width + col] == 0) {
-        ++col;
-        continue;
-      }
-      const int start = col;
-      while (col < raster.width && raster.occupied[static_cast<std::size_t>(row) * raster.width + col] != 0)
-        ++col;
-      runs.push_back({start, col, row, row + 1});
-    }
-    std::vector<Run> next;
-    for (Run run : runs) {
-      for (auto it = open.begin(); it != open.end(); ++it) {
-        if (it->col0 == run.col0 && it->col1 == run.col1) {
-          run.row0 = it->row0;
-          open.erase(it);
-          break;
-        }
-      }
-      next.push_back(run);
-    }
-    done.insert(done.end(), open.begin(), open.end());
-    open = std::move(next);
-  }
-  done.insert(done.end(), open.begin(), open.end());
-  std::vector<scenario::Rect> rects;
-  const double res = raster.resolution;
-  for (const Run& r : done) {
-    rects.push_back({raster.origin.x() + r.col0 * res, raster.origin.y() + r.row0 * res,
-                     raster.origin.x() + r.col1 * res, raster.origin.y() + r.row1 * res});
-  }
-  return rects;
-}
-
 void add_box(b2Body* body, const scenario::Rect& r) {
   if (r.width() <= 0.0 || r.height() <= 0.0) return;
   b2PolygonShape shape;
@@ -141,7 +98,7 @@ void Box2DWorld::build_walls() {
   const scenario::Rect& b = w.bounds;
   for (const scenario::Raster* raster : w.rasters()) {
     if (raster == nullptr) continue;
-    for (const scenario::Rect& r : merge_raster(*raster)) add_box(walls, r);
+    for (const scenario::Rect& r : scenario::merged_rects(*raster)) add_box(walls, r);
     if (!raster->outside_set) continue;
     // The bounds beyond the raster's extent are obstacles too (unknown space): a box for each side.
     const scenario::Rect e = raster->extent();

@@ -57,7 +57,10 @@ void StepBatch::resize(int count) {
 
 VectorEnvironment::VectorEnvironment(std::shared_ptr<const Layout> layout, int count, int threads)
     : layout_(std::move(layout)), ended_(static_cast<std::size_t>(std::max(count, 0)), 0) {
-  if (count < 1) throw std::invalid_argument("num_envs must be at least 1, got " + std::to_string(count));
+  if (count < 1 || count > max_vector_environments) {
+    throw std::invalid_argument("num_envs must be in [1, " + std::to_string(max_vector_environments) +
+                                "], got " + std::to_string(count));
+  }
   if (threads < 0 || threads > scenario::max_threads) {
     throw std::invalid_argument("threads must be in [0, " + std::to_string(scenario::max_threads) +
                                 "], got " + std::to_string(threads));

@@ -1,7 +1,10 @@
 // Outputs are written atomically, through a symbolic link to a regular file, and never over anything else.
 #include <catch2/catch.hpp>
 
+#include <sys/resource.h>
+
 #include <cerrno>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -54,4 +57,33 @@ TEST_CASE("an atomic write refuses a target that exists and is not a regular fil
 TEST_CASE("I/O errors name the path and the errno", "[core][io]") {
   const cfq::core::IoError full = cfq::core::io_error("write", "out/x.csv", ENOSPC);
   CHECK(std::string(full.what()) == "cannot write 'out/x.csv': No space left on device (ENOSPC)");
+}
+
+// A failed write is reported with its own errno however early it happened, not as "unknown error" when the
+// file is committed. A file-size limit stands in for a full disk here (EFBIG where a disk gives ENOSPC: the
+// same path through the code); SIGXFSZ is ignored so that the write fails instead of ending the process.
+TEST_CASE("an atomic write that fails part way reports the errno of the failure", "[core][io]") {
+  cfq::test::TempDir dir;
+  const auto file = dir.path() / "big.txt";
+  rlimit saved{};
+  REQUIRE(::getrlimit(RLIMIT_FSIZE, &saved) == 0);
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit limited = saved;
+  limited.rlim_cur = 100'000;
+  REQUIRE(::setrlimit(RLIMIT_FSIZE, &limited) == 0);
+  std::string message;
+  try {
+    cfq::core::AtomicFile out(file);
+    for (int line = 0; line < 100'000; ++line) out.stream() << "line " << line << " of a file too large\n";
+    out.commit();
+  } catch (const cfq::core::IoError& e) {
+    message = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous);
+  CHECK_THAT(message, Catch::Contains("cannot write '" + file.string() + "': File too large"));
+  CHECK_FALSE(std::filesystem::exists(file));
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path())) ++entries;
+  CHECK(entries == 0);
 }

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <thread>
 
+#include <unistd.h>
+
 #include "cfq/experiment/outputs.hpp"
 #include "cfq/experiment/runner.hpp"
 #include "cfq/scenario/loader.hpp"
@@ -83,6 +85,7 @@ TEST_CASE("an interrupted and resumed experiment ends byte-identical to an unint
     std::this_thread::yield();
   }
   worker.join();
+  first.folder_lock.reset();  // as the stopped process would have ended
   if (first.complete) {
     // The machine finished everything before the stop was seen: drop records by hand to resume from.
     WARN("the experiment completed before the stop; removing records instead");
@@ -360,4 +363,36 @@ TEST_CASE("the share of episodes that reach the goal is in the curves, the final
   char percent[16];
   std::snprintf(percent, sizeof percent, "%.0f%%", 100.0 * last_window / 40.0);
   CHECK(experiment::summary_table(result).find(percent) != std::string::npos);
+}
+
+TEST_CASE("a run on an output folder that another run holds is refused with the holder's pid",
+          "[experiment][runner]") {
+  test::TempDir dir;
+  const auto variants = small_experiment({"experiment.runs=1", "experiment.episodes=20"});
+  {
+    const core::FolderLock holder(dir.path() / "out");
+    CHECK_THROWS_AS(run(variants, dir.path() / "out", 1), core::FolderInUse);
+    CHECK_THROWS_WITH(
+        run(variants, dir.path() / "out", 1),
+        Catch::Contains("is in use by another cfq run (pid " + std::to_string(::getpid()) + ")"));
+    // Refused before anything was written: the folder holds the lock file only.
+    CHECK_FALSE(experiment::holds_results(dir.path() / "out"));
+  }
+  // The lock goes with its holder: a lock file left behind (as after kill -9) does not stop the next run.
+  CHECK(std::filesystem::exists(dir.path() / "out" / core::folder_lock_name));
+  CHECK(run(variants, dir.path() / "out", 1).complete);
+}
+
+TEST_CASE("a resumed run removes the temporary files a killed run left", "[experiment][runner]") {
+  test::TempDir dir;
+  const auto variants = small_experiment({"experiment.runs=2", "experiment.episodes=20"});
+  (void)run(variants, dir.path() / "out", 1);
+  const auto records = dir.path() / "out" / "runs" / "cfq-16";
+  std::ofstream(records / "run-00001.txt.tmp.4242") << "cfq-run 5 half";
+  std::ofstream(dir.path() / "out" / "curves.csv.tmp.17") << "half";
+  std::ofstream(dir.path() / "out" / "notes.tmp.txt") << "the user's";
+  CHECK(run(variants, dir.path() / "out", 1, true).complete);
+  CHECK_FALSE(std::filesystem::exists(records / "run-00001.txt.tmp.4242"));
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "out" / "curves.csv.tmp.17"));
+  CHECK(std::filesystem::exists(dir.path() / "out" / "notes.tmp.txt"));
 }

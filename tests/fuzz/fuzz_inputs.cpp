@@ -58,7 +58,8 @@ void read(std::uint8_t reader, const std::string& input) {
                                                 "goal: {rect: [0, 0, 0.5, 0.5]}\n"));
       break;
     case 4:
-      (void)cfq::experiment::load_record(0, 0, write("run-00000.txt", input));
+      (void)cfq::experiment::load_record(0, 0, cfq::experiment::record_shape(120, 25, 30, 1000),
+                                         write("run-00000.txt", input));
       break;
     default:
       (void)cfq::experiment::load_best_q_record(0, 0, write("best-q-00000.txt", input));

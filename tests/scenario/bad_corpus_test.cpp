@@ -83,6 +83,8 @@ const Expected corpus[] = {
     {"name_not_utf8.yaml", nullptr, 1, 7, "name", "is not valid UTF-8 (byte 1)"},
     {"name_too_long.yaml", nullptr, 1, 7, "name", "has 251 bytes, above the limit of 128"},
     {"value_with_newline.yaml", nullptr, 4, 17, "robot.radius", "expected a number, got 'x"},
+    // Line breaks to Unicode readers (U+2028 LINE SEPARATOR, U+0085 NEXT LINE) are escaped like \n.
+    {"value_with_line_separator.yaml", nullptr, 5, 11, "robot.radius", "expected a number, got 'x"},
     {"variant_includes_itself.yaml", nullptr, 5, 24, "variants[0].include", "include cycle"},
     {"include_directory.yaml", nullptr, 2, 10, "include", "not a regular file"},
     {"alias_recursive.yaml", nullptr, 4, 11, "learning[0][0][0][0][0][0][0][0][0][0]...",
@@ -98,6 +100,13 @@ const Expected corpus[] = {
     {"map_default_free_above_occupied.yaml", "support/map_default_free_above_occupied.yaml", 4, 18,
      "occupied_thresh", "free_thresh must not exceed occupied_thresh"},
     {"radius_tiny.yaml", nullptr, 4, 17, "robot.radius", "must be in [0.001, 10], got 1e-200"},
+    // A third probe (issue 22): inputs that passed the check and then aborted Box2D or ran out of memory.
+    {"wall_coordinate_huge.yaml", nullptr, 5, 23, "world.walls[0].rect[3]",
+     "must be in [-100000, 100000], got 3.5e38"},
+    {"dt_tiny.yaml", nullptr, 5, 7, "physics.dt", "is 1e+09 physics steps"},
+    {"max_interval_huge.yaml", nullptr, 5, 17, "discretisation.max_interval",
+     "above the limit of 10000: lower it or raise physics.dt"},
+    {"time_cost_huge.yaml", nullptr, 5, 14, "reward.time_cost", "must be in [0, 1e+12], got 1e308"},
 };
 
 }  // namespace
@@ -120,9 +129,24 @@ TEST_CASE("every malformed scenario reports its file, line, column and key path"
       CHECK(error.where().column == e.column);
       CHECK(error.key_path() == e.key_path);
       CHECK_THAT(error.message(), Catch::Contains(e.message));
-      // One line: the tool prints what() as it is.
-      CHECK(std::string(error.what()).find('\n') == std::string::npos);
+      // One line: the tool prints what() as it is, to terminals and to Unicode readers alike.
+      const std::string what = error.what();
+      CHECK(what.find('\n') == std::string::npos);
+      CHECK(what.find("\xe2\x80\xa8") == std::string::npos);
+      CHECK(what.find("\xc2\x85") == std::string::npos);
     }
+  }
+}
+
+TEST_CASE("line breaks to Unicode readers are escaped in the printed line", "[scenario][bad]") {
+  const auto file = cfq::test::source_dir() / "tests/data/bad/value_with_line_separator.yaml";
+  try {
+    (void)cfq::scenario::load_scenarios(file);
+    FAIL("no error");
+  } catch (const cfq::scenario::ScenarioError& error) {
+    CHECK_THAT(std::string(error.what()), Catch::EndsWith("got 'x\\u2028y\\u0085z'"));
+    CHECK(error.message() ==
+          "expected a number, got 'x\xe2\x80\xa8y\xc2\x85z'");  // the raw text kept for callers
   }
 }
 

@@ -11,6 +11,9 @@ using cfq::scenario::Hold;
 using cfq::scenario::LatticeKind;
 using cfq::scenario::load_scenarios;
 using cfq::scenario::MacroKind;
+using cfq::scenario::merged_rects;
+using cfq::scenario::Raster;
+using cfq::scenario::Rect;
 using cfq::scenario::Scenario;
 using cfq::scenario::ScenarioError;
 using cfq::scenario::Vec2;
@@ -314,6 +317,24 @@ TEST_CASE("set overrides are validated like the file's, with a located error", "
   CHECK_THROWS_AS(load_scenarios(file, {"name.sub=3"}), ScenarioError);
 }
 
+// `experiment.runs: many` with --runs 1 used to run, though `cfq check FILE` refuses the file.
+TEST_CASE("a bad value in the file is refused at its place even when an override replaces it",
+          "[scenario][loader]") {
+  cfq::test::TempDir dir;
+  const auto file = dir.write("runs.yaml", std::string(minimal) + "experiment:\n  runs: many\n");
+  try {
+    (void)load_scenarios(file, {"experiment.runs=1"});
+    FAIL("no error");
+  } catch (const ScenarioError& e) {
+    CHECK(e.where().file == file.string());
+    CHECK(e.key_path() == "experiment.runs");
+    CHECK_THAT(e.message(), Catch::Contains("expected an integer, got 'many'"));
+  }
+  // A good file takes the override as before.
+  const auto good = dir.write("good.yaml", std::string(minimal) + "experiment:\n  runs: 3\n");
+  CHECK(load_scenarios(good, {"experiment.runs=1"}).front().experiment.runs == 1);
+}
+
 TEST_CASE("an ascii map's first row is the top of the world", "[scenario][loader][ascii]") {
   cfq::test::TempDir dir;
   const auto file = dir.write("a.yaml", R"(name: ascii
@@ -460,4 +481,59 @@ TEST_CASE("a sweep's bad value is located at the sweep, with its key", "[scenari
   const auto unknown = dir.write("c.yaml", "name: c\n" + include + "sweep:\n  learning.gama: [0.9]\n");
   CHECK_THROWS_WITH(load_scenarios(unknown),
                     Catch::Contains("learning.gama: unknown key; did you mean 'gamma'?"));
+}
+
+TEST_CASE("a raster's set cells merge into disjoint rectangles that cover them exactly",
+          "[scenario][walls]") {
+  Raster raster;
+  raster.resolution = 0.5;
+  raster.width = 6;
+  raster.height = 4;
+  // From the bottom row: an L (a 2 x 3 block with a foot), a lone pixel, a checkerboard row.
+  raster.occupied = {1, 1, 1, 0, 0, 1,  //
+                     1, 1, 0, 0, 0, 0,  //
+                     1, 1, 0, 1, 0, 0,  //
+                     1, 0, 1, 0, 1, 0};
+  const std::vector<Rect> rects = merged_rects(raster);
+  // The L is two boxes (its foot and the block above), the lone pixels one each, the top row three.
+  CHECK(rects.size() == 2 + 2 + 3);
+  for (int row = 0; row < raster.height; ++row) {
+    for (int col = 0; col < raster.width; ++col) {
+      const Vec2 centre((col + 0.5) * 0.5, (row + 0.5) * 0.5);
+      int covering = 0;
+      for (const Rect& r : rects) covering += r.contains(centre) ? 1 : 0;
+      INFO("col " << col << ", row " << row);
+      CHECK(covering == raster.occupied[static_cast<std::size_t>(row * raster.width + col)]);
+    }
+  }
+}
+
+// A 4096 x 4096 map whose lower half was a one-pixel checkerboard took Box2D 3.3 GB, one box per pixel, and
+// ended in SIGSEGV; its boxes are counted at the check now.
+TEST_CASE("a speckled map that would make too many Box2D boxes is refused at world.map",
+          "[scenario][walls]") {
+  cfq::test::TempDir dir;
+  const int width = 800, height = 700;  // 280,000 black pixels on a checkerboard
+  std::string pixels(static_cast<std::size_t>(width) * height, '\xfe');
+  for (int row = 0; row < height; ++row)
+    for (int col = (row % 2); col < width; col += 2)
+      pixels[static_cast<std::size_t>(row) * width + col] = '\0';
+  dir.write("checker.pgm",
+            "P5\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n" + pixels);
+  dir.write("checker.yaml",
+            "image: checker.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+            "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const auto file = dir.write("s.yaml",
+                              "name: speckled\nworld: {map: checker.yaml, unknown: free}\n"
+                              "goal: {rect: [0, 0, 40, 35]}\ndiscretisation: {cells: [80, 70]}\n"
+                              "macro_states: {uniform: [1, 1]}\n");
+  try {
+    (void)load_scenarios(file);
+    FAIL("no error");
+  } catch (const ScenarioError& e) {
+    CHECK(e.key_path() == "world.map");
+    CHECK(e.where().line == 2);
+    CHECK_THAT(e.message(), Catch::Contains("the walls make 280000 Box2D boxes") &&
+                                Catch::Contains("above the limit of 250000"));
+  }
 }

@@ -2,8 +2,13 @@
 // masks.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
+#include "cfq/core/checksum.hpp"
+#include "cfq/scenario/image.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "cfq/scenario/occupancy_grid.hpp"
 #include "support/temp_dir.hpp"
@@ -156,4 +161,73 @@ TEST_CASE("a keepout mask's occupied pixels are walls; a speed mask's values mak
   CHECK_FALSE(patches[0].contains(Vec2(1.25, 1.25)));  // beyond the mask
   CHECK(patches[1].contains(Vec2(0.75, 0.75)));
   CHECK_FALSE(patches[1].contains(Vec2(1.25, 0.75)));
+}
+
+namespace {
+
+std::string file_bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void put_big_endian(std::string& bytes, std::size_t at, std::uint32_t v) {
+  for (int k = 3; k >= 0; --k, v >>= 8U)
+    bytes[at + static_cast<std::size_t>(k)] = static_cast<char>(v & 0xFFU);
+}
+
+// The offset of the first chunk of `type` (its length field).
+std::size_t chunk_at(const std::string& png, const std::string& type) {
+  const std::size_t at = png.find(type);
+  REQUIRE(at != std::string::npos);
+  return at - 4;
+}
+
+void fix_crc(std::string& png, std::size_t chunk) {
+  std::uint32_t length = 0;
+  for (int k = 0; k < 4; ++k) length = (length << 8U) | static_cast<unsigned char>(png[chunk + k]);
+  put_big_endian(png, chunk + 8 + length,
+                 cfq::core::crc32(std::string_view(png).substr(chunk + 4, 4 + length)));
+}
+
+}  // namespace
+
+// stb_image checks neither (a corrupt IDAT loaded with a changed pixel), and an empty IDAT made it pass a
+// null pointer to memcpy.
+TEST_CASE("a PNG whose CRC or Adler-32 is wrong, or whose image data is empty, is refused",
+          "[ros][map][png]") {
+  cfq::test::TempDir dir;
+  unsigned char grey[64];
+  for (int i = 0; i < 64; ++i) grey[i] = static_cast<unsigned char>(i % 2 == 0 ? 254 : 0);
+  REQUIRE(stbi_write_png((dir.path() / "good.png").c_str(), 8, 8, 1, grey, 8) != 0);
+  const std::string good = file_bytes(dir.path() / "good.png");
+  CHECK(read_map_image(dir.path() / "good.png").width == 8);
+  const std::size_t idat = chunk_at(good, "IDAT");
+  std::uint32_t length = 0;
+  for (int k = 0; k < 4; ++k) length = (length << 8U) | static_cast<unsigned char>(good[idat + k]);
+
+  std::string bad = good;
+  bad[idat + 8 + length / 2] = static_cast<char>(bad[idat + 8 + length / 2] ^ 0x10);
+  CHECK_THROWS_WITH(read_map_image(dir.write("crc.png", bad)),
+                    Catch::Contains("the CRC of its IDAT chunk is wrong"));
+
+  bad = good;  // the zlib stream's own trailer changed, the chunk's CRC made to match
+  bad[idat + 8 + length - 1] = static_cast<char>(bad[idat + 8 + length - 1] ^ 0x01);
+  fix_crc(bad, idat);
+  CHECK_THROWS_WITH(read_map_image(dir.write("adler.png", bad)),
+                    Catch::Contains("Adler-32 of its image data"));
+
+  bad = good.substr(0, idat + 4) + "IDAT" + good.substr(idat + 8 + length);  // the data gone, length 0
+  put_big_endian(bad, idat, 0);
+  fix_crc(bad, idat);
+  CHECK_THROWS_WITH(read_map_image(dir.write("empty.png", bad)), Catch::Contains("holds no image data"));
+}
+
+TEST_CASE("a PGM with more pixel data than its header says is refused, not read sheared", "[map][pgm]") {
+  cfq::test::TempDir dir;
+  std::string pixels(120 * 10, '\xfe');
+  CHECK(read_map_image(dir.write("right.pgm", "P5\n120 10\n255\n" + pixels + "\n")).width == 120);
+  CHECK_THROWS_WITH(read_map_image(dir.write("sheared.pgm", "P5\n119 10\n255\n" + pixels)),
+                    Catch::Contains("more pixel data than its header's width x height"));
+  CHECK_THROWS_WITH(read_map_image(dir.write("extra.pgm", "P2\n2 1\n255\n0 255 128\n")),
+                    Catch::Contains("more pixel data"));
 }

@@ -19,6 +19,16 @@ namespace cfq::core {
   return fnv1a_continue(0xCBF29CE484222325ULL, text);
 }
 
+// CRC-32 (ISO 3309, as PNG chunks carry it) of `text`.
+[[nodiscard]] constexpr std::uint32_t crc32(std::string_view text) {
+  std::uint32_t c = 0xFFFFFFFFU;
+  for (const char ch : text) {
+    c ^= static_cast<unsigned char>(ch);
+    for (int k = 0; k < 8; ++k) c = (c & 1U) != 0 ? 0xEDB88320U ^ (c >> 1U) : c >> 1U;
+  }
+  return c ^ 0xFFFFFFFFU;
+}
+
 // A hash as 16 hex digits: the folder names of caches and Best-Q references, the digests in fingerprints.
 [[nodiscard]] inline std::string hex(std::uint64_t hash) {
   char text[17];

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cfq/discretisation/macro_states.hpp"
+#include "cfq/experiment/run_record.hpp"
 #include "cfq/experiment/runner.hpp"
 #include "cfq/learning/compulsory_flow.hpp"
 #include "cfq/world/layout.hpp"
@@ -50,6 +51,9 @@ struct Plan {
   ExperimentResult result;  // every variant with the runs already on disk; threads
   Progress progress;        // totals, and what the runs on disk count for
 };
+
+// What a run record of `variant` must hold (run_record.hpp): its episodes, blocks, final window and step cap.
+[[nodiscard]] RecordShape record_shape_of(const scenario::Scenario& variant);
 
 // Who plans: the writer prepares the folders (refuses an output that holds results without resume or force,
 // removes stale records unless resuming, writes the flow maps) and says the warnings; a reader (another MPI

@@ -86,13 +86,31 @@ struct LoadedRecord {
   std::string problem;
 };
 
-// Records are text: a header `cfq-run 4 FINGERPRINT RUN DECISIONS BLOCKS CHECKSUM` (FNV-1a of the body), then
-// one line per block and the final window. A record of another run index (files swapped or copied) is
-// unusable. Throws std::runtime_error when the fingerprint differs (the record belongs to another
-// configuration: refused, never overwritten silently).
-[[nodiscard]] LoadedRecord load_record(std::uint64_t fingerprint, int run, const std::filesystem::path& file);
+// What a run of the experiment must have recorded: a record is checked against it, so that a record whose
+// checksum holds but whose content is not of this experiment (blocks removed and the checksum recomputed, a
+// value out of range) is redone rather than read past its end or averaged into the results.
+struct RecordShape {
+  long long episodes = 0;
+  int block = 1;
+  int final_window = 0;
+  long long max_steps = 0;  // the step cap of one episode
+};
+[[nodiscard]] RecordShape record_shape(long long episodes, int block, int final_window, long long max_steps);
+
+// The problem with `record` for an experiment of `shape`, empty when there is none: the block count and
+// each block's episodes, the final window's episodes, every mean finite and in its range (steps within the
+// cap, shares within [0, 1], counts not negative), and the decisions equal to the steps the blocks add up to.
+[[nodiscard]] std::string shape_problem(const RunRecord& record, const RecordShape& shape);
+
+// Records are text: a header `cfq-run 5 FINGERPRINT RUN DECISIONS BLOCKS CHECKSUM` (FNV-1a of the decisions,
+// the block count and the body), then one line per block and the final window. A record of another run index
+// (files swapped or copied) or not of the shape is unusable. Throws std::runtime_error when the fingerprint
+// differs (the record belongs to another configuration: refused, never overwritten silently).
+[[nodiscard]] LoadedRecord load_record(std::uint64_t fingerprint, int run, const RecordShape& shape,
+                                       const std::filesystem::path& file);
 // The same from the record's text (as record_text made it; also how MPI ranks send their runs); throws
 // std::runtime_error("written with another configuration") on a foreign fingerprint.
-[[nodiscard]] LoadedRecord parse_record(std::uint64_t fingerprint, int run, const std::string& text);
+[[nodiscard]] LoadedRecord parse_record(std::uint64_t fingerprint, int run, const RecordShape& shape,
+                                        const std::string& text);
 
 }  // namespace cfq::experiment

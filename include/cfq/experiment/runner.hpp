@@ -6,10 +6,12 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <vector>
 
+#include "cfq/core/folder_lock.hpp"
 #include "cfq/experiment/run_record.hpp"
 #include "cfq/learning/learner.hpp"
 #include "cfq/scenario/config.hpp"
@@ -70,6 +72,10 @@ struct ExperimentResult {
   int runs_resumed = 0;
   std::vector<std::string> warnings;  // what a user should know: macro-states that violate C1-C3, run records
                                       // that were unusable and redone
+  // Held from the plan until write_outputs has written the outputs, or until the result (and every copy) is
+  // gone: no other run starts on the output folder in between (core::FolderLock). Empty on an MPI rank that
+  // does not write.
+  std::shared_ptr<core::FolderLock> folder_lock;
 };
 
 // The seed of run `run` of a variant.
@@ -86,7 +92,8 @@ struct ExperimentResult {
 // True when `out` holds the results of an experiment: curves.csv, summary.json or run records.
 [[nodiscard]] bool holds_results(const std::filesystem::path& out);
 
-// Throws OutputExists when `out` holds results and neither `resume` nor `force` is set.
+// Throws core::FolderInUse when another process runs on `out`, OutputExists when `out` holds results and
+// neither `resume` nor `force` is set.
 [[nodiscard]] ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
                                               const RunnerOptions& options);
 

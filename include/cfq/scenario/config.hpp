@@ -44,6 +44,14 @@ struct Raster {
   }
 };
 
+// The set cells of a raster merged into rectangles (runs along each row, runs of equal rows stacked), in time
+// linear in the pixels: the boxes Box2D gets for a map's walls.
+[[nodiscard]] std::vector<Rect> merged_rects(const Raster& raster);
+// The most wall boxes a Box2D world is built with: 4.2 million (a 4096 x 4096 map whose lower half is a
+// one-pixel checkerboard) took 3.3 GB, about 800 bytes a box; 250,000 take about 200 MB. Real floors stay far
+// below (docs/reliability.md).
+inline constexpr long long max_wall_boxes = 250'000;
+
 // The pixels of a Nav2 costmap filter mask whose OccupancyGrid value lies in [low, high].
 struct PatchMask {
   std::string file;  // the mask's map YAML, absolute

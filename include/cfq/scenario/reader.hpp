@@ -41,6 +41,19 @@ inline constexpr Range robot_radius_range{1e-3, 10.0};  // m
 inline constexpr Range robot_mass_range{1e-3, 1e6};     // kg
 inline constexpr Range robot_speed_range{1e-3, 100.0};  // m/s
 inline constexpr double max_world_extent = 1e5;         // m, each side of the bounds
+// Every coordinate, m: Box2D keeps positions as floats, whose spacing at 1e5 m is 0.008 m, just below the
+// thinnest wall it holds (0.01 m); farther out walls and the robot degenerate (Box2D asserts at 3.5e38).
+inline constexpr Range coordinate{-max_world_extent, max_world_extent};
+// A reward term: time_cost per second, collision_cost, goal_reward, a patch's cost_rate and entry_cost. An
+// episode adds up at most experiment.max_steps (<= 1e12) decisions of at most max_physics_steps_per_decision
+// physics steps, so a return stays below 1e12 * 1e12 * 1e4 * dt, far from overflow, and the learners' tables
+// hold finite values that print and read back (1e308 made them infinite).
+inline constexpr double max_reward_term = 1e12;
+inline constexpr Range reward_term{0.0, max_reward_term, false, false};
+inline constexpr Range signed_reward_term{-max_reward_term, max_reward_term, false, false};
+// The physics steps one decision may take on Box2D (its discount table holds one entry per step, and each is
+// a Box2D step, about a microsecond): at the default dt of 1/60 s, decisions of up to 166 s.
+inline constexpr long long max_physics_steps_per_decision = 10'000;
 
 [[noreturn]] void fail(const Node& node, const std::string& path, const std::string& message);
 

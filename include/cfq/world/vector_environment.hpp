@@ -37,9 +37,14 @@ struct StepBatch {
   void resize(int count);
 };
 
+// The most environments one VectorEnvironment holds: 10,000 grid worlds took 3.6 GB (0.36 MB each, their
+// per-environment copies of the lattice's tables), so 4,096 stay within the lattice's own budget of about
+// 1.5 GB (scenario/config.hpp). 100,000 ended in MemoryError after 35 s.
+inline constexpr int max_vector_environments = 4096;
+
 class VectorEnvironment {
  public:
-  // `threads` 0 = all cores; at most scenario::max_threads.
+  // `threads` 0 = all cores; at most scenario::max_threads. `count` at most max_vector_environments.
   VectorEnvironment(std::shared_ptr<const Layout> layout, int count, int threads = 0);
 
   [[nodiscard]] int count() const { return static_cast<int>(environments_.size()); }

@@ -1,0 +1,103 @@
+#include "cfq/experiment/run_record.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+using namespace cfq::experiment;
+
+namespace {
+
+constexpr std::uint64_t fingerprint = 42;
+const RecordShape shape = record_shape(120, 25, 30, 1000);
+
+// A run of 120 episodes of 10, 11, ... steps, as the runner records it.
+RunRecord recorded() {
+  RunRecorder recorder(shape.episodes, shape.block, shape.final_window);
+  for (long long e = 0; e < shape.episodes; ++e)
+    recorder.add(10 + e, 0.1 * (10 + e), -(10.0 + e), e % 3, 0, true);
+  return recorder.finish();
+}
+
+LoadedRecord reparse(const RunRecord& record) {
+  return parse_record(fingerprint, 0, shape, record_text(record, fingerprint, 0));
+}
+
+}  // namespace
+
+TEST_CASE("a run record reads back as it was written", "[experiment][run_record]") {
+  const RunRecord record = recorded();
+  REQUIRE(record.blocks.size() == 5);
+  CHECK(record.blocks.back().end_episode == 120);
+  CHECK(record.blocks.back().means.episodes == 20);
+  const LoadedRecord loaded = reparse(record);
+  REQUIRE(loaded.problem.empty());
+  REQUIRE(loaded.record);
+  CHECK(loaded.record->decisions == record.decisions);
+  CHECK(loaded.record->blocks.back().means.steps == record.blocks.back().means.steps);
+  CHECK(loaded.record->final_window.episodes == 30);
+}
+
+// Each record below has a checksum that holds (record_text computes it): only its content says it is wrong.
+TEST_CASE("a record with a consistent checksum but not of the experiment is unusable",
+          "[experiment][run_record]") {
+  RunRecord record = recorded();
+  SECTION("a block removed") {
+    record.blocks.pop_back();
+    CHECK_THAT(reparse(record).problem, Catch::Contains("holds 4 blocks where 5 belong"));
+  }
+  SECTION("a block that ends elsewhere") {
+    record.blocks[1].end_episode = 49;
+    CHECK_THAT(reparse(record).problem, Catch::Contains("a block ends at episode 49, not at 50"));
+  }
+  SECTION("a block of another size") {
+    record.blocks[4].means.episodes = 25;
+    CHECK_THAT(reparse(record).problem, Catch::Contains("holds 25 episodes where 20 belong"));
+  }
+  // "nan" and "inf" are no numbers to the reader: the record ends there.
+  SECTION("a NaN") {
+    record.blocks[2].means.reward = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THAT(reparse(record).problem, Catch::Contains("truncated"));
+  }
+  SECTION("an infinite time") {
+    record.final_window.time = std::numeric_limits<double>::infinity();
+    CHECK_THAT(reparse(record).problem, Catch::Contains("truncated"));
+  }
+  SECTION("a mean beyond any step count") {
+    record.blocks[3].means.steps = -2.49e109;
+    CHECK_THAT(reparse(record).problem, Catch::Contains("steps outside [0, 1000]"));
+  }
+  SECTION("steps beyond the cap") {
+    record.blocks[0].means.steps = 2.49e109;
+    CHECK_THAT(reparse(record).problem, Catch::Contains("steps outside [0, 1000]"));
+  }
+  SECTION("a share of goals above one") {
+    record.blocks[0].means.reached_goal = 1.5;
+    CHECK_THAT(reparse(record).problem, Catch::Contains("outside [0, 1]"));
+  }
+  SECTION("a final window of another length") {
+    record.final_window.episodes = 29;
+    CHECK_THAT(reparse(record).problem, Catch::Contains("final window"));
+  }
+  SECTION("decisions that are not the blocks' steps") {
+    record.decisions += 1;
+    CHECK_THAT(reparse(record).problem, Catch::Contains("decisions do not add up"));
+  }
+  CHECK_FALSE(reparse(record).record);
+}
+
+TEST_CASE("the decision count in the header is under the checksum", "[experiment][run_record]") {
+  const RunRecord record = recorded();
+  std::string text = record_text(record, fingerprint, 0);
+  std::ostringstream decisions, changed;
+  decisions << ' ' << record.decisions << ' ';
+  changed << ' ' << record.decisions + 7 << ' ';
+  const std::size_t at = text.find(decisions.str());
+  REQUIRE(at != std::string::npos);
+  text.replace(at, decisions.str().size(), changed.str());
+  const LoadedRecord loaded = parse_record(fingerprint, 0, shape, text);
+  CHECK_FALSE(loaded.record);
+  CHECK_THAT(loaded.problem, Catch::Contains("checksum"));
+}

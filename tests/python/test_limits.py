@@ -1,0 +1,66 @@
+"""Python objects under threads, and the limits the CLI applies, in Python too (issue 22, item 12)."""
+
+import threading
+
+import numpy as np
+import pytest
+
+import cfq
+from conftest import HOUSE
+
+
+def _hammer(step, threads, steps):
+    errors = []
+
+    def worker():
+        try:
+            for _ in range(steps):
+                step()
+        except Exception as error:  # noqa: BLE001 - any error is reported by the test
+            errors.append(error)
+
+    pool = [threading.Thread(target=worker) for _ in range(threads)]
+    for t in pool:
+        t.start()
+    for t in pool:
+        t.join()
+    return errors
+
+
+def test_one_box2d_env_stepped_from_eight_threads_takes_turns():
+    # Aborted or segfaulted in 8 of 10 runs in Box2D's stack allocator before calls took turns.
+    env = cfq.make_env(HOUSE)
+    env.reset(seed=3)
+    world = env._world  # the C++ world: no Python-side reset bookkeeping in the way
+    errors = _hammer(lambda: world.step(1), threads=8, steps=300)
+    assert errors == []
+    # The world is still a world: its position lies in the map.
+    position = world.step(0)[0]
+    assert 0.0 <= position[0] <= 10.0 and 0.0 <= position[1] <= 10.0
+
+
+def test_one_vector_env_stepped_from_four_threads_takes_turns():
+    envs = cfq.make_vec_env(HOUSE, 4, threads=2)
+    envs.reset(seed=5)
+    actions = np.ones(4, dtype=np.int64)
+    errors = _hammer(lambda: envs._world.step(actions), threads=4, steps=200)
+    assert errors == []
+    observations = envs._world.step(actions)[0]
+    assert observations.shape == (4, 4) and np.isfinite(observations).all()
+
+
+def test_run_refuses_more_threads_than_the_cli():
+    with pytest.raises(ValueError, match=r"threads must be in \[0, 1024\], got 2000"):
+        cfq.run(str(HOUSE), runs=1, episodes=1, threads=2000)
+
+
+def test_vector_env_count_has_a_named_limit():
+    with pytest.raises(ValueError, match=r"num_envs must be in \[1, 4096\], got 4097"):
+        cfq.make_vec_env(HOUSE, 4097, overrides={"physics.backend": "grid"})
+
+
+def test_macro_state_of_a_cell_outside_the_lattice_is_an_index_error():
+    env = cfq.make_env(HOUSE)
+    with pytest.raises(IndexError, match="is not a cell of the lattice, which has 10000"):
+        env._world.macro_state_of(10**9)
+    assert env._world.macro_state_of(-1) == -1
