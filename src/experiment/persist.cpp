@@ -1,8 +1,13 @@
 #include "cfq/experiment/persist.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <sstream>
+#include <vector>
 
 #include "cfq/core/atomic_file.hpp"
+#include "cfq/core/checksum.hpp"
+#include "cfq/core/read_file.hpp"
 #include "cfq/experiment/best_q_record.hpp"
 #include "cfq/experiment/outputs.hpp"
 #include "cfq/experiment/recording_environment.hpp"
@@ -57,6 +62,84 @@ void copy_first_run(const std::filesystem::path& from, const std::filesystem::pa
   }
 }
 
+namespace {
+
+// The first run's side outputs under `out`, relative to it, in a fixed order.
+std::vector<std::filesystem::path> first_run_files(const std::filesystem::path& out,
+                                                   const std::string& name) {
+  std::vector<std::filesystem::path> files;
+  std::error_code ec;
+  const std::filesystem::path tables = out / "tables" / name;
+  for (auto it = std::filesystem::recursive_directory_iterator(tables, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    if (it->is_regular_file(ec) && it->path().filename().string().find(".tmp.") == std::string::npos)
+      files.push_back(std::filesystem::relative(it->path(), out));
+  }
+  std::sort(files.begin(), files.end());
+  for (const std::filesystem::path& part :
+       {std::filesystem::path("maps") / (name + ".csv"), std::filesystem::path("traces") / (name + ".csv")}) {
+    if (std::filesystem::is_regular_file(out / part, ec)) files.push_back(part);
+  }
+  return files;
+}
+
+// Side outputs are tables, maps and traces of one run: a few hundred MB on the largest floors.
+constexpr long long max_side_output_bytes = 4LL * 1024 * 1024 * 1024;
+
+std::string digest_line(const std::filesystem::path& out, const std::filesystem::path& part) {
+  const std::string bytes = core::read_regular_file(out / part, max_side_output_bytes);
+  return std::to_string(bytes.size()) + ' ' + core::hex(core::fnv1a(bytes)) + ' ' + part.generic_string();
+}
+
+std::string quoted(const std::filesystem::path& file) {
+  std::string text(1, '\'');
+  text += file.string();
+  text += '\'';
+  return text;
+}
+
+std::filesystem::path manifest_file(const std::filesystem::path& runs_dir) {
+  return runs_dir / "first-run.txt";
+}
+
+}  // namespace
+
+void write_first_run_manifest(const std::filesystem::path& out, const std::string& name,
+                              const std::filesystem::path& runs_dir) {
+  std::string text = "cfq-first-run 1\n";
+  for (const std::filesystem::path& part : first_run_files(out, name)) text += digest_line(out, part) + '\n';
+  core::write_file_atomically(manifest_file(runs_dir), text);
+}
+
+std::string first_run_problem(const std::filesystem::path& out, const std::string& name,
+                              const std::filesystem::path& runs_dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(manifest_file(runs_dir), ec))
+    return "its side outputs have no manifest";
+  std::istringstream manifest(core::read_regular_file(manifest_file(runs_dir), 64LL * 1024 * 1024));
+  std::string line;
+  std::getline(manifest, line);
+  if (line != "cfq-first-run 1") return "its side outputs' manifest is not one";
+  std::vector<std::string> listed;
+  while (std::getline(manifest, line)) listed.push_back(line);
+  const std::vector<std::filesystem::path> present = first_run_files(out, name);
+  std::vector<std::string> expected_parts, present_parts;
+  for (const std::string& entry : listed) {
+    const std::size_t space = entry.find(' ', entry.find(' ') + 1);
+    expected_parts.push_back(space == std::string::npos ? entry : entry.substr(space + 1));
+  }
+  for (const std::filesystem::path& part : present) present_parts.push_back(part.generic_string());
+  for (const std::string& part : expected_parts) {
+    if (std::find(present_parts.begin(), present_parts.end(), part) == present_parts.end())
+      return quoted(out / part) + " is missing";
+  }
+  for (std::size_t i = 0; i < listed.size(); ++i) {
+    if (digest_line(out, expected_parts[i]) != listed[i])
+      return quoted(out / expected_parts[i]) + " was changed";
+  }
+  return {};
+}
+
 void persist_first_run(learning::Agent& agent, const scenario::Scenario& variant, const VariantSpace& space,
                        const std::filesystem::path& out) {
   const std::string name = file_name(variant.variant);
@@ -77,6 +160,7 @@ void persist_first_run(learning::Agent& agent, const scenario::Scenario& variant
   core::Random random(core::derive_seed(variant.seed, variant.variant + "/trace", 0));
   for (int e = 0; e < sample_trajectories; ++e) (void)agent.greedy_episode(recording, random);
   recording.write_csv(out / "traces" / (name + ".csv"), *space.macro_states);
+  write_first_run_manifest(out, name, space.runs_dir);
   if (!space.cache_dir.empty()) copy_first_run(out, space.cache_dir / "first-run", name);
 }
 

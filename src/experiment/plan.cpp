@@ -104,6 +104,15 @@ void plan_runs(Plan& plan, int v, const RunnerOptions& options, PlanRole role, W
       return std::move(loaded.record);
     };
     std::optional<RunRecord> record = load(s.runs_dir / numbered("run", r));
+    if (record && r == 0) {
+      // The first run's tables, maps and traces are outputs too: edited or deleted, the run is redone.
+      if (const std::string problem = first_run_problem(options.out, file_name(variant.variant), s.runs_dir);
+          !problem.empty()) {
+        warn("run record '" + (s.runs_dir / numbered("run", r)).string() + "' is of the first run, and " +
+             problem + ": run redone");
+        record.reset();
+      }
+    }
     if (record && variant.output.episodes && !std::filesystem::exists(episodes_file(s.runs_dir, r))) {
       warn("run record '" + (s.runs_dir / numbered("run", r)).string() +
            "' has no episodes file (output.episodes): run redone");
@@ -114,7 +123,10 @@ void plan_runs(Plan& plan, int v, const RunnerOptions& options, PlanRole role, W
       record = load(s.cache_dir / numbered("run", r));
       if (record && role == PlanRole::writer) {
         save_record(*record, s.fingerprint, r, s.runs_dir / numbered("run", r));
-        if (r == 0) copy_first_run(s.cache_dir / "first-run", options.out, file_name(variant.variant));
+        if (r == 0) {
+          copy_first_run(s.cache_dir / "first-run", options.out, file_name(variant.variant));
+          write_first_run_manifest(options.out, file_name(variant.variant), s.runs_dir);
+        }
       }
     }
     if (record) {

@@ -396,3 +396,31 @@ TEST_CASE("a resumed run removes the temporary files a killed run left", "[exper
   CHECK_FALSE(std::filesystem::exists(dir.path() / "out" / "curves.csv.tmp.17"));
   CHECK(std::filesystem::exists(dir.path() / "out" / "notes.tmp.txt"));
 }
+
+TEST_CASE("a resumed run redoes the first run when its tables, maps or traces were edited or deleted",
+          "[experiment][runner]") {
+  test::TempDir dir;
+  const auto variants = small_experiment({"experiment.runs=2", "experiment.episodes=40"});
+  const auto out = dir.path() / "out";
+  (void)run(variants, out, 1);
+  std::string variant;
+  for (const auto& entry : std::filesystem::directory_iterator(out / "tables")) {
+    if (std::filesystem::exists(out / "traces" / (entry.path().filename().string() + ".csv"))) {
+      variant = entry.path().filename().string();
+      break;
+    }
+  }
+  REQUIRE_FALSE(variant.empty());
+  const std::string trace = read(out / "traces" / (variant + ".csv"));
+  const std::string table = read(out / "tables" / variant / "q.txt");
+  std::filesystem::remove(out / "traces" / (variant + ".csv"));
+  std::ofstream(out / "tables" / variant / "q.txt", std::ios::app) << "0\n";
+  const experiment::ExperimentResult resumed = run(variants, out, 1, true);
+  REQUIRE(resumed.warnings.size() == 1);
+  CHECK_THAT(resumed.warnings[0], Catch::Contains("is of the first run") && Catch::Contains("run redone"));
+  CHECK(resumed.runs_resumed == static_cast<int>(variants.size()) * 2 - 1);
+  CHECK(read(out / "traces" / (variant + ".csv")) == trace);
+  CHECK(read(out / "tables" / variant / "q.txt") == table);
+  // Now as written: a second resume keeps every run.
+  CHECK(run(variants, out, 1, true).warnings.empty());
+}

@@ -37,4 +37,12 @@ void persist_first_run(learning::Agent& agent, const scenario::Scenario& variant
 void copy_first_run(const std::filesystem::path& from, const std::filesystem::path& to,
                     const std::string& name);
 
+// The side outputs of the first run as they were written: runs/VARIANT/first-run.txt lists each file under
+// OUT with its size and FNV-1a, so that --resume finds an edited or deleted table, map or trace.
+void write_first_run_manifest(const std::filesystem::path& out, const std::string& name,
+                              const std::filesystem::path& runs_dir);
+// What is wrong with the first run's side outputs against the manifest; empty when they are as written.
+[[nodiscard]] std::string first_run_problem(const std::filesystem::path& out, const std::string& name,
+                                            const std::filesystem::path& runs_dir);
+
 }  // namespace cfq::experiment
