@@ -59,11 +59,6 @@ bool read_means(std::istream& in, EpisodeMeans& m) {
                            m.reached_goal);
 }
 
-// The part of the header the checksum covers with the body: a changed decision or block count is caught too.
-std::uint64_t record_checksum(long long decisions, std::size_t blocks, const std::string& body) {
-  return core::fnv1a(std::to_string(decisions) + ' ' + std::to_string(blocks) + '\n' + body);
-}
-
 std::string means_problem(const EpisodeMeans& m, long long expected_episodes, long long max_steps) {
   if (m.episodes != expected_episodes)
     return "it holds " + std::to_string(m.episodes) + " episodes where " + std::to_string(expected_episodes) +
@@ -80,6 +75,11 @@ std::string means_problem(const EpisodeMeans& m, long long expected_episodes, lo
 }
 
 }  // namespace
+
+std::uint64_t record_checksum(long long decisions, std::size_t blocks, std::string_view body) {
+  const std::string counts = std::to_string(decisions) + ' ' + std::to_string(blocks) + '\n';
+  return core::fnv1a_continue(core::fnv1a(counts), body);
+}
 
 RecordShape record_shape(long long episodes, int block, int final_window, long long max_steps) {
   return {episodes, std::max(block, 1), final_window, max_steps};

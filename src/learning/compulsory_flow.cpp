@@ -133,33 +133,40 @@ void CompulsoryFlow::update(int s, int a, bool collided, int s_next, double alph
 }
 
 void CompulsoryFlow::save(const std::filesystem::path& file) const {
-  core::AtomicFile out(file);
-  std::ostream& stream = out.stream();
-  stream << "cfq-flow 2 " << lattice_tag_ << ' ' << n_min_ << ' ' << map_digest_ << '\n';
-  stream.precision(17);
+  std::ostringstream body;
+  body.precision(17);
   for (int s = 0; s < num_states(); ++s) {
-    for (int a = 0; a < num_actions(); ++a) stream << (a == 0 ? "" : " ") << n_(s, a);
-    stream << '\n';
+    for (int a = 0; a < num_actions(); ++a) body << (a == 0 ? "" : " ") << n_(s, a);
+    body << '\n';
   }
+  const std::string values = body.str();
+  core::AtomicFile out(file);
+  out.stream() << "cfq-flow 3 " << lattice_tag_ << ' ' << n_min_ << ' ' << map_digest_ << ' '
+               << core::fnv1a(values) << '\n'
+               << values;
   out.commit();
 }
 
 namespace {
 
-// Reads the header `cfq-flow VERSION KIND COLS ROWS ACTIONS N_MIN [MAP_DIGEST]` from `in`; "" or what is
-// wrong with it. A map digest of 0 on either side (a version 1 file, a flow of unknown map) is not compared.
+// Reads the header `cfq-flow VERSION KIND COLS ROWS ACTIONS N_MIN [MAP_DIGEST [CHECKSUM]]` from `in`; "" or
+// what is wrong with it. A map digest of 0 on either side (a version 1 file, a flow of unknown map) is not
+// compared. The checksum (version 3: FNV-1a of the values' text) goes to `checksum` when given.
 std::string read_header(std::istream& in, const std::filesystem::path& file, const std::string& lattice_tag,
-                        std::uint64_t map_digest) {
+                        std::uint64_t map_digest, std::uint64_t* checksum = nullptr) {
   std::string magic;
   int version = 0;
   std::string kind;
   int cols = 0, rows = 0, actions = 0;
   double saved_n_min = 0.0;
   std::uint64_t saved_map = 0;
+  std::uint64_t saved_checksum = 0;
   in >> magic >> version >> kind >> cols >> rows >> actions >> saved_n_min;
-  if (in && version == 2) in >> saved_map;
+  if (in && version >= 2) in >> saved_map;
+  if (in && version == 3) in >> saved_checksum;
+  if (checksum != nullptr) *checksum = saved_checksum;
   std::ostringstream problem;  // a stream: GCC 12 warns falsely (-Wrestrict) on "'" + std::string
-  if (!in || magic != "cfq-flow" || (version != 1 && version != 2)) {
+  if (!in || magic != "cfq-flow" || version < 1 || version > 3) {
     problem << '\'' << file.string() << "' is not a cfq flow file";
     return problem.str();
   }
@@ -186,16 +193,20 @@ std::string CompulsoryFlow::header_problem(const std::filesystem::path& file,
 
 void CompulsoryFlow::load_values(const std::filesystem::path& file) {
   // A value is at most 25 characters with its separator: a file much larger is no flow of this lattice.
-  core::check_regular_file(file, 4096 + 32LL * num_states() * num_actions());
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read flow file '" + file.string() + "'");
-  if (const std::string problem = read_header(in, file, lattice_tag_, map_digest_); !problem.empty())
+  const std::string bytes = core::read_regular_file(file, 4096 + 32LL * num_states() * num_actions());
+  std::istringstream in(bytes);
+  std::uint64_t checksum = 0;
+  if (const std::string problem = read_header(in, file, lattice_tag_, map_digest_, &checksum); !problem.empty())
     throw std::runtime_error(problem);
+  const std::size_t body = bytes.find('\n');
+  if (checksum != 0 && (body == std::string::npos || core::fnv1a(std::string_view(bytes).substr(body + 1)) != checksum))
+    throw std::runtime_error("flow file '" + file.string() + "' does not match its checksum (edited or corrupt)");
   CompulsoryFlow& flow = *this;
   for (int s = 0; s < flow.num_states(); ++s) {
     for (int a = 0; a < flow.num_actions(); ++a) {
       double value = 0.0;
-      if (!(in >> value) || !std::isfinite(value)) {
+      // N counts steps before a collision: never negative, and never beyond max_flow_value.
+      if (!(in >> value) || !(value >= 0.0 && value <= max_flow_value)) {
         throw std::runtime_error("flow file '" + file.string() + "' is truncated or holds a bad value");
       }
       flow.set(s, a, value);

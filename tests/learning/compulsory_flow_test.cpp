@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "cfq/learning/compulsory_flow.hpp"
 #include "cfq/learning/flow_learning.hpp"
@@ -158,6 +161,31 @@ TEST_CASE("a flow is saved, loaded and rejected for another lattice", "[learning
   const discretisation::Lattice other(scenario::LatticeKind::square8, scenario::Rect{0, 0, 1, 1}, 10, 11);
   CHECK_THROWS_WITH(CompulsoryFlow::load(dir.path() / "flow.txt", other, 17.0, PiTfRule::safe),
                     Catch::Contains("square8 10 10 8"));
+}
+
+// Flow files had no checksum, and values of +-1e300 were accepted (issue 22).
+TEST_CASE("a flow file that was edited, or holds a value no flow has, is refused", "[learning][flow]") {
+  test::TempDir dir;
+  const auto layout = test::layout_from(small_room);
+  const CompulsoryFlow exact = exact_flow(*layout, layout->scenario().learning.flow, PiTfRule::safe);
+  exact.save(dir.path() / "flow.txt");
+  std::ifstream in(dir.path() / "flow.txt", std::ios::binary);
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::size_t body = text.find('\n') + 1;
+  const auto load = [&](const std::string& content) {
+    std::ofstream(dir.path() / "edited.txt", std::ios::binary | std::ios::trunc) << content;
+    return CompulsoryFlow::load(dir.path() / "edited.txt", layout->lattice(), 17.0, PiTfRule::safe);
+  };
+  std::string edited = text;
+  const std::size_t digit = edited.find_first_of("123456789", body);
+  edited[digit] = edited[digit] == '9' ? '8' : static_cast<char>(edited[digit] + 1);
+  CHECK_THROWS_WITH(load(edited), Catch::Contains("does not match its checksum"));
+  // The same edits in a version 2 file (no checksum): the value's range is still checked.
+  const std::string header = text.substr(0, body - 1);
+  const std::string v2 = "cfq-flow 2" + header.substr(10, header.rfind(' ') - 10) + "\n";
+  CHECK(load(v2 + text.substr(body)).table() == exact.table());
+  CHECK_THROWS_WITH(load(v2 + "-1e300" + text.substr(text.find(' ', body))), Catch::Contains("holds a bad value"));
+  CHECK_THROWS_WITH(load(v2 + "1e300" + text.substr(text.find(' ', body))), Catch::Contains("holds a bad value"));
 }
 
 TEST_CASE("straight runs: the moves a direction goes on from each cell, from the model and learnt on-line",

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cfq::experiment {
@@ -101,6 +102,9 @@ struct RecordShape {
 // each block's episodes, the final window's episodes, every mean finite and in its range (steps within the
 // cap, shares within [0, 1], counts not negative), and the decisions equal to the steps the blocks add up to.
 [[nodiscard]] std::string shape_problem(const RunRecord& record, const RecordShape& shape);
+
+// The checksum of a record's header line: over its decision and block counts and its body.
+[[nodiscard]] std::uint64_t record_checksum(long long decisions, std::size_t blocks, std::string_view body);
 
 // Records are text: a header `cfq-run 5 FINGERPRINT RUN DECISIONS BLOCKS CHECKSUM` (FNV-1a of the decisions,
 // the block count and the body), then one line per block and the final window. A record of another run index

@@ -14,6 +14,10 @@
 
 namespace cfq::learning {
 
+// N(s, a) estimates the steps taken before a collision (Section 3): a flow file's values must lie in
+// [0, max_flow_value]. 10^12 steps are beyond any episode cap; +-1e300 were accepted before.
+inline constexpr double max_flow_value = 1e12;
+
 class CompulsoryFlow {
  public:
   // A table of zeros; `rule` selects the literal or the safe pi_TF (docs/algorithms.md, reading R2).
@@ -73,7 +77,8 @@ class CompulsoryFlow {
   [[nodiscard]] std::uint64_t map_digest() const { return map_digest_; }
   void set_map_digest(std::uint64_t digest) { map_digest_ = digest; }
 
-  // A text file: a header line `cfq-flow 2 LATTICE COLS ROWS ACTIONS N_MIN MAP_DIGEST`, then one line of |A|
+  // A text file: a header line `cfq-flow 3 LATTICE COLS ROWS ACTIONS N_MIN MAP_DIGEST CHECKSUM` (FNV-1a of
+  // the lines below; versions 1 and 2, without it, are read too), then one line of |A|
   // values per state. Version 1 files (without the map) are still read, checked against the lattice only.
   void save(const std::filesystem::path& file) const;
   // Throws std::runtime_error when the file is unreadable or its lattice or map differs from this flow's.
