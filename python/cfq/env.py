@@ -2,6 +2,8 @@
 (reset, step, spaces, render, close), over the Box2D world or the grid world of a scenario file."""
 
 import collections
+import os
+import tempfile
 
 import numpy as np
 
@@ -47,6 +49,35 @@ except ImportError:
 
 
 OBSERVATIONS = ("position", "cell", "macro")
+
+
+def reset_needed(message):
+    """Gymnasium's ResetNeeded when gymnasium is importable, else a RuntimeError: a step with no episode."""
+    error = getattr(getattr(_gym, "error", None), "ResetNeeded", None) if _gym is not None else None
+    return (error or RuntimeError)(message)
+
+
+def closed_error(message):
+    """Gymnasium's ClosedEnvironmentError when gymnasium is importable, else a RuntimeError."""
+    error = getattr(getattr(_gym, "error", None), "ClosedEnvironmentError", None) if _gym is not None else None
+    return (error or RuntimeError)(message)
+
+
+def entropy_seed():
+    """A seed from the operating system's entropy, as Gymnasium seeds an unseeded first reset."""
+    return int(np.random.SeedSequence().entropy) % 2**64
+
+
+def scenario_from_yaml(text):
+    """The scenario a Scenario.to_yaml() text describes (its file paths are absolute): how a pickled
+    environment gets its scenario back."""
+    handle, path = tempfile.mkstemp(prefix="cfq-scenario-", suffix=".yaml")
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as out:
+            out.write(text)
+        return _cfq.load_scenarios(path, [])[0]
+    finally:
+        os.unlink(path)
 
 
 def checked_seed(seed):
@@ -114,11 +145,19 @@ class CfqEnv(_EnvBase):
         self._cells = None
         self._path = collections.deque(maxlen=path_length)
         self._position = None
+        self._needs_reset = True
+        self._seeded = False
 
     def reset(self, *, seed=None, options=None):
         seed = checked_seed(seed)
+        if seed is None and not self._seeded:
+            seed = entropy_seed()  # a fresh environment unseeded: its own episodes, as Gymnasium's
         super().reset(seed=seed)
-        position, velocity, cell, patch, time = self._live().reset(seed)
+        if self._world is None:  # closed: reopened, as Gymnasium's reset after close() allows
+            self._world = _cfq.World(self.scenario)
+        self._seeded = True
+        position, velocity, cell, patch, time = self._world.reset(seed)
+        self._needs_reset = False
         self._path.clear()
         self._path.append(position)
         self._position = position
@@ -127,10 +166,14 @@ class CfqEnv(_EnvBase):
         return self._observe(position, velocity, cell), info
 
     def step(self, action):
+        if self._needs_reset:
+            raise reset_needed("step() needs reset() first: before the first episode, after one ended "
+                               "(terminated or truncated) and after close()")
         if not self.action_space.contains(action):
             raise ValueError(f"action {action!r} is outside the action space {self.action_space}")
         (position, velocity, cell, patch, time, reward, discount, tau, terminated, truncated, collided, contacts,
-         restarted) = self._live().step(int(action))
+         restarted) = self._world.step(int(action))
+        self._needs_reset = bool(terminated or truncated)
         self._path.append(position)
         self._position = position
         info = {"cell": cell, "macro_state": self._world.macro_state_of(cell), "patch": patch, "tau": tau,
@@ -141,15 +184,27 @@ class CfqEnv(_EnvBase):
     def render(self):
         if self.render_mode != "rgb_array":
             return None
+        if self._world is None:
+            raise closed_error("render() after close(): reset() reopens the environment")
         return draw(self.description, self._cell_layers(), list(self._path), self._position)
 
     def close(self):
+        """Releases the world; a later reset() builds it again."""
         self._world = None
+        self._needs_reset = True
 
-    def _live(self):
-        if self._world is None:
-            raise RuntimeError("the environment is closed")
-        return self._world
+    # A copy (pickle, copy.deepcopy) is the same scenario and options with its own world, not reset: the
+    # physics state of an episode cannot be copied (docs/python.md).
+    def __getstate__(self):
+        return {"scenario": self.scenario.to_yaml(), "observation": self.observation,
+                "render_mode": self.render_mode, "path_length": self._path.maxlen,
+                "spec": getattr(self, "spec", None)}
+
+    def __setstate__(self, state):
+        self.__init__(scenario_from_yaml(state["scenario"]), observation=state["observation"],
+                      render_mode=state["render_mode"], path_length=state["path_length"])
+        if state.get("spec") is not None:
+            self.spec = state["spec"]
 
     def _cell_layers(self):
         if self._cells is None:

@@ -6,7 +6,8 @@ new episode's first observation with reward 0 and neither flag set (info["reset"
 import numpy as np
 
 from . import _cfq, spaces
-from .env import checked_seed, load_scenario, observation_space, OBSERVATIONS
+from .env import (checked_seed, entropy_seed, load_scenario, observation_space, reset_needed,
+                  scenario_from_yaml, OBSERVATIONS)
 
 try:  # pragma: no cover
     import gymnasium as _gym
@@ -26,6 +27,8 @@ class CfqVectorEnv(_VectorBase):
             raise ValueError(f"observation must be one of {', '.join(OBSERVATIONS)}, got {observation!r}")
         self.scenario = scenario
         self.observation = observation
+        self._options = {"num_envs": int(num_envs), "threads": int(threads), "copy": bool(copy)}
+        self._started = False
         # copy=False, as Gymnasium's vector environments offer it: every step returns the same arrays,
         # overwritten in place (no array is created per step); keep a copy of what must outlive a step.
         self._world = _cfq.VectorWorld(scenario, int(num_envs), int(threads), observation, bool(copy))
@@ -52,7 +55,15 @@ class CfqVectorEnv(_VectorBase):
             if len(seed) != self.num_envs or list(seed) != list(range(seed[0], seed[0] + len(seed))):
                 raise ValueError("a list of seeds must hold num_envs consecutive integers")
             seed = seed[0]
-        return self._live().reset(checked_seed(seed))
+        seed = checked_seed(seed)
+        if seed is None and not self._started:
+            seed = entropy_seed()  # unseeded: environments of their own, as Gymnasium seeds from entropy
+        if self._world is None:  # closed: reopened
+            self._world = _cfq.VectorWorld(self.scenario, self._options["num_envs"], self._options["threads"],
+                                           self.observation, self._options["copy"])
+            self.closed = False
+        self._started = True
+        return self._world.reset(seed)
 
     def step(self, actions):
         """One decision in every environment: (observations, rewards, terminations, truncations, infos)."""
@@ -60,20 +71,29 @@ class CfqVectorEnv(_VectorBase):
             actions = np.asarray(actions)
             if actions.dtype.kind not in "iu":
                 raise ValueError(f"actions must be {self.num_envs} integers, got {actions.dtype}")
-        return self._live().step(actions)  # checks the shape and the range (ValueError)
+        if not self._started or self._world is None:
+            raise reset_needed("step() needs reset() first: before the first episodes and after close()")
+        return self._world.step(actions)  # checks the shape and the range (ValueError)
 
     def close(self):
+        """Releases the environments; a later reset() builds them again."""
         self._world = None
+        self._started = False
         self.closed = True
+
+    # A copy (pickle, copy.deepcopy) is the same scenario and options with environments of its own, not
+    # reset (docs/python.md).
+    def __getstate__(self):
+        return {"scenario": self.scenario.to_yaml(), "observation": self.observation, **self._options}
+
+    def __setstate__(self, state):
+        self.__init__(scenario_from_yaml(state["scenario"]), state["num_envs"], observation=state["observation"],
+                      threads=state["threads"], copy=state["copy"])
 
     @property
     def unwrapped(self):
         return self
 
-    def _live(self):
-        if self._world is None:
-            raise RuntimeError("the vector environment is closed")
-        return self._world
 
 
 def make_vec_env(path, num_envs, variant=None, overrides=None, observation="position", threads=0, copy=True):

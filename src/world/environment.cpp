@@ -19,6 +19,7 @@ Environment::Environment(std::shared_ptr<const Layout> layout, long long max_ste
 Observation Environment::reset(std::optional<std::uint64_t> seed) {
   if (seed) random_.reseed(*seed);
   steps_ = 0;
+  started_ = true;
   observation_ = do_reset(random_);
   with_state(observation_);
   return observation_;
@@ -26,9 +27,14 @@ Observation Environment::reset(std::optional<std::uint64_t> seed) {
 
 Observation Environment::reset_at(const Vec2& position) {
   steps_ = 0;
+  started_ = true;
   observation_ = do_reset_at(position);
   with_state(observation_);
   return observation_;
+}
+
+void Environment::reject_unstarted() {
+  throw std::logic_error("step() before reset(): an episode starts with reset()");
 }
 
 void Environment::reject_action(int action) const {

@@ -90,6 +90,8 @@ void VectorEnvironment::reset(std::optional<std::uint64_t> seed, StepBatch& out)
 }
 
 void VectorEnvironment::step(const int* actions, StepBatch& out) {
+  // Checked here, not in the environments: an exception must not leave the parallel loop below.
+  if (!seeded_) throw std::logic_error("step() before reset(): the environments start with reset()");
   const int n = count();
   const int a_count = layout_->lattice().num_actions();
   for (int i = 0; i < n; ++i) {

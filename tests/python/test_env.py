@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import cfq
-from conftest import GRID, HOUSE
+from conftest import CLOSED, GRID, HOUSE, RESET_NEEDED
 
 
 @pytest.mark.parametrize("backend", ["box2d", "grid"])
@@ -124,13 +124,77 @@ def test_seeds_and_closing():
     for bad in (-1, 2**64, 1.5, "1", True):
         with pytest.raises(ValueError, match="seed must be None or an integer"):
             env.reset(seed=bad)
-    env.reset(seed=2**64 - 1)
+    first = env.reset(seed=2**64 - 1)[0]
     env.close()
-    with pytest.raises(RuntimeError, match="the environment is closed"):
+    with pytest.raises(RESET_NEEDED, match=r"step\(\) needs reset\(\) first"):
         env.step(0)
+    with pytest.raises(CLOSED, match="reset\\(\\) reopens"):
+        _closed_render()
+    # close() releases the world; reset() builds it again, with the same episodes for the same seed.
+    assert np.array_equal(env.reset(seed=2**64 - 1)[0], first)
+    env.step(0)
     vec = cfq.make_vec_env(HOUSE, 2)
     with pytest.raises(ValueError, match="seed must be None or an integer"):
         vec.reset(seed=-3)
     vec.close()
-    with pytest.raises(RuntimeError, match="the vector environment is closed"):
-        vec.reset(seed=0)
+    with pytest.raises(RESET_NEEDED, match=r"step\(\) needs reset\(\) first"):
+        vec.step(np.zeros(2, dtype=np.int64))
+    assert vec.reset(seed=4)[0].shape == (2, 4) and not vec.closed
+
+
+def _closed_render():
+    env = cfq.make_env(HOUSE, render_mode="rgb_array")
+    env.reset(seed=1)
+    env.close()
+    env.render()
+
+
+@pytest.mark.parametrize("backend", ["box2d", "grid"])
+def test_step_before_reset_and_after_the_end_needs_a_reset(backend):
+    # The grid world returned [nan, 0, 0, 0] and then segfaulted; Box2D drifted off the map.
+    env = cfq.make_env(HOUSE, overrides={"physics.backend": backend, "experiment.max_steps": 3})
+    with pytest.raises(RESET_NEEDED, match=r"step\(\) needs reset\(\) first"):
+        env.step(0)
+    with pytest.raises(RuntimeError, match=r"step\(\) before reset\(\)"):
+        env._world.step(0)  # the C++ world refuses it too
+    env.reset(seed=0)
+    ended = False
+    for _ in range(3):
+        *_, terminated, truncated, _ = env.step(0)
+        ended = terminated or truncated
+    assert ended  # the cap of 3 steps
+    with pytest.raises(RESET_NEEDED, match="after one ended"):
+        env.step(0)
+    env.reset(seed=1)
+    env.step(0)
+
+
+def test_unseeded_fresh_envs_differ_and_seeded_ones_repeat():
+    firsts = [cfq.make_env(HOUSE).reset()[0] for _ in range(4)]
+    assert len({tuple(f) for f in firsts}) > 1  # entropy: 4 equal starts of 10,000 cells would be a bug
+    assert np.array_equal(cfq.make_env(HOUSE).reset(seed=9)[0], cfq.make_env(HOUSE).reset(seed=9)[0])
+    vec_firsts = [cfq.make_vec_env(HOUSE, 2).reset()[0] for _ in range(3)]
+    assert len({f.tobytes() for f in vec_firsts}) > 1
+
+
+@pytest.mark.parametrize("backend", ["box2d", "grid"])
+def test_envs_pickle_and_deep_copy_to_the_same_scenario(backend):
+    import copy
+    import pickle
+
+    env = cfq.make_env(HOUSE, overrides={"physics.backend": backend, "robot.radius": 0.2}, observation="cell")
+    env.reset(seed=5)
+    for other in (pickle.loads(pickle.dumps(env)), copy.deepcopy(env)):
+        assert other.observation == "cell" and other.description == env.description
+        with pytest.raises(RESET_NEEDED, match="needs reset"):
+            other.step(0)  # a copy is not reset: the physics state of an episode is not copied
+        a, b = env.reset(seed=11)[0], other.reset(seed=11)[0]
+        assert a == b
+        for action in (1, 2, 3, 0, 5):
+            assert env.step(action)[:4] == other.step(action)[:4]
+    vec = cfq.make_vec_env(HOUSE, 3, overrides={"physics.backend": backend}, threads=1)
+    twin = pickle.loads(pickle.dumps(vec))
+    assert twin.num_envs == 3
+    assert np.array_equal(vec.reset(seed=2)[0], twin.reset(seed=2)[0])
+    actions = np.array([1, 2, 3])
+    assert np.array_equal(vec.step(actions)[0], twin.step(actions)[0])

@@ -16,6 +16,11 @@ import gymnasium, cfq, numpy as np
 env = cfq.make_env({path!r})
 assert isinstance(env, gymnasium.Env)
 assert getattr(env.action_space, "stub", False) and getattr(env.observation_space, "stub", False)
+try:
+    env.step(0)
+    raise AssertionError("a step before reset passed")
+except gymnasium.error.ResetNeeded:
+    pass
 obs, info = env.reset(seed=1)
 assert env.observation_space.contains(obs) and env.action_space.contains(np.int64(3))
 vec = cfq.make_vec_env({path!r}, 2, observation="cell")

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "cfq/world/environment.hpp"
+#include "cfq/world/vector_environment.hpp"
 #include "support/layouts.hpp"
 
 using namespace cfq;
@@ -59,6 +60,27 @@ TEST_CASE("conformance: the same seed gives the identical trajectory", "[world][
     // The same environment reset with the same seed repeats itself too, whatever ran before.
     CHECK(random_walk(*first, 17, 3).values == a.values);
     CHECK(random_walk(*first, 18, 3).values != a.values);
+  }
+}
+
+// The grid world read an undefined cell and segfaulted after a few steps; Box2D drifted off the map.
+TEST_CASE("conformance: a step before the first reset is refused, on both backends and the vector",
+          "[world][conformance]") {
+  for (int b = 0; b < 2; ++b) {
+    INFO(backend_name(b));
+    const auto layout = test::house_layout({"physics.backend=" + backend_name(b)});
+    const auto env = world::make_environment(layout);
+    CHECK_THROWS_AS(env->step(0), std::logic_error);
+    CHECK_THROWS_WITH(env->step(0), Catch::Contains("step() before reset()"));
+    env->reset(1);
+    CHECK(env->step(0).observation.cell >= 0);
+    world::VectorEnvironment vector(layout, 3, 1);
+    world::StepBatch batch;
+    const int actions[3] = {0, 1, 2};
+    CHECK_THROWS_WITH(vector.step(actions, batch), Catch::Contains("step() before reset()"));
+    vector.reset(4, batch);
+    vector.step(actions, batch);
+    CHECK(batch.cell[0] >= 0);
   }
 }
 

@@ -50,7 +50,11 @@ class Environment {
   Observation reset_at(const Vec2& position);
   // Defined here so that a call through a final backend's type inlines and devirtualises do_step (the hot
   // loop).
+  // Throws std::logic_error before the first reset (there is no episode: Gymnasium's ResetNeeded) and
+  // std::out_of_range for an action outside [0, num_actions()).
   StepResult step(int action) {
+    if (!started_) [[unlikely]]
+      reject_unstarted();
     if (action < 0 || action >= num_actions_) [[unlikely]]
       reject_action(action);
     StepResult result = do_step(action, random_);
@@ -78,6 +82,7 @@ class Environment {
 
  private:
   [[noreturn]] void reject_action(int action) const;
+  [[noreturn]] static void reject_unstarted();
   // Sets the S-level state from the cell and velocity in one place for every backend and decorator.
   void with_state(Observation& observation) const {
     observation.state = observation.cell < 0 ? -1 : layout_->state_of(observation.cell, observation.velocity);
@@ -87,6 +92,7 @@ class Environment {
   int num_actions_;
   long long max_steps_;
   long long steps_ = 0;
+  bool started_ = false;  // reset once: a step before has no episode (no state reaches the backend)
   core::Random random_;
   Observation observation_;
 };

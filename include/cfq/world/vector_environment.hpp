@@ -55,8 +55,8 @@ class VectorEnvironment {
   // seed and i, later ones continue each stream. Fills `out` with the first observations (reset set, flags
   // clear).
   void reset(std::optional<std::uint64_t> seed, StepBatch& out);
-  // One decision in every environment; actions has count() entries. Throws std::out_of_range, before any
-  // environment moves, when an action is outside [0, |A|).
+  // One decision in every environment; actions has count() entries. Throws std::logic_error before the
+  // first reset, and std::out_of_range, before any environment moves, when an action is outside [0, |A|).
   void step(const int* actions, StepBatch& out);
 
  private:

@@ -3,7 +3,7 @@ gymnasium's Env and spaces when gymnasium is importable (Debian 12 has no gymnas
 
 import numpy as np
 
-from . import spaces, vector  # noqa: F401
+from . import error, spaces, vector  # noqa: F401
 
 
 class Env:
