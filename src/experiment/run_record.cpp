@@ -76,8 +76,10 @@ std::string means_problem(const EpisodeMeans& m, long long expected_episodes, lo
 
 }  // namespace
 
-std::uint64_t record_checksum(long long decisions, std::size_t blocks, std::string_view body) {
-  const std::string counts = std::to_string(decisions) + ' ' + std::to_string(blocks) + '\n';
+std::uint64_t record_checksum(std::uint64_t fingerprint, int run, long long decisions, std::size_t blocks,
+                              std::string_view body) {
+  const std::string counts = std::to_string(fingerprint) + ' ' + std::to_string(run) + ' ' +
+                             std::to_string(decisions) + ' ' + std::to_string(blocks) + '\n';
   return core::fnv1a_continue(core::fnv1a(counts), body);
 }
 
@@ -126,7 +128,7 @@ std::string record_text(const RunRecord& record, std::uint64_t fingerprint, int 
   const std::string text = body.str();
   std::ostringstream out;
   out << "cfq-run 5 " << fingerprint << ' ' << run << ' ' << record.decisions << ' ' << record.blocks.size()
-      << ' ' << record_checksum(record.decisions, record.blocks.size(), text) << '\n'
+      << ' ' << record_checksum(fingerprint, run, record.decisions, record.blocks.size(), text) << '\n'
       << text;
   return out.str();
 }
@@ -166,16 +168,18 @@ LoadedRecord parse_record(std::uint64_t fingerprint, int run, const RecordShape&
     loaded.problem = "not a cfq run record (version 5)";
     return loaded;
   }
+  // Every field after the version is under the checksum: an edited one makes the record corrupt (redone).
+  const std::string body = bytes.substr(header_end + 1);
+  if (blocks < 0 ||
+      record_checksum(saved, saved_run, decisions, static_cast<std::size_t>(blocks), body) != checksum) {
+    loaded.problem = "its content does not match its checksum (edited or corrupt)";
+    return loaded;
+  }
   // A foreign record is the user's to keep or remove: refused, not redone.
   if (saved != fingerprint) throw std::runtime_error("written with another configuration");
   if (saved_run != run) {
     loaded.problem =
         "it is the record of run " + std::to_string(saved_run) + ", not of run " + std::to_string(run);
-    return loaded;
-  }
-  const std::string body = bytes.substr(header_end + 1);
-  if (blocks < 0 || record_checksum(decisions, static_cast<std::size_t>(blocks), body) != checksum) {
-    loaded.problem = "its content does not match its checksum (edited or corrupt)";
     return loaded;
   }
   // Each block takes at least a dozen bytes: a count beyond that is no count of this file.

@@ -88,7 +88,7 @@ TEST_CASE("a record with a consistent checksum but not of the experiment is unus
   CHECK_FALSE(reparse(record).record);
 }
 
-TEST_CASE("the decision count in the header is under the checksum", "[experiment][run_record]") {
+TEST_CASE("every header field after the version is under the checksum", "[experiment][run_record]") {
   const RunRecord record = recorded();
   std::string text = record_text(record, fingerprint, 0);
   std::ostringstream decisions, changed;
@@ -100,4 +100,14 @@ TEST_CASE("the decision count in the header is under the checksum", "[experiment
   const LoadedRecord loaded = parse_record(fingerprint, 0, shape, text);
   CHECK_FALSE(loaded.record);
   CHECK_THAT(loaded.problem, Catch::Contains("checksum"));
+  // The run index and the fingerprint too: edited, the record is corrupt (redone), not foreign (refused).
+  std::string run_edited = record_text(record, fingerprint, 0);
+  run_edited.replace(run_edited.find(" 42 0 "), 6, " 42 1 ");
+  CHECK_THAT(parse_record(fingerprint, 1, shape, run_edited).problem, Catch::Contains("checksum"));
+  std::string fingerprint_edited = record_text(record, fingerprint, 0);
+  fingerprint_edited.replace(fingerprint_edited.find(" 42 0 "), 6, " 43 0 ");
+  CHECK_THAT(parse_record(43, 0, shape, fingerprint_edited).problem, Catch::Contains("checksum"));
+  // A record of another configuration, intact, is still refused.
+  CHECK_THROWS_WITH(parse_record(43, 0, shape, record_text(record, fingerprint, 0)),
+                    Catch::Contains("another configuration"));
 }

@@ -23,9 +23,9 @@
 #include "cfq/discretisation/lattice.hpp"
 #include "cfq/experiment/best_q_record.hpp"
 #include "cfq/experiment/run_record.hpp"
+#include "cfq/learning/compulsory_flow.hpp"
 #include "cfq/scenario/error.hpp"
 #include "cfq/scenario/image.hpp"
-#include "cfq/learning/compulsory_flow.hpp"
 #include "cfq/scenario/loader.hpp"
 
 namespace {
@@ -58,7 +58,7 @@ std::string checksummed_record(const std::string& input) {
   std::sscanf(counts.c_str(), "%lld %lld", &decisions, &blocks);
   const auto block_count = static_cast<std::size_t>(std::max(0LL, blocks));
   return "cfq-run 5 0 0 " + std::to_string(decisions) + ' ' + std::to_string(blocks) + ' ' +
-         std::to_string(cfq::experiment::record_checksum(decisions, block_count, body)) + '\n' + body;
+         std::to_string(cfq::experiment::record_checksum(0, 0, decisions, block_count, body)) + '\n' + body;
 }
 
 void read_flow(const std::string& values) {

@@ -103,13 +103,15 @@ struct RecordShape {
 // cap, shares within [0, 1], counts not negative), and the decisions equal to the steps the blocks add up to.
 [[nodiscard]] std::string shape_problem(const RunRecord& record, const RecordShape& shape);
 
-// The checksum of a record's header line: over its decision and block counts and its body.
-[[nodiscard]] std::uint64_t record_checksum(long long decisions, std::size_t blocks, std::string_view body);
+// The checksum of a record's header line: over every field after the version (fingerprint, run, decision
+// and block counts) and the body.
+[[nodiscard]] std::uint64_t record_checksum(std::uint64_t fingerprint, int run, long long decisions,
+                                            std::size_t blocks, std::string_view body);
 
-// Records are text: a header `cfq-run 5 FINGERPRINT RUN DECISIONS BLOCKS CHECKSUM` (FNV-1a of the decisions,
-// the block count and the body), then one line per block and the final window. A record of another run index
-// (files swapped or copied) or not of the shape is unusable. Throws std::runtime_error when the fingerprint
-// differs (the record belongs to another configuration: refused, never overwritten silently).
+// Records are text: a header `cfq-run 5 FINGERPRINT RUN DECISIONS BLOCKS CHECKSUM` (FNV-1a of every field
+// after the version and the body), then one line per block and the final window. A record of another run
+// index (files swapped or copied) or not of the shape is unusable. Throws std::runtime_error when the
+// fingerprint differs (the record belongs to another configuration: refused, never overwritten silently).
 [[nodiscard]] LoadedRecord load_record(std::uint64_t fingerprint, int run, const RecordShape& shape,
                                        const std::filesystem::path& file);
 // The same from the record's text (as record_text made it; also how MPI ranks send their runs); throws
