@@ -93,6 +93,8 @@ def overrides_list(overrides):
     """--set style overrides from a dict {"robot.radius": 0.2} or a list of "KEY=VALUE" strings."""
     if overrides is None:
         return []
+    if isinstance(overrides, str):  # one "KEY=VALUE", not a list of its characters
+        return [overrides]
     if isinstance(overrides, dict):
         import json
         return [f"{k}={v if isinstance(v, str) else json.dumps(v)}" for k, v in overrides.items()]

@@ -25,6 +25,9 @@ class CfqVectorEnv(_VectorBase):
     def __init__(self, scenario, num_envs, observation="position", threads=0, copy=True):
         if observation not in OBSERVATIONS:
             raise ValueError(f"observation must be one of {', '.join(OBSERVATIONS)}, got {observation!r}")
+        limit = _cfq.max_vector_environments
+        if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) or not 1 <= num_envs <= limit:
+            raise ValueError(f"num_envs must be an integer in [1, {limit}], got {num_envs!r}")
         self.scenario = scenario
         self.observation = observation
         self._options = {"num_envs": int(num_envs), "threads": int(threads), "copy": bool(copy)}
@@ -56,6 +59,9 @@ class CfqVectorEnv(_VectorBase):
                 raise ValueError("a list of seeds must hold num_envs consecutive integers")
             seed = seed[0]
         seed = checked_seed(seed)
+        if seed is not None and seed + self.num_envs - 1 >= 2**64:
+            raise ValueError(f"seed {seed} + i for {self.num_envs} environments passes 2**64: give a seed below "
+                             f"{2**64 - self.num_envs + 1}")
         if seed is None and not self._started:
             seed = entropy_seed()  # unseeded: environments of their own, as Gymnasium seeds from entropy
         if self._world is None:  # closed: reopened

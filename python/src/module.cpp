@@ -711,6 +711,7 @@ PYBIND11_MODULE(_cfq, m) {
       .def("describe", [](const VectorWorld& w) { return describe(w.space()); })
       .def("cells", [](const VectorWorld& w) { return cell_layers(w.space()); });
 
+  m.attr("max_vector_environments") = world::max_vector_environments;
   m.def("run", &run, py::arg("path"), py::arg("runs") = py::none(), py::arg("episodes") = py::none(),
         py::arg("threads") = py::none(), py::arg("overrides") = std::vector<std::string>{},
         py::arg("out") = py::none(), py::arg("resume") = false, py::arg("force") = false,

@@ -55,7 +55,7 @@ def test_run_refuses_more_threads_than_the_cli():
 
 
 def test_vector_env_count_has_a_named_limit():
-    with pytest.raises(ValueError, match=r"num_envs must be in \[1, 4096\], got 4097"):
+    with pytest.raises(ValueError, match=r"num_envs must be an integer in \[1, 4096\], got 4097"):
         cfq.make_vec_env(HOUSE, 4097, overrides={"physics.backend": "grid"})
 
 
@@ -64,3 +64,21 @@ def test_macro_state_of_a_cell_outside_the_lattice_is_an_index_error():
     with pytest.raises(IndexError, match="is not a cell of the lattice, which has 10000"):
         env._world.macro_state_of(10**9)
     assert env._world.macro_state_of(-1) == -1
+
+
+def test_absurd_env_counts_and_vector_seeds_past_2_64_are_refused_by_name():
+    for bad in (10**12, 0, -1, 2.5, True):
+        with pytest.raises(ValueError, match=r"num_envs must be an integer in \[1, 4096\]"):
+            cfq.make_vec_env(HOUSE, bad)
+    envs = cfq.make_vec_env(HOUSE, 4, overrides={"physics.backend": "grid"})
+    with pytest.raises(ValueError, match="passes 2\\*\\*64"):
+        envs.reset(seed=2**64 - 2)
+    envs.reset(seed=2**64 - 4)  # the last environment gets 2**64 - 1
+
+
+def test_one_override_string_is_one_override():
+    # "a=b" as one string was read character by character.
+    env = cfq.make_env(HOUSE, overrides="robot.radius=0.2")
+    assert env.description["robot_radius"] == 0.2
+    with pytest.raises(ValueError, match="robot.radiuss"):
+        cfq.make_env(HOUSE, overrides="robot.radiuss=0.2")

@@ -66,7 +66,7 @@ def test_spaces_and_bad_actions():
     for bad in ([0, 1], [0, 1, 8], [0.5, 1, 2]):
         with pytest.raises(ValueError, match="actions must"):
             vec.step(np.asarray(bad))
-    with pytest.raises(ValueError, match=r"num_envs must be in \[1, 4096\], got 0"):
+    with pytest.raises(ValueError, match=r"num_envs must be an integer in \[1, 4096\], got 0"):
         cfq.make_vec_env(HOUSE, 0)
 
 

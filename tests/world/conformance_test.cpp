@@ -74,6 +74,8 @@ TEST_CASE("conformance: a step before the first reset is refused, on both backen
     CHECK_THROWS_WITH(env->step(0), Catch::Contains("step() before reset()"));
     env->reset(1);
     CHECK(env->step(0).observation.cell >= 0);
+    CHECK_THROWS_WITH(world::VectorEnvironment(layout, world::max_vector_environments + 1, 1),
+                      Catch::Contains("num_envs must be in [1, 4096], got 4097"));
     world::VectorEnvironment vector(layout, 3, 1);
     world::StepBatch batch;
     const int actions[3] = {0, 1, 2};
