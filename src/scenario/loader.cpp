@@ -675,8 +675,13 @@ MacroStatesConfig read_macro_states(const Node* node, const std::string& base_fi
 
 namespace {
 
+// Which checks across keys parse_fields makes: the file's own values are checked alone when overrides replace
+// some (a cross-key limit may be met only with the overrides, say physics.backend: grid for a speckled map).
+enum class CrossChecks { made, skipped };
+
 // Every key of a document read and range-checked; what needs the lattice is checked by parse_scenario.
-Scenario parse_fields(const Node& document, std::optional<AsciiMap>& ascii) {
+Scenario parse_fields(const Node& document, std::optional<AsciiMap>& ascii,
+                      CrossChecks cross = CrossChecks::made) {
   MapReader top(document, "");
   Scenario s;
   s.source_file = document.where.file;
@@ -711,8 +716,10 @@ Scenario parse_fields(const Node& document, std::optional<AsciiMap>& ascii) {
     p.finish();
   }
   s.discretisation = read_discretisation(top.optional("discretisation"), s.physics);
-  check_decision_length(document, s);
-  check_wall_boxes(document, s);
+  if (cross == CrossChecks::made) {
+    check_decision_length(document, s);
+    check_wall_boxes(document, s);
+  }
   s.macro_states = read_macro_states(top.optional("macro_states"), s.source_file);
 
   if (const Node* goal = top.optional("goal")) {
@@ -945,7 +952,7 @@ std::vector<std::pair<Node, std::vector<SweepCoordinate>>> expanded_documents(
       Node unswept = document;
       unswept.erase("sweep");
       std::optional<AsciiMap> ascii;
-      (void)parse_fields(unswept, ascii);
+      (void)parse_fields(unswept, ascii, CrossChecks::skipped);
     }
   }
   // Overrides first, so that --set can give a sweep too; the swept keys then take the sweep's values.

@@ -537,3 +537,12 @@ TEST_CASE("a speckled map that would make too many Box2D boxes is refused at wor
                                 Catch::Contains("above the limit of 250000"));
   }
 }
+
+TEST_CASE("limits across keys are checked with the overrides applied, not on the file alone",
+          "[scenario][loader]") {
+  cfq::test::TempDir dir;
+  // A decision of 1 s at dt 1e-9 is refused on Box2D, and fine on the grid world the override asks for.
+  const auto file = dir.write("dt.yaml", std::string(minimal) + "physics:\n  dt: 1e-9\n");
+  CHECK_THROWS_WITH(load_scenarios(file), Catch::Contains("physics steps"));
+  CHECK(load_one(file, {"physics.backend=grid"}).physics.backend == Backend::grid);
+}
