@@ -10,6 +10,22 @@ foreach(source ${cfq_python_sources})
   configure_file(${source} ${CFQ_PYTHON_PACKAGE_DIR}/${name} COPYONLY)
 endforeach()
 
+# Where the registered Gymnasium ids find the shipped scenarios (cfq/registration.py): the source tree for
+# the build tree's package, the installed copy for the installed one.
+file(WRITE ${CFQ_PYTHON_PACKAGE_DIR}/_paths.py
+     "# Written by CMake: where this package finds cfq's shipped scenarios.\nSCENARIOS_DIR = \"${PROJECT_SOURCE_DIR}/scenarios\"\n")
+# Installed, relative to the package itself, so that cmake --install --prefix P finds P's copy.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/installed/_paths.py
+     "# Written by CMake: where this package finds cfq's shipped scenarios (PREFIX/${CMAKE_INSTALL_DATADIR}/cfq/scenarios).\n"
+     "import pathlib\n\n"
+     "_prefix = pathlib.Path(__file__).resolve().parent\n"
+     "for _ in \"${CFQ_PYTHON_INSTALL_DIR}/cfq\".split(\"/\"):\n"
+     "    _prefix = _prefix.parent\n"
+     "SCENARIOS_DIR = str(_prefix / \"${CMAKE_INSTALL_DATADIR}\" / \"cfq\" / \"scenarios\")\n")
+
 # Where Debian's python3 finds it: its dist-packages below the install prefix.
 install(TARGETS cfq_python LIBRARY DESTINATION ${CFQ_PYTHON_INSTALL_DIR}/cfq)
-install(FILES ${cfq_python_sources} DESTINATION ${CFQ_PYTHON_INSTALL_DIR}/cfq)
+install(FILES ${cfq_python_sources} ${CMAKE_CURRENT_BINARY_DIR}/installed/_paths.py
+        DESTINATION ${CFQ_PYTHON_INSTALL_DIR}/cfq)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/cfq
+        PATTERN "floors/ipa" EXCLUDE)

@@ -7,4 +7,12 @@ from .env import CfqEnv, load_scenario, make_env
 from .vector import CfqVectorEnv, make_vec_env
 from .experiment import exact_flow, optimum, run, tables
 
+try:  # pragma: no cover - which branch runs depends on the machine
+    import gymnasium as _gymnasium
+except ImportError:
+    _gymnasium = None
+if _gymnasium is not None and hasattr(_gymnasium, "register"):
+    from .registration import register_envs as _register_envs
+    _register_envs(_gymnasium)
+
 __all__ = ["Agent", "CfqEnv", "CfqVectorEnv", "exact_flow", "load_scenario", "make_env", "make_vec_env", "optimum", "run", "tables"]

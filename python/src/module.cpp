@@ -684,6 +684,7 @@ PYBIND11_MODULE(_cfq, m) {
       .def_readonly("variant", &scenario::Scenario::variant)
       .def_readonly("source_file", &scenario::Scenario::source_file)
       .def_readonly("seed", &scenario::Scenario::seed)
+      .def_property_readonly("max_steps", [](const scenario::Scenario& s) { return s.experiment.max_steps; })
       // The effective scenario, every default filled and every file path absolute: what a pickled
       // environment keeps of its scenario (load_scenarios reads it back as the same scenario).
       .def("to_yaml", [](const scenario::Scenario& s) { return scenario::to_yaml(s); })

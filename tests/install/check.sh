@@ -16,5 +16,8 @@ if [ -n "${CFQ_PYTHON_INSTALL_DIR:-}" ]; then
 import cfq
 env = cfq.make_env('$source/scenarios/house/base.yaml')
 obs, info = env.reset(seed=0)
-print('installed python module: cfq.make_env ok, observation', obs.shape)"
+import pathlib, cfq.registration
+assert (cfq.registration.scenarios_dir() / 'house.yaml').is_file(), cfq.registration.scenarios_dir()
+assert str(cfq.registration.scenarios_dir()).startswith('$work/prefix/'), cfq.registration.scenarios_dir()
+print('installed python module: cfq.make_env ok, observation', obs.shape, '; scenarios in the prefix')"
 fi

@@ -49,3 +49,31 @@ def test_without_gymnasium_the_spaces_are_cfqs_own():
     env = cfq.make_env(pathlib.Path(__file__).parents[2] / "scenarios" / "house" / "base.yaml")
     assert type(env.action_space).__module__ == "cfq.spaces"
     assert type(env.observation_space).__name__ == "Box"
+
+
+REGISTERED = """
+import gymnasium, cfq, numpy as np
+ids = sorted(i for i in gymnasium.envs.registration.registry if i.startswith("cfq/"))
+assert ids == ["cfq/Depot-v0", "cfq/House-v0", "cfq/PaperGrid-v0", "cfq/Scenario-v0", "cfq/SlipperyNormal-v0",
+               "cfq/SlipperyOil-v0"], ids
+env = gymnasium.make("cfq/House-v0", overrides={{"physics.backend": "grid"}})
+assert env.spec.id == "cfq/House-v0" and env.spec.max_episode_steps == 20000, env.spec
+assert env.description["backend"] == "grid"
+obs, info = env.reset(seed=3)
+assert np.array_equal(obs, cfq.make_env({house!r}, overrides={{"physics.backend": "grid"}}).reset(seed=3)[0])
+any_file = gymnasium.make("cfq/Scenario-v0", path={base!r})
+assert any_file.spec.id == "cfq/Scenario-v0" and any_file.description["name"] == "house"
+vec = gymnasium.make_vec("cfq/PaperGrid-v0", num_envs=2)
+assert vec.num_envs == 2 and vec.envs[0].spec.id == "cfq/PaperGrid-v0"
+import importlib; importlib.reload(cfq)  # a second registration leaves the ids as they are
+print("registered ok")
+"""
+
+
+def test_importing_cfq_registers_gymnasium_ids_for_the_shipped_scenarios():
+    from conftest import HOUSE, SOURCE
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(STUB), os.environ.get("PYTHONPATH", "")]))
+    code = REGISTERED.format(house=str(SOURCE / "scenarios" / "house.yaml"), base=str(HOUSE))
+    done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "registered ok" in done.stdout

@@ -11,3 +11,11 @@ class AutoresetMode(enum.Enum):
 
 class VectorEnv:
     pass
+
+
+class SyncVectorEnv(VectorEnv):
+    """The stand-in's vector of single environments: what make_vec returns."""
+
+    def __init__(self, env_fns):
+        self.envs = [fn() for fn in env_fns]
+        self.num_envs = len(self.envs)

@@ -1,0 +1,3 @@
+"""Stand-in gymnasium.envs."""
+
+from . import registration  # noqa: F401
