@@ -52,22 +52,26 @@ class CfqVectorEnv(_VectorBase):
         self.closed = False
 
     def reset(self, *, seed=None, options=None):
-        """Environment i starts from seed + i when a seed is given (seed may also be a list, one per
-        environment, as long as they are consecutive)."""
-        if isinstance(seed, (list, tuple)):
-            if len(seed) != self.num_envs or list(seed) != list(range(seed[0], seed[0] + len(seed))):
-                raise ValueError("a list of seeds must hold num_envs consecutive integers")
-            seed = seed[0]
+        """Environment i starts from seed + i when a seed is given; seed may also be a list of num_envs seeds,
+        one per environment, None entries continuing (or, on the first reset, starting from entropy)."""
+        if self._world is None:  # closed: reopened
+            self._world = _cfq.VectorWorld(self.scenario, self._options["num_envs"], self._options["threads"],
+                                           self.observation, self._options["copy"])
+            self.closed = False
+        if isinstance(seed, (list, tuple, np.ndarray)):
+            if len(seed) != self.num_envs:
+                raise ValueError(f"a list of seeds must hold num_envs ({self.num_envs}) entries, got {len(seed)}")
+            seeds = [checked_seed(s.item() if isinstance(s, np.generic) else s) for s in seed]
+            if not self._started:
+                seeds = [entropy_seed() if s is None else s for s in seeds]
+            self._started = True
+            return self._world.reset_each(seeds)
         seed = checked_seed(seed)
         if seed is not None and seed + self.num_envs - 1 >= 2**64:
             raise ValueError(f"seed {seed} + i for {self.num_envs} environments passes 2**64: give a seed below "
                              f"{2**64 - self.num_envs + 1}")
         if seed is None and not self._started:
             seed = entropy_seed()  # unseeded: environments of their own, as Gymnasium seeds from entropy
-        if self._world is None:  # closed: reopened
-            self._world = _cfq.VectorWorld(self.scenario, self._options["num_envs"], self._options["threads"],
-                                           self.observation, self._options["copy"])
-            self.closed = False
         self._started = True
         return self._world.reset(seed)
 

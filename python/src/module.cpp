@@ -53,6 +53,13 @@ py::array_t<T> array_of(const std::vector<T>& values, std::vector<py::ssize_t> s
   return out;
 }
 
+// Integers as Gymnasium's vector infos hold them: int64.
+py::array_t<std::int64_t> int64s_of(const std::vector<int>& values) {
+  py::array_t<std::int64_t> out(static_cast<py::ssize_t>(values.size()));
+  std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
 template <typename T>
 py::array_t<bool> bools_of(const std::vector<T>& values) {
   py::array_t<bool> out(static_cast<py::ssize_t>(values.size()));
@@ -188,6 +195,16 @@ class VectorWorld {
     return py::make_tuple(observations(), infos());
   }
 
+  // A seed for each environment, None entries continuing their streams.
+  py::tuple reset_each(const std::vector<std::optional<std::uint64_t>>& seeds) {
+    const auto turn = take_turn(turn_);
+    {
+      py::gil_scoped_release release;
+      environments_.reset(seeds, batch_);
+    }
+    return py::make_tuple(observations(), infos());
+  }
+
   // int64, numpy's default integer, so that the usual actions array crosses without a converted copy.
   py::tuple step(const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& actions) {
     const auto turn = take_turn(turn_);
@@ -255,13 +272,14 @@ class VectorWorld {
     const auto info = py::reinterpret_borrow<py::dict>(kept_[4]);
     std::vector<int> macro(static_cast<std::size_t>(n));
     for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(i);
-    fill<int>(info["cell"], batch_.cell);
-    fill<int>(info["macro_state"], macro);
-    fill<int>(info["patch"], batch_.patch);
+    fill<std::int64_t>(info["cell"], batch_.cell);
+    fill<std::int64_t>(info["macro_state"], macro);
+    fill<std::int64_t>(info["patch"], batch_.patch);
     fill<double>(info["tau"], batch_.tau);
+    fill<double>(info["time"], batch_.time);
     fill<double>(info["discount"], batch_.discount);
     fill<bool>(info["collided"], batch_.collided);
-    fill<int>(info["contacts"], batch_.contacts);
+    fill<std::int64_t>(info["contacts"], batch_.contacts);
     fill<bool>(info["restarted"], batch_.restarted);
     fill<bool>(info["reset"], batch_.reset);
   }
@@ -271,15 +289,21 @@ class VectorWorld {
     std::vector<int> macro(static_cast<std::size_t>(n));
     for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(i);
     py::dict d;
-    d["cell"] = array_of(batch_.cell, {n});
-    d["macro_state"] = array_of(macro, {n});
-    d["patch"] = array_of(batch_.patch, {n});
+    d["cell"] = int64s_of(batch_.cell);
+    d["macro_state"] = int64s_of(macro);
+    d["patch"] = int64s_of(batch_.patch);
     d["tau"] = array_of(batch_.tau, {n});
+    d["time"] = array_of(batch_.time, {n});
     d["discount"] = array_of(batch_.discount, {n});
     d["collided"] = bools_of(batch_.collided);
-    d["contacts"] = array_of(batch_.contacts, {n});
+    d["contacts"] = int64s_of(batch_.contacts);
     d["restarted"] = bools_of(batch_.restarted);
     d["reset"] = bools_of(batch_.reset);
+    // Gymnasium's vector infos pair each key with "_key", which environments the entry holds: every one here.
+    const std::vector<std::uint8_t> all(static_cast<std::size_t>(n), 1);
+    std::vector<std::string> keys;
+    for (const auto& item : d) keys.push_back(py::str(item.first));
+    for (const std::string& key : keys) d[py::str("_" + key)] = bools_of(all);
     return d;
   }
 
@@ -707,6 +731,7 @@ PYBIND11_MODULE(_cfq, m) {
            py::arg("num_envs"), py::arg("threads") = 0, py::arg("observation") = "position",
            py::arg("copy") = true, py::call_guard<py::gil_scoped_release>())
       .def("reset", &VectorWorld::reset, py::arg("seed") = py::none())
+      .def("reset_each", &VectorWorld::reset_each, py::arg("seeds"))
       .def("step", &VectorWorld::step)
       .def_property_readonly("num_envs", &VectorWorld::count)
       .def("describe", [](const VectorWorld& w) { return describe(w.space()); })

@@ -19,6 +19,7 @@ void put_observation(StepBatch& out, int i, const Observation& o) {
   out.velocity[2 * i + 1] = o.velocity.y();
   out.cell[i] = o.cell;
   out.patch[i] = o.patch;
+  out.time[i] = o.time;
 }
 
 void put_reset(StepBatch& out, int i, const Observation& o) {
@@ -51,7 +52,7 @@ void StepBatch::resize(int count) {
   position.resize(2 * n);
   velocity.resize(2 * n);
   for (auto* v : {&cell, &patch, &contacts}) v->resize(n);
-  for (auto* v : {&reward, &discount, &tau}) v->resize(n);
+  for (auto* v : {&reward, &discount, &tau, &time}) v->resize(n);
   for (auto* v : {&terminated, &truncated, &collided, &restarted, &reset}) v->resize(n);
 }
 
@@ -71,16 +72,26 @@ VectorEnvironment::VectorEnvironment(std::shared_ptr<const Layout> layout, int c
 }
 
 void VectorEnvironment::reset(std::optional<std::uint64_t> seed, StepBatch& out) {
+  std::vector<std::optional<std::uint64_t>> seeds(static_cast<std::size_t>(count()));
+  if (seed) {
+    for (std::size_t i = 0; i < seeds.size(); ++i) seeds[i] = *seed + static_cast<std::uint64_t>(i);
+  }
+  reset(seeds, out);
+}
+
+void VectorEnvironment::reset(const std::vector<std::optional<std::uint64_t>>& seeds, StepBatch& out) {
+  if (static_cast<int>(seeds.size()) != count()) {
+    throw std::invalid_argument("reset needs " + std::to_string(count()) + " seeds, got " +
+                                std::to_string(seeds.size()));
+  }
   out.resize(count());
   const int n = count();
 #pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1)
   for (int i = 0; i < n; ++i) {
     // Unseeded environments would all continue the scenario's one stream: the first reset without a seed
     // gives each its own, derived from the scenario's seed.
-    std::optional<std::uint64_t> own;
-    if (seed) {
-      own = *seed + static_cast<std::uint64_t>(i);
-    } else if (!seeded_) {
+    std::optional<std::uint64_t> own = seeds[static_cast<std::size_t>(i)];
+    if (!own && !seeded_) {
       own = core::derive_seed(layout_->scenario().seed, "vector-environment", static_cast<std::uint64_t>(i));
     }
     put_reset(out, i, environments_[i]->reset(own));

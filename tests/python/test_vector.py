@@ -88,3 +88,30 @@ def test_copy_false_overwrites_the_same_arrays_with_the_same_numbers():
             assert np.array_equal(x, y)
         for key in a[4]:
             assert np.array_equal(a[4][key], b[4][key])
+
+
+def test_infos_follow_gymnasiums_vector_conventions():
+    for copy in (True, False):
+        vec = cfq.make_vec_env(HOUSE, 3, overrides={"physics.backend": "grid"}, copy=copy)
+        _, info = vec.reset(seed=1)
+        for _ in range(2):
+            _, _, _, _, info = vec.step(np.array([0, 1, 2]))
+        keys = [k for k in info if not k.startswith("_")]
+        assert {"cell", "macro_state", "patch", "tau", "time", "discount", "collided", "contacts"} <= set(keys)
+        for key in keys:
+            assert info["_" + key].dtype == np.bool_ and info["_" + key].all()  # every environment has it
+        for key in ("cell", "macro_state", "patch", "contacts"):
+            assert info[key].dtype == np.int64
+        assert np.array_equal(info["time"], [2.0, 2.0, 2.0])  # the grid world's time counts steps
+
+
+def test_any_list_of_seeds_with_none_entries():
+    a = cfq.make_vec_env(HOUSE, 3, overrides={"physics.backend": "grid"})
+    b = cfq.make_vec_env(HOUSE, 3, overrides={"physics.backend": "grid"})
+    first = a.reset(seed=[5, None, 7])[0]
+    assert np.array_equal(first[[0, 2]], b.reset(seed=5)[0][[0, 2]])  # seed 5 gives environments 5, 6, 7
+    assert np.array_equal(a.reset(seed=[9, 3, 2**64 - 1])[0][1], b.reset(seed=[None, 3, None])[0][1])
+    with pytest.raises(ValueError, match="must hold num_envs"):
+        a.reset(seed=[1, 2])
+    with pytest.raises(ValueError, match="seed must be None or an integer"):
+        a.reset(seed=[1, 2, 2**64])

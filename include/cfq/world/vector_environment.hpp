@@ -27,6 +27,7 @@ struct StepBatch {
   std::vector<double> reward;
   std::vector<double> discount;
   std::vector<double> tau;
+  std::vector<double> time;  // since the episode's reset, in seconds (grid world: steps)
   std::vector<std::uint8_t> terminated;
   std::vector<std::uint8_t> truncated;
   std::vector<std::uint8_t> collided;
@@ -55,6 +56,9 @@ class VectorEnvironment {
   // seed and i, later ones continue each stream. Fills `out` with the first observations (reset set, flags
   // clear).
   void reset(std::optional<std::uint64_t> seed, StepBatch& out);
+  // The same with a seed for each environment (count() of them; an empty one continues that environment's
+  // stream, or on the first reset starts it from the scenario's seed and i as above).
+  void reset(const std::vector<std::optional<std::uint64_t>>& seeds, StepBatch& out);
   // One decision in every environment; actions has count() entries. Throws std::logic_error before the
   // first reset, and std::out_of_range, before any environment moves, when an action is outside [0, |A|).
   void step(const int* actions, StepBatch& out);
