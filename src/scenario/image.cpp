@@ -102,12 +102,14 @@ void check_png_integrity(const std::string& bytes, long long width, long long he
     at += 12 + length;
   }
   if (image_data.size() < 6) throw std::runtime_error("it holds no image data (an empty IDAT)");
-  // The longest the inflated data can be (16-bit RGBA and a filter byte a row): what stb_image allocates.
-  const long long most = height * (1 + width * 8);
+  // The first buffer stb's inflater takes (it doubles it as needed): the size of one byte a pixel and a
+  // filter byte a row, the usual grey map, so that a large map is not given the 16-bit RGBA worst case up
+  // front.
+  const long long guess = height * (1 + width);
   int inflated_length = 0;
   const std::unique_ptr<char, void (*)(void*)> inflated(
       stbi_zlib_decode_malloc_guesssize_headerflag(image_data.data(), static_cast<int>(image_data.size()),
-                                                   static_cast<int>(std::min<long long>(most, 1 << 30)),
+                                                   static_cast<int>(std::min<long long>(guess, 1 << 30)),
                                                    &inflated_length, 1),
       stbi_image_free);
   if (!inflated) throw std::runtime_error("its image data does not inflate (the file is corrupt)");
