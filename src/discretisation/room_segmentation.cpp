@@ -25,11 +25,11 @@ constexpr double min_persistence = 0.15;
 constexpr double level_step = 0.5;
 // A piece is cut while it is this many times longer than wide and holds a quarter of a share or more (a
 // corridor into segments); a piece that is not convex among its neighbours (C1) is cut by the repair.
+constexpr double max_elongation = 3.0;
 // Pieces merged into a neighbour must leave the union filling this share of its convex hull at least.
 constexpr double min_solidity = 0.75;
 // A piece has axes of its own (cuts along them are tried) when it is this much longer than wide.
 constexpr double clear_axis = 1.3;
-constexpr double max_elongation = 3.0;
 constexpr double elongated_share = 0.25;
 // Each side of a cut keeps at least this fraction of the piece.
 constexpr double min_side = 0.1;
@@ -185,36 +185,36 @@ class Segmenter {
     return size >= elongated_share * share_ && elongation(piece) > max_elongation;
   }
 
-  // The ratio of the principal axes of a piece's cells.
-  [[nodiscard]] double elongation(const Piece& piece) const {
+  // The second moments of a piece's cell centres about their mean.
+  struct Moments {
+    double xx = 0.0, yy = 0.0, xy = 0.0;
+  };
+  [[nodiscard]] Moments moments(const Piece& piece) const {
     Vec2 mean = Vec2::Zero();
     for (const int c : piece) mean += lattice_.centre(c);
     mean /= static_cast<double>(piece.size());
-    double sxx = 0.0, syy = 0.0, sxy = 0.0;
+    Moments m;
     for (const int c : piece) {
       const Vec2 d = lattice_.centre(c) - mean;
-      sxx += d.x() * d.x();
-      syy += d.y() * d.y();
-      sxy += d.x() * d.y();
+      m.xx += d.x() * d.x();
+      m.yy += d.y() * d.y();
+      m.xy += d.x() * d.y();
     }
-    const double t = 0.5 * (sxx + syy);
-    const double r = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
+    return m;
+  }
+
+  // The ratio of the principal axes of a piece's cells.
+  [[nodiscard]] double elongation(const Piece& piece) const {
+    const Moments m = moments(piece);
+    const double t = 0.5 * (m.xx + m.yy);
+    const double r = std::sqrt(0.25 * (m.xx - m.yy) * (m.xx - m.yy) + m.xy * m.xy);
     const double small = std::max(t - r, 1e-12);
     return std::sqrt((t + r) / small);
   }
 
   [[nodiscard]] double principal_angle(const Piece& piece) const {
-    Vec2 mean = Vec2::Zero();
-    for (const int c : piece) mean += lattice_.centre(c);
-    mean /= static_cast<double>(piece.size());
-    double sxx = 0.0, syy = 0.0, sxy = 0.0;
-    for (const int c : piece) {
-      const Vec2 d = lattice_.centre(c) - mean;
-      sxx += d.x() * d.x();
-      syy += d.y() * d.y();
-      sxy += d.x() * d.y();
-    }
-    return 0.5 * std::atan2(2.0 * sxy, sxx - syy);
+    const Moments m = moments(piece);
+    return 0.5 * std::atan2(2.0 * m.xy, m.xx - m.yy);
   }
 
   // The two sides of the cheapest straight cut of a piece, over eight orientations and the piece's own axes.

@@ -196,11 +196,14 @@ void CompulsoryFlow::load_values(const std::filesystem::path& file) {
   const std::string bytes = core::read_regular_file(file, 4096 + 32LL * num_states() * num_actions());
   std::istringstream in(bytes);
   std::uint64_t checksum = 0;
-  if (const std::string problem = read_header(in, file, lattice_tag_, map_digest_, &checksum); !problem.empty())
+  if (const std::string problem = read_header(in, file, lattice_tag_, map_digest_, &checksum);
+      !problem.empty())
     throw std::runtime_error(problem);
   const std::size_t body = bytes.find('\n');
-  if (checksum != 0 && (body == std::string::npos || core::fnv1a(std::string_view(bytes).substr(body + 1)) != checksum))
-    throw std::runtime_error("flow file '" + file.string() + "' does not match its checksum (edited or corrupt)");
+  if (checksum != 0 &&
+      (body == std::string::npos || core::fnv1a(std::string_view(bytes).substr(body + 1)) != checksum))
+    throw std::runtime_error("flow file '" + file.string() +
+                             "' does not match its checksum (edited or corrupt)");
   CompulsoryFlow& flow = *this;
   for (int s = 0; s < flow.num_states(); ++s) {
     for (int a = 0; a < flow.num_actions(); ++a) {

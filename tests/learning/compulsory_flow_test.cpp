@@ -184,8 +184,10 @@ TEST_CASE("a flow file that was edited, or holds a value no flow has, is refused
   const std::string header = text.substr(0, body - 1);
   const std::string v2 = "cfq-flow 2" + header.substr(10, header.rfind(' ') - 10) + "\n";
   CHECK(load(v2 + text.substr(body)).table() == exact.table());
-  CHECK_THROWS_WITH(load(v2 + "-1e300" + text.substr(text.find(' ', body))), Catch::Contains("holds a bad value"));
-  CHECK_THROWS_WITH(load(v2 + "1e300" + text.substr(text.find(' ', body))), Catch::Contains("holds a bad value"));
+  CHECK_THROWS_WITH(load(v2 + "-1e300" + text.substr(text.find(' ', body))),
+                    Catch::Contains("holds a bad value"));
+  CHECK_THROWS_WITH(load(v2 + "1e300" + text.substr(text.find(' ', body))),
+                    Catch::Contains("holds a bad value"));
 }
 
 TEST_CASE("straight runs: the moves a direction goes on from each cell, from the model and learnt on-line",
