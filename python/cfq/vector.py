@@ -13,16 +13,18 @@ try:  # pragma: no cover
     import gymnasium as _gym
     _VectorBase = _gym.vector.VectorEnv
     _NEXT_STEP = _gym.vector.AutoresetMode.NEXT_STEP
+    _SAME_STEP = _gym.vector.AutoresetMode.SAME_STEP
 except (ImportError, AttributeError):
     _gym = None
     _VectorBase = object
     _NEXT_STEP = "NextStep"
+    _SAME_STEP = "SameStep"
 
 
 class CfqVectorEnv(_VectorBase):
     metadata = {"autoreset_mode": _NEXT_STEP, "render_modes": []}
 
-    def __init__(self, scenario, num_envs, observation="position", threads=0, copy=True):
+    def __init__(self, scenario, num_envs, observation="position", threads=0, copy=True, autoreset="next_step"):
         if observation not in OBSERVATIONS:
             raise ValueError(f"observation must be one of {', '.join(OBSERVATIONS)}, got {observation!r}")
         limit = _cfq.max_vector_environments
@@ -30,11 +32,14 @@ class CfqVectorEnv(_VectorBase):
             raise ValueError(f"num_envs must be an integer in [1, {limit}], got {num_envs!r}")
         self.scenario = scenario
         self.observation = observation
-        self._options = {"num_envs": int(num_envs), "threads": int(threads), "copy": bool(copy)}
+        if autoreset not in ("next_step", "same_step"):
+            raise ValueError(f"autoreset must be 'next_step' or 'same_step', got {autoreset!r}")
+        self._options = {"num_envs": int(num_envs), "threads": int(threads), "copy": bool(copy),
+                         "autoreset": autoreset}
         self._started = False
         # copy=False, as Gymnasium's vector environments offer it: every step returns the same arrays,
         # overwritten in place (no array is created per step); keep a copy of what must outlive a step.
-        self._world = _cfq.VectorWorld(scenario, int(num_envs), int(threads), observation, bool(copy))
+        self._world = self._open()
         self.num_envs = self._world.num_envs
         self.description = self._world.describe()
         d = self.description
@@ -47,16 +52,22 @@ class CfqVectorEnv(_VectorBase):
             self.observation_space = spaces.box(low, high)
         else:
             self.observation_space = spaces.multi_discrete([self.single_observation_space.n] * self.num_envs)
+        if autoreset == "same_step":  # infos["final_obs"] holds the observation that ended an episode
+            self.metadata = {**self.metadata, "autoreset_mode": _SAME_STEP}
         self.render_mode = None
         self.spec = None
         self.closed = False
+
+    def _open(self):
+        o = self._options
+        return _cfq.VectorWorld(self.scenario, o["num_envs"], o["threads"], self.observation, o["copy"],
+                                o["autoreset"])
 
     def reset(self, *, seed=None, options=None):
         """Environment i starts from seed + i when a seed is given; seed may also be a list of num_envs seeds,
         one per environment, None entries continuing (or, on the first reset, starting from entropy)."""
         if self._world is None:  # closed: reopened
-            self._world = _cfq.VectorWorld(self.scenario, self._options["num_envs"], self._options["threads"],
-                                           self.observation, self._options["copy"])
+            self._world = self._open()
             self.closed = False
         if isinstance(seed, (list, tuple, np.ndarray)):
             if len(seed) != self.num_envs:
@@ -98,7 +109,7 @@ class CfqVectorEnv(_VectorBase):
 
     def __setstate__(self, state):
         self.__init__(scenario_from_yaml(state["scenario"]), state["num_envs"], observation=state["observation"],
-                      threads=state["threads"], copy=state["copy"])
+                      threads=state["threads"], copy=state["copy"], autoreset=state.get("autoreset", "next_step"))
 
     @property
     def unwrapped(self):

@@ -179,12 +179,14 @@ class VectorWorld {
  public:
   enum class Kind { position, cell, macro };
 
-  VectorWorld(const scenario::Scenario& s, int count, int threads, const std::string& observation, bool copy)
+  VectorWorld(const scenario::Scenario& s, int count, int threads, const std::string& observation, bool copy,
+              const std::string& autoreset)
       : space_(s),
-        environments_(space_.layout, count, threads),
+        environments_(space_.layout, count, threads, autoreset_of(autoreset)),
         kind_(kind_of(observation)),
         actions_(static_cast<std::size_t>(environments_.count())),
-        copy_(copy) {}
+        copy_(copy),
+        same_step_(autoreset_of(autoreset) == world::Autoreset::same_step) {}
 
   py::tuple reset(std::optional<std::uint64_t> seed) {
     const auto turn = take_turn(turn_);
@@ -192,7 +194,7 @@ class VectorWorld {
       py::gil_scoped_release release;
       environments_.reset(seed, batch_);
     }
-    return py::make_tuple(observations(), infos());
+    return py::make_tuple(observations(), infos(false));
   }
 
   // A seed for each environment, None entries continuing their streams.
@@ -202,7 +204,7 @@ class VectorWorld {
       py::gil_scoped_release release;
       environments_.reset(seeds, batch_);
     }
-    return py::make_tuple(observations(), infos());
+    return py::make_tuple(observations(), infos(false));
   }
 
   // int64, numpy's default integer, so that the usual actions array crosses without a converted copy.
@@ -229,7 +231,7 @@ class VectorWorld {
     }
     if (copy_ || kept_.empty()) {
       py::tuple fresh = py::make_tuple(observations(), array_of(batch_.reward, {count()}),
-                                       bools_of(batch_.terminated), bools_of(batch_.truncated), infos());
+                                       bools_of(batch_.terminated), bools_of(batch_.truncated), infos(true));
       if (!copy_) kept_ = fresh;
       return fresh;
     }
@@ -252,26 +254,14 @@ class VectorWorld {
   // vector environments offer the same with copy=False), so that a step creates no array.
   void overwrite() {
     const py::ssize_t n = count();
-    auto observations = py::reinterpret_borrow<py::array>(kept_[0]);
-    if (kind_ == Kind::position) {
-      float* data = static_cast<float*>(observations.mutable_data());
-      for (py::ssize_t i = 0; i < n; ++i) {
-        data[4 * i] = static_cast<float>(batch_.position[2 * i]);
-        data[4 * i + 1] = static_cast<float>(batch_.position[2 * i + 1]);
-        data[4 * i + 2] = static_cast<float>(batch_.velocity[2 * i]);
-        data[4 * i + 3] = static_cast<float>(batch_.velocity[2 * i + 1]);
-      }
-    } else {
-      auto* data = static_cast<std::int64_t*>(observations.mutable_data());
-      for (py::ssize_t i = 0; i < n; ++i)
-        data[i] = kind_ == Kind::cell ? batch_.cell[i] : macro_of(static_cast<std::size_t>(i));
-    }
+    write_observations(py::reinterpret_borrow<py::array>(kept_[0]), batch_.position, batch_.velocity,
+                       batch_.cell);
     fill<double>(kept_[1], batch_.reward);
     fill<bool>(kept_[2], batch_.terminated);
     fill<bool>(kept_[3], batch_.truncated);
     const auto info = py::reinterpret_borrow<py::dict>(kept_[4]);
     std::vector<int> macro(static_cast<std::size_t>(n));
-    for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(i);
+    for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(batch_.cell[i]);
     fill<std::int64_t>(info["cell"], batch_.cell);
     fill<std::int64_t>(info["macro_state"], macro);
     fill<std::int64_t>(info["patch"], batch_.patch);
@@ -282,12 +272,19 @@ class VectorWorld {
     fill<std::int64_t>(info["contacts"], batch_.contacts);
     fill<bool>(info["restarted"], batch_.restarted);
     fill<bool>(info["reset"], batch_.reset);
+    if (same_step_) {
+      write_observations(py::reinterpret_borrow<py::array>(info["final_obs"]), batch_.final_position,
+                         batch_.final_velocity, batch_.final_cell);
+      fill<bool>(info["_final_obs"], batch_.reset);
+    }
   }
 
-  [[nodiscard]] py::dict infos() const {
+  // After a step in SAME_STEP mode, "final_obs" holds the observation that ended each episode where
+  // "_final_obs" (the entries whose observation is a new episode's first) is set.
+  [[nodiscard]] py::dict infos(bool after_step) const {
     const py::ssize_t n = count();
     std::vector<int> macro(static_cast<std::size_t>(n));
-    for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(i);
+    for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(batch_.cell[i]);
     py::dict d;
     d["cell"] = int64s_of(batch_.cell);
     d["macro_state"] = int64s_of(macro);
@@ -304,6 +301,11 @@ class VectorWorld {
     std::vector<std::string> keys;
     for (const auto& item : d) keys.push_back(py::str(item.first));
     for (const std::string& key : keys) d[py::str("_" + key)] = bools_of(all);
+    if (same_step_) {
+      d["final_obs"] = observations_of(batch_.final_position, batch_.final_velocity, batch_.final_cell);
+      d["_final_obs"] =
+          after_step ? bools_of(batch_.reset) : bools_of(std::vector<std::uint8_t>(all.size(), 0));
+    }
     return d;
   }
 
@@ -321,28 +323,44 @@ class VectorWorld {
     return text + ")";
   }
 
-  [[nodiscard]] int macro_of(std::size_t i) const {
-    return batch_.cell[i] < 0 ? -1 : space_.macro_states->of(batch_.cell[i]);
+  [[nodiscard]] int macro_of(int cell) const { return cell < 0 ? -1 : space_.macro_states->of(cell); }
+
+  static world::Autoreset autoreset_of(const std::string& mode) {
+    if (mode == "next_step") return world::Autoreset::next_step;
+    if (mode == "same_step") return world::Autoreset::same_step;
+    throw std::invalid_argument("autoreset must be next_step or same_step, got '" + mode + "'");
   }
 
   [[nodiscard]] py::array observations() const {
+    return observations_of(batch_.position, batch_.velocity, batch_.cell);
+  }
+
+  // The observations of every environment in the chosen kind, from positions, velocities and cells.
+  [[nodiscard]] py::array observations_of(const std::vector<double>& position,
+                                          const std::vector<double>& velocity,
+                                          const std::vector<int>& cell) const {
+    const py::ssize_t n = count();
+    py::array out = kind_ == Kind::position ? py::array(py::array_t<float>({n, py::ssize_t{4}}))
+                                            : py::array(py::array_t<std::int64_t>(n));
+    write_observations(out, position, velocity, cell);
+    return out;
+  }
+
+  void write_observations(py::array out, const std::vector<double>& position,
+                          const std::vector<double>& velocity, const std::vector<int>& cell) const {
     const py::ssize_t n = count();
     if (kind_ == Kind::position) {
-      py::array_t<float> out({n, py::ssize_t{4}});
-      float* data = out.mutable_data();
+      float* data = static_cast<float*>(out.mutable_data());
       for (py::ssize_t i = 0; i < n; ++i) {
-        data[4 * i] = static_cast<float>(batch_.position[2 * i]);
-        data[4 * i + 1] = static_cast<float>(batch_.position[2 * i + 1]);
-        data[4 * i + 2] = static_cast<float>(batch_.velocity[2 * i]);
-        data[4 * i + 3] = static_cast<float>(batch_.velocity[2 * i + 1]);
+        data[4 * i] = static_cast<float>(position[2 * i]);
+        data[4 * i + 1] = static_cast<float>(position[2 * i + 1]);
+        data[4 * i + 2] = static_cast<float>(velocity[2 * i]);
+        data[4 * i + 3] = static_cast<float>(velocity[2 * i + 1]);
       }
-      return out;
+      return;
     }
-    py::array_t<std::int64_t> out(n);
-    std::int64_t* data = out.mutable_data();
-    for (py::ssize_t i = 0; i < n; ++i)
-      data[i] = kind_ == Kind::cell ? batch_.cell[i] : macro_of(static_cast<std::size_t>(i));
-    return out;
+    auto* data = static_cast<std::int64_t*>(out.mutable_data());
+    for (py::ssize_t i = 0; i < n; ++i) data[i] = kind_ == Kind::cell ? cell[i] : macro_of(cell[i]);
   }
 
   Space space_;
@@ -351,6 +369,7 @@ class VectorWorld {
   Kind kind_;
   std::vector<int> actions_;
   bool copy_;
+  bool same_step_;
   py::tuple kept_;  // copy=False: the outcome handed out at every step
   std::mutex turn_;
 };
@@ -727,9 +746,10 @@ PYBIND11_MODULE(_cfq, m) {
       .def("cells", [](const World& w) { return cell_layers(w.space()); });
 
   py::class_<VectorWorld>(m, "VectorWorld")
-      .def(py::init<const scenario::Scenario&, int, int, const std::string&, bool>(), py::arg("scenario"),
-           py::arg("num_envs"), py::arg("threads") = 0, py::arg("observation") = "position",
-           py::arg("copy") = true, py::call_guard<py::gil_scoped_release>())
+      .def(py::init<const scenario::Scenario&, int, int, const std::string&, bool, const std::string&>(),
+           py::arg("scenario"), py::arg("num_envs"), py::arg("threads") = 0,
+           py::arg("observation") = "position", py::arg("copy") = true, py::arg("autoreset") = "next_step",
+           py::call_guard<py::gil_scoped_release>())
       .def("reset", &VectorWorld::reset, py::arg("seed") = py::none())
       .def("reset_each", &VectorWorld::reset_each, py::arg("seeds"))
       .def("step", &VectorWorld::step)

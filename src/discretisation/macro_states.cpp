@@ -108,13 +108,17 @@ MacroStates MacroStates::build(const Lattice& lattice, const FreeSpace& free_spa
       return MacroStates(rect_table(lattice, free_space, config.rects));
     case scenario::MacroKind::labels:
       return MacroStates(label_table(lattice, config.labels));
-    case scenario::MacroKind::automatic:
+    case scenario::MacroKind::automatic: {
+      // A target that follows the run's length is no more than the free cells; a given one is checked.
+      const int target = config.auto_target_from_run
+                             ? std::min(config.auto_target, std::max(1, free_space.free_count()))
+                             : config.auto_target;
+      const std::vector<int> goal = config.auto_split_goal ? goal_cells : std::vector<int>{};
       if (config.auto_method == scenario::AutoMethod::distance) {
-        return MacroStates(distance_partition(lattice, free_space, config.auto_target,
-                                              config.auto_split_goal ? goal_cells : std::vector<int>{}));
+        return MacroStates(distance_partition(lattice, free_space, target, goal));
       }
-      return MacroStates(rooms_partition(lattice, free_space, config.auto_target,
-                                         config.auto_split_goal ? goal_cells : std::vector<int>{}));
+      return MacroStates(rooms_partition(lattice, free_space, target, goal));
+    }
   }
   throw PartitionError("unknown macro-state kind");
 }
@@ -123,8 +127,10 @@ std::string target_note(const scenario::MacroStatesConfig& config, int count) {
   if (config.kind != scenario::MacroKind::automatic) return {};
   const double ratio = static_cast<double>(count) / config.auto_target;
   if (ratio <= 1.5 && ratio >= 1.0 / 1.5) return {};
-  return "macro_states.auto.target " + std::to_string(config.auto_target) + " gives " +
-         std::to_string(count) + " macro-states: " +
+  const std::string given = config.auto_target_from_run
+                                ? std::to_string(config.auto_target) + " (auto, from experiment.episodes)"
+                                : std::to_string(config.auto_target);
+  return "macro_states.auto.target " + given + " gives " + std::to_string(count) + " macro-states: " +
          (ratio > 1.0
               ? "the floor's rooms and corridors are never merged across a doorway, and C1-C3 cut some "
                 "further"

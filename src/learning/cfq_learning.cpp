@@ -133,8 +133,18 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
   // Entering a macro-state, Section 4's mode 1: choose a^macro by the current policy; R3 checks it against
   // the flow at once. If the flow takes over, pi_TF keeps the direction of the motion that made the
   // transition (Definition 1's a_{t-1}) or, as before, a^macro itself (learning.cfq.entry_direction).
+  chosen_at_entry_.clear();
   const auto enter = [&](int state, int macro_state, ActionSet choices) {
+    // R12: where the same entry chose before in this episode, the choices made there are left out while any
+    // other remains; with deterministic moves a repeated choice repeats the whole loop that led back here.
+    ActionSet* chosen_before = nullptr;
+    if (parameters_.repeat_entry == scenario::RepeatEntry::avoid) {
+      const auto key = (static_cast<std::uint64_t>(state) << 8) | static_cast<std::uint64_t>(action + 1);
+      chosen_before = &chosen_at_entry_[key];
+      if ((choices & ~*chosen_before) != 0) choices &= ~*chosen_before;
+    }
     macro.start(macro_state, epsilon_greedy_among(q_, macro_state, epsilon, choices, random));
+    if (chosen_before != nullptr) *chosen_before |= ActionSet{1} << macro.action;
     in_flow_ = false;
     mode_ = Mode::choose;
     if (!parameters_.check_entry) return macro.action;
@@ -253,6 +263,7 @@ CfqParameters parameters_of(const AgentContext& context) {
   parameters.flow_exit = learning.cfq.flow_exit;
   parameters.entry_direction = learning.cfq.entry_direction;
   parameters.entry_choice = learning.cfq.entry_choice;
+  parameters.repeat_entry = learning.cfq.repeat_entry;
   parameters.release_moves = release_moves(layout.lattice(), learning);
   return parameters;
 }

@@ -295,7 +295,12 @@ void discretisation(Writer& w, const DiscretisationConfig& d, const MacroStatesC
     case MacroKind::automatic:
       w.key("auto");
       w.begin_flow_map();
-      w.entry("target", m.auto_target);
+      w.key("target");
+      if (m.auto_target_from_run) {
+        w.value(std::string_view("auto"));
+      } else {
+        w.value(m.auto_target);
+      }
       w.entry("method", name_of(auto_method_names, m.auto_method));
       w.entry("split_goal", m.auto_split_goal);
       w.end_map();
@@ -365,6 +370,7 @@ void learning(Writer& w, const LearningConfig& l) {
   w.entry("flow_exit", name_of(flow_exit_names, l.cfq.flow_exit));
   w.entry("entry_direction", name_of(entry_direction_names, l.cfq.entry_direction));
   w.entry("entry_choice", name_of(entry_choice_names, l.cfq.entry_choice));
+  w.entry("repeat_entry", name_of(repeat_entry_names, l.cfq.repeat_entry));
   w.end_map();
   w.end_map();
 }

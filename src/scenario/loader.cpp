@@ -474,6 +474,7 @@ LearningConfig read_learning(const Node* node) {
     l.cfq.flow_exit = c.choice("flow_exit", l.cfq.flow_exit, flow_exit_names);
     l.cfq.entry_direction = c.choice("entry_direction", l.cfq.entry_direction, entry_direction_names);
     l.cfq.entry_choice = c.choice("entry_choice", l.cfq.entry_choice, entry_choice_names);
+    l.cfq.repeat_entry = c.choice("repeat_entry", l.cfq.repeat_entry, repeat_entry_names);
     c.finish();
   }
   reader.finish();
@@ -596,7 +597,8 @@ void check_against_lattice(Scenario& s, const Node& document, const std::optiona
   // Macro-states partition the task's space, as world::Layout has it.
   const discretisation::FreeSpace free_space = map_space.reachable_from(goal_cells);
   const Node* macro_node = document.find("macro_states");
-  if (s.macro_states.kind == MacroKind::automatic && s.macro_states.auto_target > free_space.free_count()) {
+  if (s.macro_states.kind == MacroKind::automatic && !s.macro_states.auto_target_from_run &&
+      s.macro_states.auto_target > free_space.free_count()) {
     const Node* target = macro_node->find("auto")->find("target");
     fail(target != nullptr ? *target : *macro_node->find("auto"), "macro_states.auto.target",
          "must not exceed the " + std::to_string(free_space.free_count()) +
@@ -629,7 +631,11 @@ MacroStatesConfig read_macro_states(const Node* node, const std::string& base_fi
   if (automatic != nullptr) {
     m.kind = MacroKind::automatic;
     MapReader a(*automatic, "macro_states.auto");
-    m.auto_target = static_cast<int>(a.integer("target", m.auto_target, Range{1, 1e6}));
+    if (const Node* target = a.optional("target");
+        target != nullptr && !(target->is_scalar() && target->scalar == "auto")) {
+      m.auto_target = static_cast<int>(as_integer(*target, "macro_states.auto.target", Range{1, 1e6}));
+      m.auto_target_from_run = false;
+    }
     m.auto_method = a.choice("method", m.auto_method, auto_method_names);
     m.auto_split_goal = a.boolean("split_goal", m.auto_split_goal);
     a.finish();
@@ -764,6 +770,9 @@ Scenario parse_fields(const Node& document, std::optional<AsciiMap>& ascii,
   }
   s.learning = read_learning(top.optional("learning"));
   s.experiment = read_experiment(top.optional("experiment"));
+  if (s.macro_states.auto_target_from_run) {
+    s.macro_states.auto_target = automatic_macro_target(s.experiment.episodes);
+  }
   if (const Node* output = top.optional("output")) {
     MapReader o(*output, "output");
     s.output.dir = o.string("dir", default_output_dir(s.name));

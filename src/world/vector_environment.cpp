@@ -45,19 +45,32 @@ void put_step(StepBatch& out, int i, const StepResult& r) {
   out.reset[i] = 0;
 }
 
+// SAME_STEP: the ended episode's last observation is kept, the new episode's first takes its place.
+void put_same_step_reset(StepBatch& out, int i, const Observation& first) {
+  out.final_position[2 * i] = out.position[2 * i];
+  out.final_position[2 * i + 1] = out.position[2 * i + 1];
+  out.final_velocity[2 * i] = out.velocity[2 * i];
+  out.final_velocity[2 * i + 1] = out.velocity[2 * i + 1];
+  out.final_cell[i] = out.cell[i];
+  put_observation(out, i, first);
+  out.reset[i] = 1;
+}
+
 }  // namespace
 
 void StepBatch::resize(int count) {
   const auto n = static_cast<std::size_t>(count);
-  position.resize(2 * n);
-  velocity.resize(2 * n);
-  for (auto* v : {&cell, &patch, &contacts}) v->resize(n);
+  for (auto* v : {&position, &velocity, &final_position, &final_velocity}) v->resize(2 * n);
+  for (auto* v : {&cell, &patch, &contacts, &final_cell}) v->resize(n);
   for (auto* v : {&reward, &discount, &tau, &time}) v->resize(n);
   for (auto* v : {&terminated, &truncated, &collided, &restarted, &reset}) v->resize(n);
 }
 
-VectorEnvironment::VectorEnvironment(std::shared_ptr<const Layout> layout, int count, int threads)
-    : layout_(std::move(layout)), ended_(static_cast<std::size_t>(std::max(count, 0)), 0) {
+VectorEnvironment::VectorEnvironment(std::shared_ptr<const Layout> layout, int count, int threads,
+                                     Autoreset autoreset)
+    : layout_(std::move(layout)),
+      ended_(static_cast<std::size_t>(std::max(count, 0)), 0),
+      autoreset_(autoreset) {
   if (count < 1 || count > max_vector_environments) {
     throw std::invalid_argument("num_envs must be in [1, " + std::to_string(max_vector_environments) +
                                 "], got " + std::to_string(count));
@@ -122,7 +135,12 @@ void VectorEnvironment::step(const int* actions, StepBatch& out) {
     }
     const StepResult result = environments_[i]->step(actions[i]);
     put_step(out, i, result);
-    ended_[i] = result.terminated || result.truncated ? 1 : 0;
+    const bool ended = result.terminated || result.truncated;
+    if (ended && autoreset_ == Autoreset::same_step) {
+      put_same_step_reset(out, i, environments_[i]->reset());
+      continue;
+    }
+    ended_[i] = ended ? 1 : 0;
   }
 }
 

@@ -172,8 +172,9 @@ TEST_CASE("every shipped scenario loads and satisfies all constraints on S and M
 }
 
 TEST_CASE(
-    "the floors study: macro-states derived by the distance method hold C1-C3 on every floor, the rooms "
-    "method on all but the rotated lab's C3 (docs/maps.md)",
+    "the floors study: macro-states derived by either method hold C1-C3 on every floor at the default "
+    "target; "
+    "at target 24 the rooms method breaks C3 on the rotated lab (docs/maps.md)",
     "[constraints]") {
   int floors = 0;
   for (const auto& entry :
@@ -182,15 +183,20 @@ TEST_CASE(
       continue;
     ++floors;
     for (const char* method : {"rooms", "distance"}) {
-      const cfq::world::Layout layout(
-          cfq::scenario::load_scenarios(entry.path(), {std::string("macro_states.auto.method=") + method})
-              .front());
-      const ConstraintReport report =
-          check_constraints(layout.lattice(), layout.free_space(), *cfq::learning::make_macro_states(layout));
-      INFO(entry.path().filename().string() << " " << method << "\n" << to_text(report));
-      const bool staircase = std::string(method) == "rooms" && entry.path().filename() == "rotated-lab.yaml";
-      CHECK(report.m.c1.holds);
-      CHECK(report.m.c3.holds != staircase);
+      for (const char* target : {"auto", "24"}) {
+        const cfq::world::Layout layout(
+            cfq::scenario::load_scenarios(entry.path(), {std::string("macro_states.auto.method=") + method,
+                                                         std::string("macro_states.auto.target=") + target})
+                .front());
+        const ConstraintReport report = check_constraints(layout.lattice(), layout.free_space(),
+                                                          *cfq::learning::make_macro_states(layout));
+        INFO(entry.path().filename().string() << " " << method << " " << target << "\n" << to_text(report));
+        // With few macro-states the rooms method's rectangles staircase along the rotated lab's walls.
+        const bool staircase = std::string(method) == "rooms" && std::string(target) == "24" &&
+                               entry.path().filename() == "rotated-lab.yaml";
+        CHECK(report.m.c1.holds);
+        CHECK(report.m.c3.holds != staircase);
+      }
     }
   }
   CHECK(floors == 5);

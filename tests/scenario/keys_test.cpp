@@ -211,6 +211,7 @@ std::vector<Mutation> mutations(const Fixture& f) {
       {"learning.cfq.flow_exit", {}, "learning.cfq.flow_exit=region"},
       {"learning.cfq.entry_direction", {}, "learning.cfq.entry_direction=action"},
       {"learning.cfq.entry_choice", {}, "learning.cfq.entry_choice=any"},
+      {"learning.cfq.repeat_entry", {}, "learning.cfq.repeat_entry=avoid"},
       {"experiment.episodes", {}, "experiment.episodes=11"},
       {"experiment.block", {}, "experiment.block=5"},
       {"experiment.max_steps", {}, "experiment.max_steps=100"},

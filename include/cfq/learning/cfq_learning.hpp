@@ -3,7 +3,9 @@
 // docs/algorithms.md (R1-R5); learning.cfq selects the literal rule where both are kept.
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "cfq/discretisation/macro_states.hpp"
@@ -24,6 +26,8 @@ struct CfqParameters {
   scenario::FlowExit flow_exit = scenario::FlowExit::release;  // R9: mode 2 lasts until the release
   scenario::EntryDirection entry_direction = scenario::EntryDirection::motion;  // R3: what pi_TF keeps
   scenario::EntryChoice entry_choice = scenario::EntryChoice::forward;  // R11: no turning back on a border
+  scenario::RepeatEntry repeat_entry =
+      scenario::RepeatEntry::allow;  // R12: avoid, no choice repeated at an entry
   std::vector<long long>
       macro_timeout;  // R4: per macro-state, S steps before a macro action ends in place; 0 = never
   // On-line CFQ (Section 5): the flow is learnt by Eq. 5 from the agent's own transitions.
@@ -103,6 +107,8 @@ class CfqLearning final : public Agent {
   Mode mode_ = Mode::choose;        // who chose the last action (decision_mode)
   bool in_flow_ = false;            // mode 2: the flow has control until the release test passes (R9)
   std::vector<ActionSet> forward_;  // per direction of motion, the actions within 90 degrees of it (R11)
+  // R12, this episode's choices per entry (cell and direction of motion): the macro actions chosen there.
+  std::unordered_map<std::uint64_t, ActionSet> chosen_at_entry_;
 };
 
 // learning.algorithm: cfq — off-line CFQ-Learning, the flow given before it starts (learning.flow.source);

@@ -191,7 +191,9 @@ struct MacroStatesConfig {
   MacroKind kind = MacroKind::uniform;
   int blocks_x = 4;  // uniform: near-equal blocks, boundaries at floor(i * cells / blocks)
   int blocks_y = 4;
-  int auto_target = 24;  // auto: about this many macro-states
+  int auto_target = 24;  // auto: about this many macro-states (when auto_target_from_run, set from it)
+  // auto.target: auto (the default): the target follows the run's length, automatic_macro_target below.
+  bool auto_target_from_run = true;
   AutoMethod auto_method = AutoMethod::rooms;
   // auto: the macro-state holding the goal is cut along the goal's bounding box, so that from each piece one
   // direction leads to the goal (docs/maps.md)
@@ -200,6 +202,19 @@ struct MacroStatesConfig {
   LabelImage labels;
   std::string labels_file;  // the label image (absolute)
 };
+
+// macro_states.auto.target: auto. More macro-states represent a floor's paths better but each needs its own
+// visits: one per 24 episodes of the run, between 24 and 128 (docs/maps.md: on 30 floors, at 300 episodes 24
+// macro-states gave 2.8 x the optimum and 96 gave 5.2 x; at 3,000 episodes 24 gave 1.34 x and 128 1.19 x).
+inline constexpr int min_automatic_macro_target = 24;
+inline constexpr int max_automatic_macro_target = 128;
+inline constexpr long long episodes_per_macro_state = 24;
+[[nodiscard]] constexpr int automatic_macro_target(long long episodes) {
+  const long long target = episodes / episodes_per_macro_state;
+  return static_cast<int>(target < min_automatic_macro_target   ? min_automatic_macro_target
+                          : target > max_automatic_macro_target ? max_automatic_macro_target
+                                                                : target);
+}
 
 struct RewardConfig {
   double time_cost = 1.0;       // cost per time unit of motion
@@ -253,6 +268,11 @@ inline constexpr std::array<std::string_view, 2> entry_direction_names{"motion",
 // (the agent does not turn back on a border), or any.
 enum class EntryChoice { forward, any };
 inline constexpr std::array<std::string_view, 2> entry_choice_names{"forward", "any"};
+// Whether a choice made on entering a macro-state may be repeated in the same episode at the same cell and
+// with the same motion (R12): avoid, the choice made there before is left out while another remains (on
+// deterministic ground the repeat would run the same loop again); allow, Table 1 as written.
+enum class RepeatEntry { avoid, allow };
+inline constexpr std::array<std::string_view, 2> repeat_entry_names{"avoid", "allow"};
 
 struct CfqConfig {
   PiTfRule pi_tf = PiTfRule::aimed;
@@ -268,6 +288,7 @@ struct CfqConfig {
   FlowExit flow_exit = FlowExit::release;
   EntryDirection entry_direction = EntryDirection::motion;
   EntryChoice entry_choice = EntryChoice::forward;
+  RepeatEntry repeat_entry = RepeatEntry::allow;
 };
 
 struct LearningConfig {

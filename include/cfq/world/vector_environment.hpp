@@ -6,6 +6,9 @@
 // Autoreset is Gymnasium's NEXT_STEP mode (its default): the step that ends an episode returns the final
 // observation with terminated or truncated set; the next step() of that environment ignores its action,
 // starts a new episode and returns the new episode's first observation with reward 0 and neither flag set.
+// SAME_STEP (Stable-Baselines3's VecEnv convention) is selectable: the step that ends an episode resets that
+// environment at once and returns the new episode's first observation with the ended episode's reward and
+// flags, the final observation kept beside it (StepBatch::final_*).
 #pragma once
 
 #include <cstdint>
@@ -34,6 +37,10 @@ struct StepBatch {
   std::vector<int> contacts;
   std::vector<std::uint8_t> restarted;
   std::vector<std::uint8_t> reset;  // this entry is the first observation of a new episode (autoreset)
+  // Autoreset::same_step: where `reset` is set after a step, the observation that ended the episode.
+  std::vector<double> final_position;  // 2 per environment
+  std::vector<double> final_velocity;  // 2 per environment
+  std::vector<int> final_cell;
 
   void resize(int count);
 };
@@ -43,10 +50,15 @@ struct StepBatch {
 // 1.5 GB (scenario/config.hpp). 100,000 ended in MemoryError after 35 s.
 inline constexpr int max_vector_environments = 4096;
 
+// When an environment whose episode ended starts the next one: at the next step (Gymnasium's NEXT_STEP, its
+// default) or in the step that ended it (SAME_STEP, as Stable-Baselines3's vector environments do).
+enum class Autoreset { next_step, same_step };
+
 class VectorEnvironment {
  public:
   // `threads` 0 = all cores; at most scenario::max_threads. `count` at most max_vector_environments.
-  VectorEnvironment(std::shared_ptr<const Layout> layout, int count, int threads = 0);
+  VectorEnvironment(std::shared_ptr<const Layout> layout, int count, int threads = 0,
+                    Autoreset autoreset = Autoreset::next_step);
 
   [[nodiscard]] int count() const { return static_cast<int>(environments_.size()); }
   [[nodiscard]] const Layout& layout() const { return *layout_; }
@@ -68,6 +80,7 @@ class VectorEnvironment {
   std::vector<std::unique_ptr<Environment>> environments_;
   std::vector<std::uint8_t> ended_;  // the last step ended the episode: the next one resets
   int threads_;
+  Autoreset autoreset_;
   bool seeded_ = false;
 };
 
