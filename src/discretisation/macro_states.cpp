@@ -92,6 +92,21 @@ std::vector<int> label_table(const Lattice& lattice, const scenario::LabelImage&
   return levels;
 }
 
+// A derived partition that leaves a free cell without a macro-state is refused here, before a learner
+// indexes its tables with -1.
+std::vector<int> covering(const FreeSpace& free_space, std::vector<int> table) {
+  const std::vector<std::uint8_t>& free = free_space.mask();
+  long long uncovered = 0;
+  for (std::size_t c = 0; c < table.size() && c < free.size(); ++c) uncovered += free[c] && table[c] < 0;
+  if (uncovered > 0) {
+    throw PartitionError("the derived partition leaves " + std::to_string(uncovered) + " of " +
+                         std::to_string(free_space.free_count()) +
+                         " free cells without a macro-state (a defect of the method: try another "
+                         "macro_states.auto.target or method)");
+  }
+  return table;
+}
+
 }  // namespace
 
 MacroStates::MacroStates(std::vector<int> table) : table_(std::move(table)) {
@@ -114,10 +129,9 @@ MacroStates MacroStates::build(const Lattice& lattice, const FreeSpace& free_spa
                              ? std::min(config.auto_target, std::max(1, free_space.free_count()))
                              : config.auto_target;
       const std::vector<int> goal = config.auto_split_goal ? goal_cells : std::vector<int>{};
-      if (config.auto_method == scenario::AutoMethod::distance) {
-        return MacroStates(distance_partition(lattice, free_space, target, goal));
-      }
-      return MacroStates(rooms_partition(lattice, free_space, target, goal));
+      return MacroStates(covering(free_space, config.auto_method == scenario::AutoMethod::distance
+                                                  ? distance_partition(lattice, free_space, target, goal)
+                                                  : rooms_partition(lattice, free_space, target, goal)));
     }
   }
   throw PartitionError("unknown macro-state kind");

@@ -467,8 +467,10 @@ void repair(const Lattice& lattice, const FreeSpace& free_space, Segmenter& segm
            segmenter.cut(pieces[m], convexity ? Segmenter::Aim::convexity : Segmenter::Aim::halve))
         next.push_back(std::move(part));
     }
-    if (next.size() == pieces.size()) break;  // nothing could be cut further
+    // `next` holds every piece now (those of `pieces` were moved into it), cut or not.
+    const bool stuck = next.size() == pieces.size();  // nothing could be cut further
     pieces = std::move(next);
+    if (stuck) break;
   }
   if (violations(lattice, free_space, pieces).size() >= best_count) pieces = std::move(best);
 }

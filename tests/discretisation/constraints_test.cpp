@@ -201,3 +201,20 @@ TEST_CASE(
   }
   CHECK(floors == 5);
 }
+
+TEST_CASE("a derived partition covers every free cell: the distance method on the open hall at target 125",
+          "[constraints]") {
+  // The C3 repair once moved its pieces out and kept the empty shells when nothing could be cut further:
+  // 17,555 of the hall's 18,702 free cells were left without a macro-state, and CFQ read Q(-1, a).
+  const cfq::world::Layout layout(
+      cfq::scenario::load_scenarios(cfq::test::source_dir() / "scenarios/maps/hall.yaml",
+                                    {"macro_states.auto.method=distance", "macro_states.auto.target=125"})
+          .front());
+  const auto macro_states = cfq::learning::make_macro_states(layout);
+  long long uncovered = 0;
+  for (int c = 0; c < layout.lattice().num_cells(); ++c) {
+    uncovered += layout.free_space().is_free(c) && macro_states->of(c) < 0;
+  }
+  CHECK(uncovered == 0);
+  CHECK(macro_states->count() >= 60);
+}

@@ -203,10 +203,12 @@ struct MacroStatesConfig {
   std::string labels_file;  // the label image (absolute)
 };
 
-// macro_states.auto.target: auto. More macro-states represent a floor's paths better but each needs its own
-// visits: one per 24 episodes of the run, between 24 and 128 (docs/maps.md: on 30 floors, at 300 episodes 24
-// macro-states gave 2.8 x the optimum and 96 gave 5.2 x; at 3,000 episodes 24 gave 1.34 x and 128 1.19 x).
-inline constexpr int min_automatic_macro_target = 24;
+// macro_states.auto.target: auto. More macro-states represent a floor's paths better, but each needs visits
+// of its own: one macro-state per 24 episodes of the run, between 8 and 128. Measured (docs/maps.md): on 30
+// grid floors at 3,000 episodes 24 macro-states ended at 1.34 x the optimum (geometric mean), 128 at 1.19 x;
+// at 300 episodes 24 gave 2.86 x and 8-12 2.1 x, and on the Box2D arena 46 macro-states took 2.1 x the steps
+// of 9.
+inline constexpr int min_automatic_macro_target = 8;
 inline constexpr int max_automatic_macro_target = 128;
 inline constexpr long long episodes_per_macro_state = 24;
 [[nodiscard]] constexpr int automatic_macro_target(long long episodes) {
