@@ -27,7 +27,7 @@ discretisation:
   lattice: square8
   cells: [40, 30]
 macro_states:
-  auto: {}
+  auto: {target: 24}  # as measured in docs/slippery.md (the default target, auto, would give 125 at 3,000 episodes)
 experiment:
   runs: 8
   episodes: 3000
