@@ -117,8 +117,11 @@ class CfqVectorEnv(_VectorBase):
 
 
 
-def make_vec_env(path, num_envs, variant=None, overrides=None, observation="position", threads=0, copy=True):
+def make_vec_env(path, num_envs, variant=None, overrides=None, observation="position", threads=0, copy=True,
+                 autoreset="next_step"):
     """num_envs environments of scenario file `path`, stepped over `threads` C++ threads (0 = all cores).
-    copy=False returns the same arrays at every step, overwritten in place (Gymnasium's `copy` option)."""
+    copy=False returns the same arrays at every step, overwritten in place (Gymnasium's `copy` option).
+    autoreset="same_step" starts the next episode in the step that ends one, its last observation in
+    infos["final_obs"] where infos["_final_obs"] is set (Gymnasium's SAME_STEP)."""
     return CfqVectorEnv(load_scenario(path, variant, overrides), num_envs, observation=observation, threads=threads,
-                        copy=copy)
+                        copy=copy, autoreset=autoreset)

@@ -115,3 +115,30 @@ def test_any_list_of_seeds_with_none_entries():
         a.reset(seed=[1, 2])
     with pytest.raises(ValueError, match="seed must be None or an integer"):
         a.reset(seed=[1, 2, 2**64])
+
+
+def test_same_step_autoreset_keeps_the_final_observation():
+    overrides = {"physics.backend": "grid", "experiment.max_steps": 30}
+    vec = cfq.make_vec_env(HOUSE, N, overrides=overrides, observation="cell", autoreset="same_step")
+    singles = single_envs(overrides, observation="cell")
+    obs, info = vec.reset(seed=5)
+    assert not info["_final_obs"].any()
+    for i, env in enumerate(singles):
+        env.reset(seed=5 + i)
+    rng = np.random.default_rng(4)
+    ended = 0
+    for _ in range(70):
+        actions = rng.integers(0, 8, size=N)
+        obs, reward, terminated, truncated, info = vec.step(actions)
+        for i, env in enumerate(singles):
+            expected, r, term, trunc, _ = env.step(int(actions[i]))
+            assert reward[i] == r and terminated[i] == term and truncated[i] == trunc
+            assert info["_final_obs"][i] == (term or trunc)
+            if term or trunc:
+                assert info["final_obs"][i] == expected
+                expected, _ = env.reset()
+                ended += 1
+            assert obs[i] == expected
+    assert ended >= N
+    with pytest.raises(ValueError, match="autoreset"):
+        cfq.make_vec_env(HOUSE, 2, autoreset="later")
