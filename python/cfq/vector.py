@@ -32,14 +32,12 @@ class CfqVectorEnv(_VectorBase):
             raise ValueError(f"num_envs must be an integer in [1, {limit}], got {num_envs!r}")
         self.scenario = scenario
         self.observation = observation
-        if autoreset not in ("next_step", "same_step"):
-            raise ValueError(f"autoreset must be 'next_step' or 'same_step', got {autoreset!r}")
         self._options = {"num_envs": int(num_envs), "threads": int(threads), "copy": bool(copy),
                          "autoreset": autoreset}
         self._started = False
         # copy=False, as Gymnasium's vector environments offer it: every step returns the same arrays,
         # overwritten in place (no array is created per step); keep a copy of what must outlive a step.
-        self._world = self._open()
+        self._world = self._open()  # an unknown autoreset is refused here (ValueError)
         self.num_envs = self._world.num_envs
         self.description = self._world.describe()
         d = self.description

@@ -185,8 +185,7 @@ class VectorWorld {
         environments_(space_.layout, count, threads, autoreset_of(autoreset)),
         kind_(kind_of(observation)),
         actions_(static_cast<std::size_t>(environments_.count())),
-        copy_(copy),
-        same_step_(autoreset_of(autoreset) == world::Autoreset::same_step) {}
+        copy_(copy) {}
 
   py::tuple reset(std::optional<std::uint64_t> seed) {
     const auto turn = take_turn(turn_);
@@ -272,7 +271,7 @@ class VectorWorld {
     fill<std::int64_t>(info["contacts"], batch_.contacts);
     fill<bool>(info["restarted"], batch_.restarted);
     fill<bool>(info["reset"], batch_.reset);
-    if (same_step_) {
+    if (same_step()) {
       write_observations(py::reinterpret_borrow<py::array>(info["final_obs"]), batch_.final_position,
                          batch_.final_velocity, batch_.final_cell);
       fill<bool>(info["_final_obs"], batch_.reset);
@@ -301,7 +300,7 @@ class VectorWorld {
     std::vector<std::string> keys;
     for (const auto& item : d) keys.push_back(py::str(item.first));
     for (const std::string& key : keys) d[py::str("_" + key)] = bools_of(all);
-    if (same_step_) {
+    if (same_step()) {
       d["final_obs"] = observations_of(batch_.final_position, batch_.final_velocity, batch_.final_cell);
       d["_final_obs"] =
           after_step ? bools_of(batch_.reset) : bools_of(std::vector<std::uint8_t>(all.size(), 0));
@@ -322,6 +321,8 @@ class VectorWorld {
     for (py::ssize_t i = 0; i < a.ndim(); ++i) text += (i ? ", " : "") + std::to_string(a.shape(i));
     return text + ")";
   }
+
+  [[nodiscard]] bool same_step() const { return environments_.autoreset() == world::Autoreset::same_step; }
 
   [[nodiscard]] int macro_of(int cell) const { return cell < 0 ? -1 : space_.macro_states->of(cell); }
 
@@ -369,7 +370,6 @@ class VectorWorld {
   Kind kind_;
   std::vector<int> actions_;
   bool copy_;
-  bool same_step_;
   py::tuple kept_;  // copy=False: the outcome handed out at every step
   std::mutex turn_;
 };

@@ -62,6 +62,7 @@ class VectorEnvironment {
 
   [[nodiscard]] int count() const { return static_cast<int>(environments_.size()); }
   [[nodiscard]] const Layout& layout() const { return *layout_; }
+  [[nodiscard]] Autoreset autoreset() const { return autoreset_; }
 
   // Starts an episode in every environment; with a seed, environment i is reseeded with seed + i first (as
   // Gymnasium's vector reset(seed=...)); the first reset without one seeds environment i from the scenario's
