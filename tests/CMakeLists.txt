@@ -8,9 +8,11 @@ add_executable(cfq_tests
   scenario/keys_test.cpp
   scenario/loader_test.cpp
   scenario/occupancy_grid_test.cpp
+  scenario/variant_selection_test.cpp
   discretisation/auto_partition_test.cpp
   discretisation/room_segmentation_test.cpp
   discretisation/constraints_test.cpp
+  experiment/recording_environment_test.cpp
   experiment/run_record_test.cpp
   experiment/runner_test.cpp
   discretisation/free_space_test.cpp
@@ -87,6 +89,13 @@ cfq_cli_test(run.sweep 0 "^wrote .*run-sweep/sweep.csv$"
              run ${SCENARIOS}/sweeps/n_min.yaml --runs 2 --episodes 400 --no-plots --quiet --force
              --set "sweep={learning.flow.n_min: [5, 17], learning.flow.gamma: [0.97]}"
              --out ${CMAKE_CURRENT_BINARY_DIR}/run-sweep)
+# --variant chooses variants of a file by name; an unknown name lists the known ones; --set cannot set variants.
+cfq_cli_test(run.variant_unknown 2 "^cfq: .*house.yaml: no variant 'nope' \\(there are: q-100x100, coarse-q-16, cfq-16, cfq-online-16\\)$"
+             run ${SCENARIOS}/house.yaml --variant nope --no-plots --quiet)
+add_test(NAME cli.run.variant COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variant.sh ${CFQ} ${SCENARIOS}/house.yaml
+         ${CMAKE_CURRENT_BINARY_DIR}/run-variant)
+cfq_cli_test(check.set_variants 2 "^--set\\[1\\]:1:1: variants: variants cannot be set with --set \\(they are expanded first\\). choose them with --variant NAME or edit the file$"
+             check ${SCENARIOS}/house.yaml --set variants=null)
 cfq_cli_test(version 0 "^cfq [0-9]+\\.[0-9]+\\.[0-9]+$" --version)
 cfq_cli_test(threads_cap 2 "^cfq: --threads: Value 100000 not in range 0 to 1024 \\(cfq --help\\)$"
              run ${SCENARIOS}/house.yaml --threads 100000)
@@ -107,10 +116,12 @@ cfq_cli_test(simulate.trace 0 "wrote .*trace.csv: 2 episodes"
              --set experiment.max_steps=200)
 cfq_cli_test(flow 0 "wrote .*flow/flow.txt, n_tf_mean.csv, r_tf.csv: [0-9]+ of 8876 free cells in R_TF"
              flow ${SCENARIOS}/house.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/flow)
+add_test(NAME cli.flow.closed_pipe COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/closed_pipe.sh ${CFQ}
+         ${SCENARIOS}/house.yaml ${CMAKE_CURRENT_BINARY_DIR}/flow-pipe)
 cfq_cli_test(run.small 0 "figures/curves.png"
              run ${SCENARIOS}/house.yaml --runs 2 --episodes 300 --threads 2 --quiet --set physics.backend=grid
              --force --out ${CMAKE_CURRENT_BINARY_DIR}/run-small)
-cfq_cli_test(compare 0 "compare.png"
+cfq_cli_test(compare 0 "compare/oil/figures/curves.png"
              compare ${SCENARIOS}/slippery/normal.yaml ${SCENARIOS}/slippery/oil.yaml --runs 1 --episodes 4 --quiet
              --set experiment.block=2 --set experiment.final_window=2 --set experiment.max_steps=3000
              --force --out ${CMAKE_CURRENT_BINARY_DIR}/compare)

@@ -3,7 +3,8 @@
 
     plot.py OUT [--quiet]
     plot.py --compare DIR OUT_A OUT_B ... [--quiet]     DIR/figures/compare.png: time to goal and collisions of
-                                                        each variant on each ground (one output per ground)
+                                                        each variant on each ground (one output per ground),
+                                                        and each ground's own figures as plot.py OUT draws them
     plot.py --curves OUT NAME=REGEX ... [--quiet]      OUT/figures/curves-NAME.png: the curves of the variants whose
                                                         name matches REGEX (one figure of a combined run each)
     plot.py --flow DIR ... [--quiet]                    DIR/flow.png from the n_tf_mean.csv and r_tf.csv of cfq flow
@@ -162,6 +163,12 @@ def draw_floor(ax, rows, extent, cols_count, rows_count):
     ax.imshow(layer, extent=extent, cmap=cmap, vmin=0, vmax=3, interpolation="nearest", origin="upper")
 
 
+def patch_label(rows):
+    """The legend's entry for the ground patches, by name."""
+    names = sorted({r.get("patch_name") or f"patch {r['patch']}" for r in rows if int(r["patch"]) >= 0})
+    return "ground patch: " + ", ".join(names) if names else "ground patch (none)"
+
+
 def paper_figure(scenario, number):
     """" (Figure N)" on the paper's own scenarios (fig9, fig10, fig11 and their Box2D twins), else nothing."""
     return f" (Figure {number})" if scenario.startswith("fig") else ""
@@ -259,7 +266,8 @@ def plot_scenario_map(dir_, written):
               Patch(facecolor=(0.2, 0.7, 0.3), label="goal"),
               Patch(facecolor=(1, 1, 1), edgecolor="black", label="free, can start"),
               Patch(facecolor=(0.85, 0.85, 0.85), label="free, cannot start")]
-    legend += [Patch(facecolor=patch_colours[p % len(patch_colours)], label=f"patch {p}") for p in patches]
+    names = {int(r["patch"]): r.get("patch_name") or f"patch {r['patch']}" for r in rows if int(r["patch"]) >= 0}
+    legend += [Patch(facecolor=patch_colours[p % len(patch_colours)], label=names[p]) for p in patches]
     ax.legend(handles=legend, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
     free = sum(1 for r in rows if r["kind"] == "free")
     ax.set_title(f"{name}: {cols_count} x {rows_count} cells, {free} free")
@@ -292,22 +300,21 @@ def plot_policy(out, name, rows, written):
     trace = os.path.join(out, "traces", f"{name}.csv")
     truncated = 0
     if os.path.exists(trace):
-        episodes = {}
+        episodes, reached = {}, set()
         for r in read_rows(trace):
             episodes.setdefault(r["episode"], []).append((float(r["x"]), float(r["y"])))
-        half = 0.5 * (extent[1] - extent[0]) / cols_count
-        goals = [(float(r["x"]), float(r["y"])) for r in rows if r["goal"] == "1"]
-        for points in episodes.values():
+            if r.get("terminated") == "1":  # the trace says which episodes reached the goal
+                reached.add(r["episode"])
+        for episode, points in episodes.items():
             ax.plot([p[0] for p in points], [p[1] for p in points], color="#c0392b", linewidth=1.2)
             ax.plot(points[0][0], points[0][1], "o", color="#c0392b", markersize=4)
-            end = points[-1]
-            if not any(abs(end[0] - g[0]) <= 1.5 * half and abs(end[1] - g[1]) <= 1.5 * half for g in goals):
+            if episode not in reached:
                 truncated += 1
-                ax.plot(end[0], end[1], "x", color="black", markersize=8, markeredgewidth=2)
+                ax.plot(points[-1][0], points[-1][1], "x", color="black", markersize=8, markeredgewidth=2)
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
     legend = [Patch(facecolor="black", label="wall"), Patch(facecolor="#8fd18f", label="goal"),
-              Patch(facecolor="#f3d9a4", label="ground patch"),
+              Patch(facecolor="#f3d9a4", label=patch_label(rows)),
               Line2D([], [], color="#1f4e9c", marker=r"$\rightarrow$", linestyle="", label="greedy action"),
               Line2D([], [], color="#c0392b", marker="o", label="greedy episode from its start"),
               Line2D([], [], color="black", marker="x", linestyle="", label=f"truncated episode's end ({truncated})")]
@@ -419,15 +426,28 @@ def main(argv):
             sys.exit(__doc__)
         written = []
         plot_comparison(args[0], args[1:], written)
+        for out in args[1:]:  # and each ground's own figures, as cfq run draws them
+            draw_output(out, written)
+        if not quiet:
+            print("figures:")
         for path in written:
             print("  " + path)
         return
     if len(args) != 1:
         sys.exit(__doc__)
-    out = args[0]
+    written = []
+    draw_output(args[0], written)
+    if not quiet:
+        print("figures:")
+    for path in written:
+        print("  " + path)
+
+
+def draw_output(out, written):
+    """The figures of one output directory of cfq run: curves, sweep, and each variant's flow, macro-states and
+    policy."""
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
-    written = []
     scenario = scenario_name(out)
     plot_curves(out, summary, written)
     plot_sweep(out, written)
@@ -441,11 +461,14 @@ def main(argv):
             rows = read_rows(map_path)
             plot_macro(out, name, rows, written, scenario)
             plot_policy(out, name, rows, written)
-    if not quiet:
-        print("figures:")
-    for path in written:
-        print("  " + path)
 
 
 if __name__ == "__main__":
-    main(sys.argv)
+    try:
+        main(sys.argv)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # Whoever read the paths went away (`cfq flow ... | head -1`): the figures are written, so say nothing
+        # more; stdout goes to /dev/null so that Python's own flush at exit does not fail again.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        sys.exit(0)

@@ -105,13 +105,7 @@ def load_scenario(path, variant=None, overrides=None):
     """The scenario of `path` (its first variant, or the one named), validated as cfq check does; a bad file
     raises ValueError with the located message the CLI prints."""
     variants = _cfq.load_scenarios(str(path), overrides_list(overrides))
-    if variant is None:
-        return variants[0]
-    for v in variants:
-        if v.variant == variant:
-            return v
-    names = ", ".join(v.variant for v in variants)
-    raise ValueError(f"{path}: no variant '{variant}' (there are: {names})")
+    return _cfq.select_variants(variants, [] if variant is None else [variant], str(path))[0]
 
 
 # Colours of render(): floor, wall, cut-off pocket, goal, robot, path; patches take the patch palette.

@@ -14,7 +14,7 @@ from .vector import CfqVectorEnv
 
 
 class CfqSb3VecEnv(VecEnv):
-    def __init__(self, scenario, num_envs, observation="position", threads=1):
+    def __init__(self, scenario, num_envs, observation="position", threads=None):
         self._vector = CfqVectorEnv(scenario, num_envs, observation=observation, threads=threads, copy=True,
                                     autoreset="same_step")
         self._actions = None
@@ -70,7 +70,7 @@ class CfqSb3VecEnv(VecEnv):
         return [None] * self.num_envs
 
 
-def make_vec_env(path, num_envs, variant=None, overrides=None, observation="position", threads=1):
+def make_vec_env(path, num_envs, variant=None, overrides=None, observation="position", threads=None):
     """num_envs environments of scenario file `path` as a Stable-Baselines3 VecEnv."""
     return CfqSb3VecEnv(load_scenario(path, variant, overrides), num_envs, observation=observation,
                         threads=threads)

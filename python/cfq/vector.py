@@ -24,7 +24,7 @@ except (ImportError, AttributeError):
 class CfqVectorEnv(_VectorBase):
     metadata = {"autoreset_mode": _NEXT_STEP, "render_modes": []}
 
-    def __init__(self, scenario, num_envs, observation="position", threads=0, copy=True, autoreset="next_step"):
+    def __init__(self, scenario, num_envs, observation="position", threads=None, copy=True, autoreset="next_step"):
         if observation not in OBSERVATIONS:
             raise ValueError(f"observation must be one of {', '.join(OBSERVATIONS)}, got {observation!r}")
         limit = _cfq.max_vector_environments
@@ -32,6 +32,8 @@ class CfqVectorEnv(_VectorBase):
             raise ValueError(f"num_envs must be an integer in [1, {limit}], got {num_envs!r}")
         self.scenario = scenario
         self.observation = observation
+        if threads is None:  # one thread: a barrier per step makes more of them fragile on a loaded machine
+            threads = _cfq.default_vector_threads
         self._options = {"num_envs": int(num_envs), "threads": int(threads), "copy": bool(copy),
                          "autoreset": autoreset}
         self._started = False
@@ -115,9 +117,10 @@ class CfqVectorEnv(_VectorBase):
 
 
 
-def make_vec_env(path, num_envs, variant=None, overrides=None, observation="position", threads=0, copy=True,
+def make_vec_env(path, num_envs, variant=None, overrides=None, observation="position", threads=None, copy=True,
                  autoreset="next_step"):
-    """num_envs environments of scenario file `path`, stepped over `threads` C++ threads (0 = all cores).
+    """num_envs environments of scenario file `path`, stepped over `threads` C++ threads (None: the default, one,
+    which holds its speed on a loaded machine; 0 = all cores; docs/python.md measures them).
     copy=False returns the same arrays at every step, overwritten in place (Gymnasium's `copy` option).
     autoreset="same_step" starts the next episode in the step that ends one, its last observation in
     infos["final_obs"] where infos["_final_obs"] is set (Gymnasium's SAME_STEP)."""

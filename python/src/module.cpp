@@ -28,6 +28,7 @@
 #include "cfq/scenario/emit.hpp"
 #include "cfq/scenario/error.hpp"
 #include "cfq/scenario/loader.hpp"
+#include "cfq/scenario/variant_selection.hpp"
 #include "cfq/world/environment.hpp"
 #include "cfq/world/vector_environment.hpp"
 
@@ -121,9 +122,14 @@ py::dict describe(const Space& space) {
 // Calls from several Python threads into one world take turns: the mutex is taken with the GIL released, so
 // a thread that waits for it never holds the GIL that the holder needs to finish (Box2D's allocator aborted
 // under concurrent steps).
+// Uncontended (the usual case), the turn is taken without giving up the GIL: a release and a reacquire
+// cost about a microsecond per step.
 std::unique_lock<std::mutex> take_turn(std::mutex& turn) {
+  std::unique_lock<std::mutex> lock(turn, std::try_to_lock);
+  if (lock.owns_lock()) return lock;
   py::gil_scoped_release release;
-  return std::unique_lock<std::mutex>(turn);
+  lock.lock();
+  return lock;
 }
 
 // One environment, stepped from Python one decision at a time.
@@ -185,7 +191,8 @@ class VectorWorld {
         environments_(space_.layout, count, threads, autoreset_of(autoreset)),
         kind_(kind_of(observation)),
         actions_(static_cast<std::size_t>(environments_.count())),
-        copy_(copy) {}
+        copy_(copy),
+        all_true_(read_only_trues(environments_.count())) {}
 
   py::tuple reset(std::optional<std::uint64_t> seed) {
     const auto turn = take_turn(turn_);
@@ -295,15 +302,15 @@ class VectorWorld {
     d["contacts"] = int64s_of(batch_.contacts);
     d["restarted"] = bools_of(batch_.restarted);
     d["reset"] = bools_of(batch_.reset);
-    // Gymnasium's vector infos pair each key with "_key", which environments the entry holds: every one here.
-    const std::vector<std::uint8_t> all(static_cast<std::size_t>(n), 1);
+    // Gymnasium's vector infos pair each key with "_key", which environments the entry holds: every one here,
+    // so every key shares one read-only array of trues (ten fresh masks were a sixth of a grid step's cost).
     std::vector<std::string> keys;
     for (const auto& item : d) keys.push_back(py::str(item.first));
-    for (const std::string& key : keys) d[py::str("_" + key)] = bools_of(all);
+    for (const std::string& key : keys) d[py::str("_" + key)] = all_true_;
     if (same_step()) {
       d["final_obs"] = observations_of(batch_.final_position, batch_.final_velocity, batch_.final_cell);
-      d["_final_obs"] =
-          after_step ? bools_of(batch_.reset) : bools_of(std::vector<std::uint8_t>(all.size(), 0));
+      d["_final_obs"] = after_step ? bools_of(batch_.reset)
+                                   : bools_of(std::vector<std::uint8_t>(static_cast<std::size_t>(n), 0));
     }
     return d;
   }
@@ -323,6 +330,13 @@ class VectorWorld {
   }
 
   [[nodiscard]] bool same_step() const { return environments_.autoreset() == world::Autoreset::same_step; }
+
+  static py::array_t<bool> read_only_trues(int n) {
+    py::gil_scoped_acquire gil;  // built in the constructor, which runs with the GIL released
+    py::array_t<bool> trues = bools_of(std::vector<std::uint8_t>(static_cast<std::size_t>(n), 1));
+    trues.attr("setflags")(py::arg("write") = false);
+    return trues;
+  }
 
   [[nodiscard]] int macro_of(int cell) const { return cell < 0 ? -1 : space_.macro_states->of(cell); }
 
@@ -370,7 +384,8 @@ class VectorWorld {
   Kind kind_;
   std::vector<int> actions_;
   bool copy_;
-  py::tuple kept_;  // copy=False: the outcome handed out at every step
+  py::tuple kept_;              // copy=False: the outcome handed out at every step
+  py::array_t<bool> all_true_;  // every "_key" mask
   std::mutex turn_;
 };
 
@@ -736,6 +751,8 @@ PYBIND11_MODULE(_cfq, m) {
            [](const scenario::Scenario& s) { return "<cfq.Scenario " + s.name + "/" + s.variant + ">"; });
   m.def("load_scenarios", &load, py::arg("path"), py::arg("overrides") = std::vector<std::string>{},
         py::call_guard<py::gil_scoped_release>());
+  m.def("select_variants", &scenario::select_variants, py::arg("variants"), py::arg("names"),
+        py::arg("path"));
 
   py::class_<World>(m, "World")
       .def(py::init<const scenario::Scenario&>(), py::call_guard<py::gil_scoped_release>())
@@ -747,7 +764,7 @@ PYBIND11_MODULE(_cfq, m) {
 
   py::class_<VectorWorld>(m, "VectorWorld")
       .def(py::init<const scenario::Scenario&, int, int, const std::string&, bool, const std::string&>(),
-           py::arg("scenario"), py::arg("num_envs"), py::arg("threads") = 0,
+           py::arg("scenario"), py::arg("num_envs"), py::arg("threads") = world::default_vector_threads,
            py::arg("observation") = "position", py::arg("copy") = true, py::arg("autoreset") = "next_step",
            py::call_guard<py::gil_scoped_release>())
       .def("reset", &VectorWorld::reset, py::arg("seed") = py::none())
@@ -758,6 +775,7 @@ PYBIND11_MODULE(_cfq, m) {
       .def("cells", [](const VectorWorld& w) { return cell_layers(w.space()); });
 
   m.attr("max_vector_environments") = world::max_vector_environments;
+  m.attr("default_vector_threads") = world::default_vector_threads;
   m.def("run", &run, py::arg("path"), py::arg("runs") = py::none(), py::arg("episodes") = py::none(),
         py::arg("threads") = py::none(), py::arg("overrides") = std::vector<std::string>{},
         py::arg("out") = py::none(), py::arg("resume") = false, py::arg("force") = false,

@@ -47,7 +47,8 @@ LoadedBestQ load_best_q_record(std::uint64_t key, int run, const std::filesystem
   }
   if (saved_key != key) {
     throw std::runtime_error("'" + file.string() +
-                             "' was written with another configuration; run without --resume to start over");
+                             "' was written with another configuration; start over with --force (it replaces "
+                             "the results in that folder)");
   }
   if (core::fnv1a(content(saved_key, saved_run, mean_steps)) != checksum) {
     loaded.problem = "its content does not match its checksum (edited or corrupt)";

@@ -113,7 +113,8 @@ void write_cell_map(const world::Layout& layout, const discretisation::MacroStat
   std::ostringstream csv;
   csv.precision(9);
   const std::vector<int> colours = macro_colours(lattice, macro_states);
-  csv << "col,row,x,y,free,goal,patch,macro_state,colour,greedy_action\n";
+  const std::vector<std::string> names = patch_names(layout);
+  csv << "col,row,x,y,free,goal,patch,macro_state,colour,greedy_action,patch_name\n";
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {
     const int m = macro_states.of(cell);
     const int row_index = on_cells ? layout.rest_state(cell) : m;
@@ -124,6 +125,9 @@ void write_cell_map(const world::Layout& layout, const discretisation::MacroStat
     csv << lattice.col_of(cell) << ',' << lattice.row_of(cell) << ',' << centre.x() << ',' << centre.y()
         << ',' << (layout.free_space().is_free(cell) ? 1 : 0) << ',' << (layout.is_goal_cell(cell) ? 1 : 0)
         << ',' << layout.patch_of_cell(cell) << ',' << m << ',' << (m >= 0 ? colours[m] : -1) << ',' << greedy
+        << ','
+        << (layout.patch_of_cell(cell) >= 0 ? names[static_cast<std::size_t>(layout.patch_of_cell(cell))]
+                                            : "")
         << '\n';
   }
   core::write_file_atomically(file, csv.str());

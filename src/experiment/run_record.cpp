@@ -147,7 +147,8 @@ LoadedRecord load_record(std::uint64_t fingerprint, int run, const RecordShape& 
     return parse_record(fingerprint, run, shape, *bytes);
   } catch (const std::runtime_error&) {
     throw std::runtime_error("'" + file.string() +
-                             "' was written with another configuration; run without --resume to start over");
+                             "' was written with another configuration; start over with --force (it replaces "
+                             "the results in that folder)");
   }
 }
 

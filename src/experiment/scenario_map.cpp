@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cfq/core/atomic_file.hpp"
+#include "cfq/experiment/outputs.hpp"
 
 namespace cfq::experiment {
 
@@ -44,6 +45,12 @@ std::vector<int> macro_colours(const discretisation::Lattice& lattice,
   return colour;
 }
 
+std::vector<std::string> patch_names(const world::Layout& layout) {
+  std::vector<std::string> names;
+  for (const scenario::Patch& p : layout.scenario().world.ground.patches) names.push_back(csv_field(p.name));
+  return names;
+}
+
 void write_scenario_cells(const world::Layout& layout, const discretisation::MacroStates& macro_states,
                           const std::filesystem::path& file) {
   const auto& lattice = layout.lattice();
@@ -52,14 +59,16 @@ void write_scenario_cells(const world::Layout& layout, const discretisation::Mac
   for (const int cell : layout.start_cells()) start[cell] = 1;
   std::ostringstream csv;
   csv.precision(9);
-  csv << "col,row,x,y,kind,goal,start,patch,macro_state,colour\n";
+  const std::vector<std::string> names = patch_names(layout);
+  csv << "col,row,x,y,kind,goal,start,patch,macro_state,colour,patch_name\n";
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {
     const int m = macro_states.of(cell);
+    const int patch = layout.patch_of_cell(cell);
     const auto centre = lattice.centre(cell);
     csv << lattice.col_of(cell) << ',' << lattice.row_of(cell) << ',' << centre.x() << ',' << centre.y()
         << ',' << cell_kind_name(cell_kind(layout, cell)) << ',' << (layout.is_goal_cell(cell) ? 1 : 0) << ','
-        << int{start[cell]} << ',' << layout.patch_of_cell(cell) << ',' << m << ','
-        << (m >= 0 ? colours[m] : -1) << '\n';
+        << int{start[cell]} << ',' << patch << ',' << m << ',' << (m >= 0 ? colours[m] : -1) << ','
+        << (patch >= 0 ? names[static_cast<std::size_t>(patch)] : std::string()) << '\n';
   }
   core::write_file_atomically(file, csv.str());
 }

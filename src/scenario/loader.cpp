@@ -902,8 +902,22 @@ std::vector<Node> variant_documents(const std::filesystem::path& file,
 
 namespace {
 
+// Variants are expanded before the overrides apply (so that --set wins over every variant): an override of
+// `variants` would be silently ignored, so it is refused at its place.
+void refuse_variant_overrides(const std::vector<std::string>& overrides) {
+  for (std::size_t i = 0; i < overrides.size(); ++i) {
+    const std::string_view assignment = overrides[i];
+    const std::string_view key = assignment.substr(0, assignment.find_first_of(".="));
+    if (key != "variants") continue;
+    throw ScenarioError({"--set[" + std::to_string(i + 1) + "]", 1, 1}, "variants",
+                        "variants cannot be set with --set (they are expanded first); choose them with "
+                        "--variant NAME or edit the file");
+  }
+}
+
 std::vector<std::pair<Node, std::vector<SweepCoordinate>>> expanded_documents(
     const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  refuse_variant_overrides(overrides);
   Node base = load_document(file);
   const Node* variants_node = base.find("variants");
   std::vector<Node> documents;

@@ -114,7 +114,7 @@ TEST_CASE("resuming records of another configuration is refused", "[experiment][
   test::TempDir dir;
   (void)run(small_experiment(), dir.path(), 2);
   CHECK_THROWS_WITH(run(small_experiment({"learning.gamma=0.9"}), dir.path(), 2, true),
-                    Catch::Contains("another configuration"));
+                    Catch::Contains("another configuration") && Catch::Contains("--force"));
 }
 
 TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {

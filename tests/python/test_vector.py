@@ -1,6 +1,8 @@
 """The vector environment equals N single environments step for step, with Gymnasium 1.x's NEXT_STEP
 autoreset, whatever the thread count."""
 
+import pickle
+
 import numpy as np
 import pytest
 
@@ -54,6 +56,15 @@ def test_thread_count_does_not_change_the_results():
         return np.stack(out)
 
     assert np.array_equal(steps(1), steps(2))
+    assert np.array_equal(steps(None), steps(0))  # the default (one thread) and all cores alike
+
+
+def test_the_default_is_one_thread():
+    # docs/python.md: a barrier per step makes more threads collapse on a loaded machine.
+    assert cfq._cfq.default_vector_threads == 1
+    vec = cfq.make_vec_env(HOUSE, 8)
+    assert vec._options["threads"] == 1
+    assert pickle.loads(pickle.dumps(vec))._options["threads"] == 1
 
 
 def test_spaces_and_bad_actions():
@@ -100,6 +111,7 @@ def test_infos_follow_gymnasiums_vector_conventions():
         assert {"cell", "macro_state", "patch", "tau", "time", "discount", "collided", "contacts"} <= set(keys)
         for key in keys:
             assert info["_" + key].dtype == np.bool_ and info["_" + key].all()  # every environment has it
+            assert not info["_" + key].flags.writeable  # one shared array of trues, so read-only
         for key in ("cell", "macro_state", "patch", "contacts"):
             assert info[key].dtype == np.int64
         assert np.array_equal(info["time"], [2.0, 2.0, 2.0])  # the grid world's time counts steps

@@ -12,6 +12,7 @@
 #include "cfq/experiment/distributed.hpp"
 #endif
 #include "cfq/scenario/loader.hpp"
+#include "cfq/scenario/variant_selection.hpp"
 
 namespace cfq::cli {
 
@@ -87,6 +88,7 @@ std::function<void(const experiment::Progress&)> progress_reporter() {
 
 void add_experiment_options(CLI::App& command, ExperimentOptions& options) {
   command.add_option("--set", options.overrides, "override a scenario key: KEY.PATH=VALUE (repeatable)");
+  command.add_option("--variant", options.variants, "run only the variant of this name (repeatable)");
   command.add_option("--runs", options.runs, "runs per variant (experiment.runs)")
       ->check(CLI::Range(1, 1'000'000));
   command.add_option("--episodes", options.episodes, "episodes per run (experiment.episodes)")
@@ -110,7 +112,8 @@ std::optional<FileRun> run_file(const std::string& file, const std::filesystem::
   if (options.runs > 0) overrides.push_back("experiment.runs=" + std::to_string(options.runs));
   if (options.episodes > 0) overrides.push_back("experiment.episodes=" + std::to_string(options.episodes));
   if (options.no_plots) overrides.push_back("output.plots=false");
-  const std::vector<scenario::Scenario> variants = scenario::load_scenarios(file, overrides);
+  const std::vector<scenario::Scenario> variants =
+      scenario::select_variants(scenario::load_scenarios(file, overrides), options.variants, file);
 
   FileRun run;
   run.name = variants.front().name;

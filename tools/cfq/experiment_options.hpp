@@ -19,6 +19,7 @@ namespace cfq::cli {
 
 struct ExperimentOptions {
   std::vector<std::string> overrides;
+  std::vector<std::string> variants;  // --variant: only these (all when empty)
   int runs = 0;
   long long episodes = 0;
   int threads = 0;
@@ -29,7 +30,7 @@ struct ExperimentOptions {
   bool strict = false;  // refuse variants whose macro-states violate C1-C3
 };
 
-// --set, --runs, --episodes, --threads, --resume, --no-plots, --quiet, --strict.
+// --set, --variant, --runs, --episodes, --threads, --resume, --no-plots, --quiet, --strict.
 void add_experiment_options(CLI::App& command, ExperimentOptions& options);
 
 struct FileRun {

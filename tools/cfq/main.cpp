@@ -1,6 +1,7 @@
 // The cfq command line: a thin layer over the library. Exit codes: 0 success, 1 a check failed, 2 invalid
 // input, 3 an I/O failure, 4 an internal error, 130 stopped by a signal.
 #include <algorithm>
+#include <csignal>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -35,6 +36,10 @@ constexpr int exit_internal_error = 4;
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A reader that goes away (`cfq flow FILE | head -1`) must not kill a run before its outputs and figures
+  // are written: with SIGPIPE ignored, writes to the closed pipe fail quietly and the work goes on to its
+  // end.
+  std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{"cfq: Compulsory Flow Q-Learning for robot navigation"};
   app.require_subcommand(1);
   const std::vector<cfq::cli::Subcommand> commands{cfq::cli::add_run(app),   cfq::cli::add_compare(app),

@@ -10,6 +10,7 @@
 #include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
+#include "cfq/scenario/variant_selection.hpp"
 #include "commands.hpp"
 
 namespace cfq::cli {
@@ -25,13 +26,12 @@ struct SimulateOptions {
 };
 
 scenario::Scenario chosen_variant(const SimulateOptions& options) {
-  std::vector<scenario::Scenario> variants =
-      scenario::load_scenarios(options.scenario.file, options.scenario.overrides);
-  if (options.variant.empty()) return variants.front();
-  for (scenario::Scenario& v : variants) {
-    if (v.variant == options.variant) return v;
-  }
-  throw std::invalid_argument("the scenario has no variant '" + options.variant + "'");
+  std::vector<std::string> names;
+  if (!options.variant.empty()) names.push_back(options.variant);
+  return scenario::select_variants(
+             scenario::load_scenarios(options.scenario.file, options.scenario.overrides), names,
+             options.scenario.file)
+      .front();
 }
 
 // Episodes of a fixed rule: random or constant:A.

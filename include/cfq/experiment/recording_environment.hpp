@@ -20,8 +20,10 @@ struct TraceRow {
   int action = 0;
   bool collided = false;
   double reward = 0.0;
-  bool terminated = false;  // the action reached the goal
-  std::string mode;         // who chose the action (learning::Agent::decision_mode), "" when unknown
+  bool terminated = false;   // the action reached the goal
+  bool truncated = false;    // the action was the episode's last, at the step cap
+  std::string mode;          // who chose the action (learning::Agent::decision_mode), "" when unknown
+  world::Observation after;  // where the action led: written as the episode's end row when it was the last
 };
 
 class RecordingEnvironment final : public world::Environment {
@@ -33,8 +35,10 @@ class RecordingEnvironment final : public world::Environment {
   // Asked at every step for who chose the action (an agent's decision_mode), recorded in the trace.
   void set_mode_source(std::function<std::string_view()> source) { mode_source_ = std::move(source); }
 
-  // Columns episode, t, x, y, vx, vy, cell, macro_state, patch, action, collided, reward, mode; written
-  // atomically.
+  // Columns episode, t, x, y, vx, vy, cell, macro_state, patch, action, collided, reward, mode, terminated:
+  // a row per decision (the state it was taken in), and after an episode's last decision one end row (action
+  // -1, mode "end": where the episode ended; terminated 1 when at the goal, as on the decision that got
+  // there). Written atomically.
   void write_csv(const std::filesystem::path& file, const discretisation::MacroStates& macro_states) const;
 
  protected:

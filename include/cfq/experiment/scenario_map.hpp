@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -24,6 +25,9 @@ enum class CellKind { free, wall, unknown, cut_off };
                                              const discretisation::MacroStates& macro_states);
 
 // cells.csv of `cfq map`: col,row,x,y,kind,goal,start,patch,macro_state,colour, one row per cell.
+// The ground patches' names in index order, as CSV fields (the maps' patch_name column).
+[[nodiscard]] std::vector<std::string> patch_names(const world::Layout& layout);
+
 void write_scenario_cells(const world::Layout& layout, const discretisation::MacroStates& macro_states,
                           const std::filesystem::path& file);
 

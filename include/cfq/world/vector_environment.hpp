@@ -54,10 +54,16 @@ inline constexpr int max_vector_environments = 4096;
 // default) or in the step that ended it (SAME_STEP, as Stable-Baselines3's vector environments do).
 enum class Autoreset { next_step, same_step };
 
+// The threads a VectorEnvironment steps over unless told: one. Every step ends at a barrier, so on a loaded
+// machine a second thread that the scheduler preempts stalls the whole step: 8 Box2D houses on 2 threads
+// fell from 148k decisions/s (idle) to 36k with one busy process beside them and to 1k with two, where one
+// thread held 107k, 108k and 58k (docs/python.md, tools/bench/python_vector_env.py --load).
+inline constexpr int default_vector_threads = 1;
+
 class VectorEnvironment {
  public:
   // `threads` 0 = all cores; at most scenario::max_threads. `count` at most max_vector_environments.
-  VectorEnvironment(std::shared_ptr<const Layout> layout, int count, int threads = 0,
+  VectorEnvironment(std::shared_ptr<const Layout> layout, int count, int threads = default_vector_threads,
                     Autoreset autoreset = Autoreset::next_step);
 
   [[nodiscard]] int count() const { return static_cast<int>(environments_.size()); }

@@ -1,0 +1,37 @@
+#include "cfq/scenario/variant_selection.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace cfq::scenario {
+
+namespace {
+
+bool has_variant(const std::vector<Scenario>& variants, const std::string& name) {
+  return std::any_of(variants.begin(), variants.end(), [&](const Scenario& v) { return v.variant == name; });
+}
+
+std::string known_names(const std::vector<Scenario>& variants) {
+  std::string names;
+  for (const Scenario& v : variants) names += (names.empty() ? "" : ", ") + v.variant;
+  return names;
+}
+
+}  // namespace
+
+std::vector<Scenario> select_variants(std::vector<Scenario> variants, const std::vector<std::string>& names,
+                                      const std::filesystem::path& file) {
+  if (names.empty()) return variants;
+  for (const std::string& name : names) {
+    if (!has_variant(variants, name)) {
+      throw std::invalid_argument(file.string() + ": no variant '" + name +
+                                  "' (there are: " + known_names(variants) + ")");
+    }
+  }
+  std::erase_if(variants, [&](const Scenario& v) {
+    return std::find(names.begin(), names.end(), v.variant) == names.end();
+  });
+  return variants;
+}
+
+}  // namespace cfq::scenario
