@@ -358,38 +358,63 @@ def plot_comparison(dir_, outs, written):
 
 def plot_sweep(out, written):
     """figures/sweep.png: the final steps of every point against each swept key, one line per value of the
-    other keys (log scale: a point whose flow takes control everywhere never reaches the goal)."""
+    other keys (log scale: a point whose flow takes control everywhere never reaches the goal). A key of the
+    macro-states is drawn at the count each point obtained, its target in brackets."""
     path = os.path.join(out, "sweep.csv")
     if not os.path.exists(path):
         return
     rows = read_rows(path)
-    fixed = {"variant", "runs", "final_steps", "final_steps_stderr", "collisions", "collisions_stderr",
-             "optimal_steps", "episodes_to_1_5x_optimum"}
+    fixed = {"variant", "runs", "macro_states", "final_steps", "final_steps_stderr", "reached_goal", "collisions",
+             "collisions_stderr", "optimal_steps", "episodes_to_1_5x_optimum"}
     keys = [k for k in rows[0].keys() if k not in fixed]
-    fig, axes = plt.subplots(1, len(keys), figsize=(5.5 * len(keys), 4), squeeze=False)
-    for ax, key in zip(axes[0], keys):
-        values = list(dict.fromkeys(r[key] for r in rows))
+    fig, axes = plt.subplots(1, len(keys), figsize=(5.5 * len(keys), 4.2), squeeze=False, sharey=True,
+                             constrained_layout=True)
+    for index, (ax, key) in enumerate(zip(axes[0], keys)):
+        by_count = key.startswith("macro_states") and "macro_states" in rows[0]
         others = [k for k in keys if k != key]
         groups = {}
         for r in rows:
             groups.setdefault(tuple(r[k] for k in others), []).append(r)
+        numeric = all(is_number(r[key]) for r in rows)
+        values = list(dict.fromkeys(r[key] for r in rows))
         for i, (label, group) in enumerate(groups.items()):
-            xs = [values.index(r[key]) for r in group]
-            ys = [float(r["final_steps"]) for r in group]
-            errs = [float(r["final_steps_stderr"]) for r in group]
+            if by_count:
+                xs = [int(r["macro_states"]) for r in group]
+            elif numeric:
+                xs = [float(r[key]) for r in group]
+            else:
+                xs = [values.index(r[key]) for r in group]
+            order = sorted(range(len(group)), key=lambda j: xs[j])
+            ys = [float(group[j]["final_steps"]) for j in order]
+            errs = [float(group[j]["final_steps_stderr"]) for j in order]
             name = ", ".join(f"{k.rsplit('.', 1)[-1]}={v}" for k, v in zip(others, label)) or "final steps"
-            ax.errorbar(xs, ys, yerr=errs, marker="o", capsize=3, color=palette_colour(i), label=name)
+            ax.errorbar([xs[j] for j in order], ys, yerr=errs, marker="o", capsize=3, color=palette_colour(i),
+                        label=name)
+            if by_count:
+                for j in order:
+                    ax.annotate(f"({group[j][key]})", (xs[j], float(group[j]["final_steps"])),
+                                textcoords="offset points", xytext=(0, 7), ha="center", fontsize=7)
         optimal = [float(r["optimal_steps"]) for r in rows if r["optimal_steps"]]
         if optimal:
             ax.axhline(optimal[0], color="black", linestyle="--", linewidth=1, label="optimum")
-        ax.set_xticks(range(len(values)))
-        ax.set_xticklabels(values)
-        ax.set_xlabel(key)
-        ax.set_ylabel("final mean steps per episode")
+        if not by_count and not numeric:
+            ax.set_xticks(range(len(values)))
+            ax.set_xticklabels(values, rotation=30, ha="right")
+        ax.set_xlabel("macro-states obtained (the target in brackets)" if by_count else key)
+        if index == 0:
+            ax.set_ylabel("final mean steps per episode")
         ax.set_yscale("log")
         ax.legend(fontsize=8)
     fig.suptitle(f"sweep: {scenario_name(out)}")
     save(fig, os.path.join(out, "figures", "sweep.png"), written)
+
+
+def is_number(text):
+    try:
+        float(text)
+        return True
+    except ValueError:
+        return False
 
 
 def main(argv):

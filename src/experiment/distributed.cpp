@@ -6,10 +6,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
 
+#include "cfq/core/atomic_file.hpp"
 #include "cfq/experiment/execute.hpp"
 #include "cfq/experiment/plan.hpp"
 
@@ -124,6 +129,52 @@ void own_share(Plan& plan, const MpiSession& session) {
   }
 }
 
+// Progress over every rank's jobs: each rank but the writer leaves what it has done of its share in a small
+// file of the output folder (written atomically a few times a second; the folder is shared, as the runs'
+// records are), and the writer adds those to its own, so that its line counts every job. Progress is only
+// shown: a file that cannot be written or read counts as nothing done.
+std::filesystem::path progress_file(const std::filesystem::path& out, int rank) {
+  return out / (".progress-rank-" + std::to_string(rank));
+}
+
+std::function<void(const Progress&)> progress_writer(const std::filesystem::path& out, int rank,
+                                                     const Progress& start) {
+  return [file = progress_file(out, rank), start](const Progress& p) {
+    try {
+      core::write_file_atomically(file, std::to_string(p.episodes_done - start.episodes_done) + " " +
+                                            std::to_string(p.runs_done - start.runs_done) + "\n");
+    } catch (const std::exception&) {
+    }
+  };
+}
+
+using ProgressReporter = std::shared_ptr<const std::function<void(const Progress&)>>;
+
+std::function<void(const Progress&)> progress_of_all(const std::filesystem::path& out,
+                                                     ProgressReporter report, const Progress& all,
+                                                     int ranks) {
+  return [out, report = std::move(report), all, ranks](const Progress& own) {
+    Progress sum = all;
+    sum.episodes_done = own.episodes_done;
+    sum.runs_done = own.runs_done;
+    for (int rank = 1; rank < ranks; ++rank) {
+      std::ifstream in(progress_file(out, rank));
+      long long episodes = 0;
+      int runs = 0;
+      if (in >> episodes >> runs) {
+        sum.episodes_done += episodes;
+        sum.runs_done += runs;
+      }
+    }
+    (*report)(sum);
+  };
+}
+
+void remove_progress_files(const std::filesystem::path& out, int ranks) {
+  std::error_code ignored;
+  for (int rank = 1; rank < ranks; ++rank) std::filesystem::remove(progress_file(out, rank), ignored);
+}
+
 }  // namespace
 
 bool MpiSession::launched_by_mpi() {
@@ -160,7 +211,19 @@ ExperimentResult run_experiment_distributed(const std::vector<scenario::Scenario
   } else {
     agree(nullptr);
   }
+  const Progress all = plan->progress;  // every rank's jobs
   own_share(*plan, session);
+  // One reporter for the lines during the run and the last one (it prints the end once).
+  const ProgressReporter report =
+      options.on_progress ? std::make_shared<const std::function<void(const Progress&)>>(options.on_progress)
+                          : nullptr;
+  if (session.writer() && report) {
+    remove_progress_files(options.out, session.size());  // a killed job's, before the others write theirs
+    rank_options.on_progress = progress_of_all(options.out, report, all, session.size());
+  }
+  agree(nullptr);  // the stale files are gone before any rank reports
+  if (!session.writer())
+    rank_options.on_progress = progress_writer(options.out, session.rank(), plan->progress);
   plan->result.plan_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   // Execute this rank's share; persist as each job ends.
@@ -173,8 +236,15 @@ ExperimentResult run_experiment_distributed(const std::vector<scenario::Scenario
   // Rank 0 gathers and assembles.
   const std::vector<std::string> parts = gather(pack(*plan, outcomes), session);
   for (std::size_t r = 1; r < parts.size(); ++r) unpack(*plan, parts[r], outcomes);
-  return assemble(std::move(*plan), outcomes,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  ExperimentResult result =
+      assemble(std::move(*plan), outcomes,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  if (session.writer()) {
+    remove_progress_files(options.out, session.size());
+    if (result.complete && report)  // the last line, once every rank's jobs are in
+      (*report)({all.episodes_total, all.episodes_total, all.runs_total, all.runs_total, all.runs_resumed});
+  }
+  return result;
 }
 
 }  // namespace cfq::experiment

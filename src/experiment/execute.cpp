@@ -37,7 +37,8 @@ class ProgressReport {
   }
   void last() const {
     if (options_.on_progress)
-      options_.on_progress({episodes_.load(), total_.episodes_total, runs_.load(), total_.runs_total});
+      options_.on_progress(
+          {episodes_.load(), total_.episodes_total, runs_.load(), total_.runs_total, total_.runs_resumed});
   }
 
  private:

@@ -133,6 +133,7 @@ void plan_runs(Plan& plan, int v, const RunnerOptions& options, PlanRole role, W
       vr.runs[r] = std::move(*record);
       ++plan.result.runs_resumed;
       ++plan.progress.runs_done;
+      ++plan.progress.runs_resumed;
       plan.progress.episodes_done += variant.experiment.episodes;
     } else {
       plan.jobs.push_back({v, r, -1});

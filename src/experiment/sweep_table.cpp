@@ -60,17 +60,20 @@ void write_sweep_table(const ExperimentResult& result, const std::filesystem::pa
   std::ostringstream csv;
   csv << "variant";
   for (const std::string& k : keys) csv << ',' << csv_field(k);
-  csv << ",runs,final_steps,final_steps_stderr,collisions,collisions_stderr,optimal_steps,episodes_to_1_5x_"
-         "optimum\n";
+  // macro_states: the count obtained, which a target (macro_states.auto.target) only asks for.
+  csv << ",runs,macro_states,final_steps,final_steps_stderr,reached_goal,collisions,collisions_stderr,"
+         "optimal_steps,episodes_to_1_5x_optimum\n";
   for (const VariantResult& v : result.variants) {
     if (v.scenario.sweep.empty()) continue;
     const MeanError steps = final_mean(v, &EpisodeMeans::steps);
     const MeanError collisions = final_mean(v, &EpisodeMeans::collisions);
+    const MeanError reached = final_mean(v, &EpisodeMeans::reached_goal);
     const std::optional<long long> reach = episodes_to_reach(v, 1.5);
     csv << csv_field(v.scenario.variant);
     for (const std::string& k : keys) csv << ',' << csv_field(value_of(v, k));
-    csv << ',' << v.runs.size() << ',' << number(steps.mean) << ',' << number(steps.error) << ','
-        << number(collisions.mean) << ',' << number(collisions.error) << ','
+    csv << ',' << v.runs.size() << ',' << v.macro_states << ',' << number(steps.mean) << ','
+        << number(steps.error) << ',' << number(reached.mean) << ',' << number(collisions.mean) << ','
+        << number(collisions.error) << ','
         << (v.optimal_mean_steps ? number(*v.optimal_mean_steps) : "") << ','
         << (reach ? std::to_string(*reach) : "") << '\n';
   }

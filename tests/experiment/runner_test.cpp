@@ -13,6 +13,7 @@
 #include "cfq/experiment/outputs.hpp"
 #include "cfq/experiment/runner.hpp"
 #include "cfq/scenario/loader.hpp"
+#include "cfq/scenario/variant_selection.hpp"
 #include "support/temp_dir.hpp"
 
 using namespace cfq;
@@ -423,4 +424,35 @@ TEST_CASE("a resumed run redoes the first run when its tables, maps or traces we
   CHECK(read(out / "tables" / variant / "q.txt") == table);
   // Now as written: a second resume keeps every run.
   CHECK(run(variants, out, 1, true).warnings.empty());
+}
+
+TEST_CASE("sweep.csv gives the macro-states each point obtained and the share that reached the goal",
+          "[experiment][runner][sweep]") {
+  test::TempDir dir;
+  const auto variants = scenario::load_scenarios(
+      test::source_dir() / "scenarios/house.yaml",
+      {"physics.backend=grid", "experiment.runs=1", "experiment.episodes=40", "experiment.final_window=20",
+       "experiment.max_steps=2000", "learning.algorithm=cfq", "macro_states={auto: {target: 1}}",
+       "sweep={macro_states.auto.target: [5, 30]}"});
+  const auto result = run(scenario::select_variants(variants, {"cfq-16"}, "house.yaml"), dir.path(), 1);
+  REQUIRE(result.variants.size() == 2);
+  std::istringstream csv(read(dir.path() / "sweep.csv"));
+  std::string header, line;
+  std::getline(csv, header);
+  CHECK(header.find(",runs,macro_states,final_steps,final_steps_stderr,reached_goal,") != std::string::npos);
+  for (const auto& v : result.variants) {
+    REQUIRE(std::getline(csv, line));
+    // the variant ("cfq-16,target=5", quoted), the target, runs, then the count obtained
+    REQUIRE(line.rfind("\"" + v.scenario.variant + "\",", 0) == 0);
+    std::vector<std::string> fields{v.scenario.variant};
+    std::istringstream in(line.substr(v.scenario.variant.size() + 3));
+    for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
+    REQUIRE(fields.size() >= 6);
+    CHECK(fields[3] == std::to_string(v.macro_states));
+    const double reached = std::stod(fields[6]);
+    CHECK(fields[1] == v.scenario.sweep.front().value);
+    CHECK(reached >= 0.0);
+    CHECK(reached <= 1.0);
+  }
+  CHECK(result.variants[0].macro_states != result.variants[1].macro_states);
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # check.sh CFQ SCENARIO WORK: `mpirun -np 2 cfq run` against one process, on the grid house with a Best-Q
-# reference: the same bytes (timing aside), a run resumed under another number of ranks, and a failing rank
-# that ends the whole job with its error instead of a hang.
+# reference: the same bytes (timing aside), a run resumed under another number of ranks, progress over all
+# ranks' jobs, and a failing rank that ends the whole job with its error instead of a hang.
 set -euo pipefail
 cfq=$1
 scenario=$2
@@ -32,6 +32,16 @@ echo "mpirun -np 2 wrote the same outputs as one process"
 "${mpi[@]}" "$cfq" run "$scenario" "${args[@]}" --runs 5 --resume --out "$work/resumed" > /dev/null
 same "$work/one" "$work/resumed"
 echo "a run resumed under 2 ranks ended the same"
+
+# The progress line counts every rank's jobs (20 runs: 4 variants x 5), and a run
+# resumed whole says so.
+loud=(--episodes 60 --set physics.backend=grid --no-plots --threads 1 --runs 5)
+"${mpi[@]}" "$cfq" run "$scenario" "${loud[@]}" --out "$work/progress" 2> "$work/progress.txt" > /dev/null
+grep -q "cfq run: 100%  runs 20/20  " "$work/progress.txt"
+"${mpi[@]}" "$cfq" run "$scenario" "${loud[@]}" --resume --out "$work/progress" 2> "$work/resumed.txt" > /dev/null
+grep -q "cfq run: 100%  runs 20/20 (20 resumed)" "$work/resumed.txt"
+[ -z "$(find "$work/progress" -name '.progress-rank-*')" ]
+echo "progress counted all 20 runs over 2 ranks, and the 20 resumed"
 
 # Rank 0 refuses the folder (it holds results); rank 1 must not wait for it.
 set +e

@@ -39,6 +39,16 @@ TEST_CASE("select_variants keeps the named variants in the file's order", "[scen
   CHECK(names_of(select_variants(all, {"a", "a"}, file)) == std::vector<std::string>{"a"});
 }
 
+TEST_CASE("a variant's name chooses the points of its sweep", "[scenario][variants]") {
+  cfq::test::TempDir dir;
+  const auto file = dir.write("three.yaml", three);
+  const std::vector<Scenario> points = load_scenarios(file, {"sweep={learning.gamma: [0.5, 0.6]}"});
+  CHECK(names_of(select_variants(points, {"b"}, file)) ==
+        std::vector<std::string>{"b,gamma=0.5", "b,gamma=0.6"});
+  CHECK(names_of(select_variants(points, {"a,gamma=0.6"}, file)) == std::vector<std::string>{"a,gamma=0.6"});
+  CHECK_THROWS(select_variants(points, {"a,gamma"}, file));
+}
+
 TEST_CASE("select_variants names the file and the known variants for an unknown name",
           "[scenario][variants]") {
   cfq::test::TempDir dir;

@@ -57,18 +57,22 @@ std::function<void(const experiment::Progress&)> progress_reporter() {
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
   auto last_line = start;
-  bool finished = false;  // the last line is printed once, though the runner may report the end twice
-  return [terminal, start, last_line, finished](const experiment::Progress& p) mutable {
+  bool finished = false;      // the last line is printed once, though the runner may report the end twice
+  long long first_done = -1;  // the episodes already done at the first report (resumed): not this run's rate
+  return [terminal, start, last_line, finished, first_done](const experiment::Progress& p) mutable {
     if (finished) return;
+    if (first_done < 0) first_done = p.episodes_done;
     const auto now = std::chrono::steady_clock::now();
     const double elapsed = std::chrono::duration<double>(now - start).count();
     const double fraction =
         p.episodes_total > 0 ? static_cast<double>(p.episodes_done) / p.episodes_total : 1.0;
-    const double rate = elapsed > 0.0 ? p.episodes_done / elapsed : 0.0;
-    const double left = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
-    char text[160];
-    std::snprintf(text, sizeof text, "%3.0f%%  runs %d/%d  %.0f episodes/s  %s left", 100.0 * fraction,
-                  p.runs_done, p.runs_total, rate, clock_text(left).c_str());
+    const double rate = elapsed > 0.0 ? static_cast<double>(p.episodes_done - first_done) / elapsed : 0.0;
+    const double left = rate > 0.0 ? static_cast<double>(p.episodes_total - p.episodes_done) / rate : 0.0;
+    char resumed[48] = "";
+    if (p.runs_resumed > 0) std::snprintf(resumed, sizeof resumed, " (%d resumed)", p.runs_resumed);
+    char text[200];
+    std::snprintf(text, sizeof text, "%3.0f%%  runs %d/%d%s  %.0f episodes/s  %s left", 100.0 * fraction,
+                  p.runs_done, p.runs_total, resumed, rate, clock_text(left).c_str());
     // Done when every job is: the last episodes are counted a moment before their run is.
     const bool done = p.episodes_done >= p.episodes_total && p.runs_done >= p.runs_total;
     finished = done;

@@ -31,6 +31,7 @@ struct Progress {
   long long episodes_total = 0;
   int runs_done = 0;
   int runs_total = 0;
+  int runs_resumed = 0;  // of runs_done, those kept from an earlier run (--resume) rather than computed
 };
 
 struct RunnerOptions {
