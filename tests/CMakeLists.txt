@@ -60,7 +60,7 @@ cfq_cli_test(check.bad_set 2 "^--set\\[1\\]:1:1: learning.gamma: must be in \\(0
              check ${SCENARIOS}/house.yaml --set learning.gamma=7)
 cfq_cli_test(check.missing_file 2 "cannot read file" check ${SCENARIOS}/no-such-file.yaml)
 cfq_cli_test(usage 2 "^cfq: A subcommand is required \\(cfq --help\\)$")
-cfq_cli_test(unknown_subcommand 2 "^cfq: unknown subcommand 'frobnicate' \\(one of run, compare, check, simulate, flow, map\\)$"
+cfq_cli_test(unknown_subcommand 2 "^cfq: unknown subcommand 'frobnicate' \\(one of run, compare, check, simulate, flow, map, report, replay\\)$"
              frobnicate)
 cfq_cli_test(run.warns_on_constraints 0 "cfq: warning: variant cfq-16: its macro-states violate C1 \\(m7: its free cells are split into 2 parts\\)"
              run ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]" --set physics.backend=grid --runs 1 --episodes 2
@@ -118,6 +118,10 @@ cfq_cli_test(flow 0 "wrote .*flow/flow.txt, n_tf_mean.csv, r_tf.csv: [0-9]+ of 8
              flow ${SCENARIOS}/house.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/flow)
 add_test(NAME cli.flow.closed_pipe COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/closed_pipe.sh ${CFQ}
          ${SCENARIOS}/house.yaml ${CMAKE_CURRENT_BINARY_DIR}/flow-pipe)
+# The HTML report in headless Chromium and the replays as files (tools/setup.sh installs chromium and ffmpeg).
+add_test(NAME report.browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/check.sh ${CFQ} ${SCENARIOS}
+         ${CMAKE_CURRENT_BINARY_DIR}/report)
+set_tests_properties(report.browser PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "cfq replay wrote")
 cfq_cli_test(run.small 0 "figures/curves.png"
              run ${SCENARIOS}/house.yaml --runs 2 --episodes 300 --threads 2 --quiet --set physics.backend=grid
              --force --out ${CMAKE_CURRENT_BINARY_DIR}/run-small)

@@ -37,6 +37,9 @@ except ImportError:
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import results  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 
 # Macro-state colours: cfq gives each macro-state a colour index that no neighbouring macro-state shares
@@ -176,14 +179,7 @@ def paper_figure(scenario, number):
 
 def scenario_name(out):
     """The scenario's name from an output's config.yaml."""
-    try:
-        with open(os.path.join(out, "config.yaml")) as f:
-            for line in f:
-                if line.startswith("name:"):
-                    return line.split(":", 1)[1].strip().strip('"')
-    except OSError:
-        pass
-    return ""
+    return results.scenario_name(out)
 
 
 def plot_flow(out, name, written, scenario=""):
@@ -477,9 +473,7 @@ def draw_output(out, written):
     plot_curves(out, summary, written)
     plot_sweep(out, written)
     for variant in summary["variants"]:
-        name = "".join(c if (c.isascii() and c.isalnum()) or c in "-_." else "_" for c in variant["name"])
-        if not name or name[0] == ".":
-            name = "_" + name  # as the runner names its files
+        name = results.file_name(variant["name"])  # as the runner names its files
         plot_flow(out, name, written, scenario)
         map_path = os.path.join(out, "maps", f"{name}.csv")
         if os.path.exists(map_path):

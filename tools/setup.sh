@@ -4,7 +4,8 @@ set -euo pipefail
 
 packages=(build-essential cmake pkg-config libbox2d-dev libeigen3-dev libyaml-cpp-dev catch2 libcli11-dev
           nlohmann-json3-dev libbenchmark-dev python3 python3-matplotlib time libstb-dev
-          pybind11-dev python3-dev python3-numpy python3-pytest libopenmpi-dev openmpi-bin)
+          pybind11-dev python3-dev python3-numpy python3-pytest libopenmpi-dev openmpi-bin
+          chromium ffmpeg)
 
 # The fuzzing toolchain, only when asked (tools/fuzz.sh; CI asks): CFQ_FUZZ=1 bash tools/setup.sh
 [ "${CFQ_FUZZ:-0}" = 1 ] && packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)

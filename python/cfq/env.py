@@ -8,6 +8,7 @@ import tempfile
 import numpy as np
 
 from . import _cfq, spaces
+from .picture import draw
 
 try:  # pragma: no cover - which branch runs depends on the machine
     import gymnasium as _gym
@@ -106,16 +107,6 @@ def load_scenario(path, variant=None, overrides=None):
     raises ValueError with the located message the CLI prints."""
     variants = _cfq.load_scenarios(str(path), overrides_list(overrides))
     return _cfq.select_variants(variants, [] if variant is None else [variant], str(path))[0]
-
-
-# Colours of render(): floor, wall, cut-off pocket, goal, robot, path; patches take the patch palette.
-_FLOOR = (245, 245, 240)
-_WALL = (40, 40, 48)
-_CUT_OFF = (150, 150, 150)
-_GOAL = (90, 190, 90)
-_ROBOT = (210, 40, 40)
-_PATH = (240, 150, 40)
-_PATCHES = ((120, 160, 230), (200, 170, 110), (170, 120, 200), (110, 200, 200))
 
 
 class CfqEnv(_EnvBase):
@@ -225,38 +216,6 @@ def observation_space(description, observation):
     # The robot's velocity tracks a command of at most robot.speed, but a collision or a slide can exceed it
     # for a moment: the velocity components are unbounded.
     return spaces.box([xmin, ymin, -np.inf, -np.inf], [xmax, ymax, np.inf, np.inf])
-
-
-def draw(description, cells, path, position, pixels_per_cell=None):
-    """An H x W x 3 uint8 picture: walls, patches, goal, the robot's disc and its recent path."""
-    d = description
-    cols, rows = d["cols"], d["rows"]
-    k = pixels_per_cell or max(1, 480 // max(cols, rows))
-    colour = np.empty((d["states"], 3), dtype=np.uint8)
-    colour[:] = _FLOOR
-    patch = cells["patch"]
-    for p in range(len(d["patches"])):
-        colour[patch == p] = _PATCHES[p % len(_PATCHES)]
-    colour[cells["goal"]] = _GOAL
-    colour[cells["wall"] == 1] = _WALL
-    colour[cells["wall"] == 2] = _CUT_OFF
-    grid = colour.reshape(rows, cols, 3)[::-1]  # row 0 of the lattice is at the bottom
-    image = np.repeat(np.repeat(grid, k, axis=0), k, axis=1)
-    xmin, ymin, xmax, ymax = d["bounds"]
-    scale_x, scale_y = image.shape[1] / (xmax - xmin), image.shape[0] / (ymax - ymin)
-
-    def pixel(p):
-        return (image.shape[0] - 1 - (p[1] - ymin) * scale_y, (p[0] - xmin) * scale_x)
-
-    for p in path:
-        r, c = pixel(p)
-        image[int(np.clip(r, 0, image.shape[0] - 1)), int(np.clip(c, 0, image.shape[1] - 1))] = _PATH
-    if position is not None:
-        r, c = pixel(position)
-        radius = max(1.5, d["robot_radius"] * scale_x)
-        rr, cc = np.ogrid[:image.shape[0], :image.shape[1]]
-        image[(rr - r) ** 2 + (cc - c) ** 2 <= radius ** 2] = _ROBOT
-    return image
 
 
 def make_env(path, variant=None, overrides=None, observation="position", render_mode=None):

@@ -114,9 +114,12 @@ void write_cell_map(const world::Layout& layout, const discretisation::MacroStat
   csv.precision(9);
   const std::vector<int> colours = macro_colours(lattice, macro_states);
   const std::vector<std::string> names = patch_names(layout);
-  csv << "col,row,x,y,free,goal,patch,macro_state,colour,greedy_action,patch_name\n";
+  std::vector<char> start(static_cast<std::size_t>(lattice.num_cells()), 0);
+  for (const int cell : layout.start_cells()) start[static_cast<std::size_t>(cell)] = 1;
+  csv << "col,row,x,y,free,goal,patch,macro_state,colour,greedy_action,patch_name,kind,start\n";
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {
     const int m = macro_states.of(cell);
+    const int patch = layout.patch_of_cell(cell);
     const int row_index = on_cells ? layout.rest_state(cell) : m;
     int greedy = -1;
     if (row_index >= 0 && q.row(row_index).maxCoeff() > q.row(row_index).minCoeff())
@@ -124,10 +127,9 @@ void write_cell_map(const world::Layout& layout, const discretisation::MacroStat
     const auto centre = lattice.centre(cell);
     csv << lattice.col_of(cell) << ',' << lattice.row_of(cell) << ',' << centre.x() << ',' << centre.y()
         << ',' << (layout.free_space().is_free(cell) ? 1 : 0) << ',' << (layout.is_goal_cell(cell) ? 1 : 0)
-        << ',' << layout.patch_of_cell(cell) << ',' << m << ',' << (m >= 0 ? colours[m] : -1) << ',' << greedy
-        << ','
-        << (layout.patch_of_cell(cell) >= 0 ? names[static_cast<std::size_t>(layout.patch_of_cell(cell))]
-                                            : "")
+        << ',' << patch << ',' << m << ',' << (m >= 0 ? colours[m] : -1) << ',' << greedy << ','
+        << (patch >= 0 ? names[static_cast<std::size_t>(patch)] : std::string()) << ','
+        << cell_kind_name(cell_kind(layout, cell)) << ',' << int{start[static_cast<std::size_t>(cell)]}
         << '\n';
   }
   core::write_file_atomically(file, csv.str());
@@ -195,6 +197,9 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
                      {"block", e.block},
                      {"final_window", e.final_window},
                      {"max_steps", e.max_steps},
+                     {"robot_radius", v.scenario.robot.radius},
+                     {"tables_on_macro_states",
+                      learning::learner(v.scenario.learning.algorithm).traits.tables_on_macro_states},
                      {"curve", curve_json(v)},
                      {"final", means_json(v.runs, &RunRecord::final_window)}};
     nlohmann::json reference = nlohmann::json::object();

@@ -157,6 +157,7 @@ void persist_first_run(learning::Agent& agent, const scenario::Scenario& variant
     write_cell_map(*space.layout, *space.macro_states, q, on_cells, out / "maps" / (name + ".csv"));
   }
   RecordingEnvironment recording(world::make_environment(space.layout));
+  recording.set_mode_source([&agent] { return agent.decision_mode(); });  // who chose: policy, flow, guard
   core::Random random(core::derive_seed(variant.seed, variant.variant + "/trace", 0));
   for (int e = 0; e < sample_trajectories; ++e) (void)agent.greedy_episode(recording, random);
   recording.write_csv(out / "traces" / (name + ".csv"), *space.macro_states);

@@ -125,7 +125,7 @@ TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
   REQUIRE(j["variants"].size() == 4);
   for (const auto& v : j["variants"]) {
     for (const char* key : {"name", "algorithm", "states", "macro_states", "actions", "runs", "episodes",
-                            "block", "max_steps", "curve", "final", "reference", "timing"}) {
+                            "block", "max_steps", "robot_radius", "tables_on_macro_states", "curve", "final", "reference", "timing"}) {
       INFO(key);
       CHECK(v.contains(key));
     }

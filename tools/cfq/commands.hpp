@@ -31,6 +31,8 @@ Subcommand add_flow(CLI::App& app);
 Subcommand add_map(CLI::App& app);
 Subcommand add_run(CLI::App& app);
 Subcommand add_compare(CLI::App& app);
+Subcommand add_report(CLI::App& app);
+Subcommand add_replay(CLI::App& app);
 
 // The scenario options every command takes: FILE and --set KEY.PATH=VALUE.
 struct ScenarioOptions {

@@ -39,7 +39,9 @@ int run(const CompareOptions& options, const Context& context) {
   experiment::write_comparison(grounds, options.out);
   std::cout << "wrote " << options.out << "/compare.csv, compare.md\n";
   std::cout.flush();
-  if (plots) draw_plots(plot_arguments, options.experiment.quiet);
+  if (!plots) return 0;
+  draw_plots(plot_arguments, options.experiment.quiet);
+  write_report(plot_arguments, options.experiment.quiet);
   return 0;
 }
 

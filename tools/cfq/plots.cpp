@@ -1,5 +1,6 @@
 #include "plots.hpp"
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -18,16 +19,16 @@ std::string shell_quoted(const std::string& text) {
   return out + "'";
 }
 
-std::filesystem::path plot_script() {
-  // The installed copy next to the program (PREFIX/bin/cfq -> PREFIX/share/cfq/plot.py), else the source
+std::filesystem::path script_path(const std::string& script) {
+  // The installed copy next to the program (PREFIX/bin/cfq -> PREFIX/share/cfq/SCRIPT), else the source
   // tree's.
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const std::filesystem::path installed = self.parent_path().parent_path() / "share" / "cfq" / "plot.py";
+    const std::filesystem::path installed = self.parent_path().parent_path() / "share" / "cfq" / script;
     if (std::filesystem::exists(installed)) return installed;
   }
-  return std::filesystem::path(CFQ_SOURCE_DIR) / "tools" / "plot.py";
+  return std::filesystem::path(CFQ_SOURCE_DIR) / "tools" / script;
 }
 
 std::string python_with_matplotlib() {
@@ -44,21 +45,41 @@ std::string python_with_matplotlib() {
 
 }  // namespace
 
-void draw_plots(const std::vector<std::string>& arguments, bool quiet) {
+int run_python_script(const std::string& script, const std::vector<std::string>& arguments) {
   const std::string python = python_with_matplotlib();
   if (python.empty()) {
     std::cerr << "cfq: no Python with matplotlib found (install python3-matplotlib, or set CFQ_PYTHON); "
-                 "no figures\n";
-    return;
+                 "nothing drawn\n";
+    return -1;
   }
-  std::string command = shell_quoted(python) + " " + shell_quoted(plot_script().string());
+  std::string command = shell_quoted(python) + " " + shell_quoted(script_path(script).string());
   for (const std::string& argument : arguments) {
     command += ' ';  // appended apart: GCC 12 warns falsely (-Wrestrict) on " " + std::string
     command += shell_quoted(argument);
   }
-  if (quiet) command += " --quiet";
-  std::cout.flush();  // what the command printed so far comes before the figures' paths
-  if (std::system(command.c_str()) != 0) std::cerr << "cfq: drawing the figures failed\n";
+  std::cout.flush();  // what the command printed so far comes before the script's lines
+  const int status = std::system(command.c_str());
+  return status != -1 && WIFEXITED(status) ? WEXITSTATUS(status)
+                                           : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+namespace {
+
+void run_drawing(const std::string& script, std::vector<std::string> arguments, bool quiet,
+                 const std::string& what) {
+  if (quiet) arguments.emplace_back("--quiet");
+  const int status = run_python_script(script, arguments);
+  if (status > 0) std::cerr << "cfq: " << what << " failed\n";
+}
+
+}  // namespace
+
+void draw_plots(const std::vector<std::string>& arguments, bool quiet) {
+  run_drawing("plot.py", arguments, quiet, "drawing the figures");
+}
+
+void write_report(const std::vector<std::string>& arguments, bool quiet) {
+  run_drawing("report.py", arguments, quiet, "writing the report");
 }
 
 }  // namespace cfq::cli

@@ -31,7 +31,9 @@ int run(const RunOptions& options, const Context& context) {
   std::cout << "wrote " << (run->out / "curves.csv").string() << ", " << (run->out / "summary.json").string()
             << ", " << (run->out / "config.yaml").string() << "\n";
   std::cout.flush();  // before the plot script writes to the same stream
-  if (run->plots) draw_plots({run->out.string()}, options.experiment.quiet);
+  if (!run->plots) return 0;
+  draw_plots({run->out.string()}, options.experiment.quiet);
+  write_report({run->out.string()}, options.experiment.quiet);
   return 0;
 }
 

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# check.sh CFQ SCENARIOS WORK: the HTML report in a real browser, and the replays as files.
+#  - cfq run writes OUT/report.html; headless Chromium loads it (#selftest moves every replay to its end): no
+#    script error, every variant's replay drawn, a screenshot saved (WORK/report.png);
+#  - cfq report rewrites it; cfq compare writes DIR/report.html, which loads without errors too;
+#  - cfq replay writes a GIF (and an MP4 through ffmpeg) of the frames asked for.
+set -euo pipefail
+cfq=$1
+scenarios=$2
+work=$3
+rm -rf "$work"
+mkdir -p "$work"
+browser=$(command -v chromium || true)
+if [ -z "$browser" ]; then
+  echo "chromium is missing: bash tools/setup.sh installs Debian's chromium"
+  exit 1
+fi
+load() {  # load PAGE: the page's <body> tag after its scripts ran
+  "$browser" --headless --no-sandbox --disable-gpu --user-data-dir="$work/chrome" --virtual-time-budget=10000 \
+    --dump-dom "file://$1#selftest" 2>/dev/null | grep -o '<body[^>]*>'
+}
+small=(--runs 2 --episodes 60 --set physics.backend=grid --set experiment.final_window=20 --quiet)
+
+"$cfq" run "$scenarios/house.yaml" "${small[@]}" --out "$work/run" > "$work/run.txt"
+grep -q "$work/run/report.html" "$work/run.txt"
+body=$(load "$work/run/report.html")
+case "$body" in *'data-ready="4"'*'data-errors="0"'*) ;; *) echo "report: $body"; exit 1 ;; esac
+players=$("$browser" --headless --no-sandbox --disable-gpu --user-data-dir="$work/chrome" --virtual-time-budget=10000 \
+  --dump-dom "file://$work/run/report.html#selftest" 2>/dev/null | grep -o 'class="player"[^>]*data-drawn="[1-9][0-9]*"' | wc -l)
+[ "$players" -eq 4 ] || { echo "$players of 4 replays drawn"; exit 1; }
+"$browser" --headless --no-sandbox --disable-gpu --user-data-dir="$work/chrome" --hide-scrollbars \
+  --window-size=1200,1800 --virtual-time-budget=10000 --screenshot="$work/report.png" \
+  "file://$work/run/report.html#selftest" > /dev/null 2>&1
+[ "$(stat -c %s "$work/report.png")" -gt 20000 ]
+echo "the report loads in Chromium without script errors, its 4 replays drawn; screenshot $work/report.png"
+
+rm "$work/run/report.html"
+"$cfq" report "$work/run" --out "$work/again.html" > /dev/null
+[ -s "$work/again.html" ] && [ ! -e "$work/run/report.html" ]
+set +e
+"$cfq" report "$work" 2> "$work/not-a-run.txt"
+code=$?
+set -e
+[ "$code" -eq 2 ] && grep -q "no summary.json here" "$work/not-a-run.txt"
+
+"$cfq" compare "$scenarios/slippery/normal.yaml" "$scenarios/slippery/oil.yaml" --runs 1 --episodes 4 --quiet \
+  --set experiment.block=2 --set experiment.final_window=2 --set experiment.max_steps=3000 \
+  --out "$work/compare" > /dev/null
+body=$(load "$work/compare/report.html")
+case "$body" in *'data-errors="0"'*) ;; *) echo "compare report: $body"; exit 1 ;; esac
+[ -s "$work/compare/oil/report.html" ]
+echo "cfq report rewrites the page; cfq compare's page and each ground's load too"
+
+"$cfq" replay "$work/run" cfq-16 --episodes 2 --fps 5 --seconds 2 --out "$work/replay.gif" > /dev/null
+frames=$(/usr/bin/python3 -c "from PIL import Image; print(Image.open('$work/replay.gif').n_frames)")
+[ "$frames" -eq 20 ] || { echo "replay.gif has $frames frames, not 2 x 5 x 2"; exit 1; }
+"$cfq" replay "$work/run" cfq-16 --fps 5 --seconds 2 --out "$work/replay.mp4" > /dev/null
+frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 \
+  "$work/replay.mp4")
+[ "$frames" -eq 10 ] || { echo "replay.mp4 has $frames frames, not 10"; exit 1; }
+echo "cfq replay wrote a GIF of 20 frames and an MP4 of 10"

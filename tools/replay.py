@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""A replay of a variant's greedy episodes as a video file (cfq replay calls this script):
+
+    replay.py OUT VARIANT --out FILE.gif|FILE.mp4 [--episodes N] [--fps F] [--seconds S] [--quiet]
+
+OUT is an output directory of cfq run; the episodes are those of the variant's first run in
+OUT/traces/VARIANT.csv (the report's replays). Each frame is the picture Python's render() draws
+(python/cfq/picture.py: walls, patches, the goal, the robot's disc, its recent path), the robot between its
+decisions at the frame's time. An episode lasts S seconds of video (default 8) whatever its length. GIF through
+Pillow, MP4 through ffmpeg (Debian: python3-pil, ffmpeg), both by matplotlib's animation writers. Written to
+FILE.tmp then renamed, so a failed replay leaves no half file.
+"""
+
+import os
+import sys
+
+try:
+    import matplotlib
+except ImportError:
+    if os.path.realpath(sys.executable) != os.path.realpath("/usr/bin/python3") and os.path.exists("/usr/bin/python3"):
+        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
+    sys.exit("replay.py: matplotlib is missing (Debian: apt-get install python3-matplotlib)")
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import animation  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import results  # noqa: E402
+
+PATH_LENGTH = 200  # the points of the path behind the robot, as render()'s default path_length
+
+
+def frames_of(episode, fps, seconds):
+    """The times of an episode's frames: `seconds` of video at `fps`, the last at its end."""
+    end = episode["t"][-1]
+    count = max(2, round(fps * seconds))
+    return [end * i / (count - 1) for i in range(count)]
+
+
+def picture_at(picture, floor, background, episode, t):
+    x, y, i = results.position_at(episode, t)
+    path = list(zip(episode["x"][max(0, i - PATH_LENGTH):i + 1], episode["y"][max(0, i - PATH_LENGTH):i + 1]))
+    return picture.draw(floor.description, floor.cells, path, (x, y), background=background)
+
+
+def writer_for(target, fps):
+    if target.endswith(".gif"):
+        return animation.PillowWriter(fps=fps)
+    if target.endswith(".mp4"):
+        if not animation.FFMpegWriter.isAvailable():
+            raise results.InputError("writing .mp4 needs ffmpeg (Debian: apt-get install ffmpeg); .gif needs none")
+        return animation.FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
+    raise results.InputError(f"--out {target}: the file must end in .gif or .mp4")
+
+
+def write_replay(out, variant, target, episodes, fps, seconds):
+    summary = results.read_summary(out)
+    chosen = [v for v in summary["variants"] if v["name"] == variant]
+    if not chosen:
+        names = ", ".join(v["name"] for v in summary["variants"])
+        raise results.InputError(f"{out}: no variant '{variant}' (there are: {names})")
+    floor = results.read_floor(out, variant, chosen[0].get("robot_radius", 0.15))
+    recorded = results.read_episodes(out, variant)
+    if floor is None or not recorded:
+        raise results.InputError(f"{out}: variant '{variant}' has no map and trace (maps/, traces/) to replay")
+    writer = writer_for(target, fps)
+    picture = results.load_picture()
+    background = picture.floor(floor.description, floor.cells)
+    height, width = background.shape[:2]
+    scale = max(1, 480 // max(width, height))  # even sizes for the MP4 encoder, at least 480 pixels across
+    dpi = 100
+    fig = plt.figure(figsize=(2 * ((width * scale + 1) // 2) / dpi, 2 * ((height * scale + 1) // 2) / dpi), dpi=dpi)
+    ax = fig.add_axes([0, 0, 1, 1])
+    ax.set_axis_off()
+    shown = ax.imshow(background, interpolation="nearest")
+    label = ax.text(4, 4, "", color="black", fontsize=9, va="top", ha="left",
+                    bbox={"facecolor": "white", "alpha": 0.7, "edgecolor": "none", "pad": 2})
+    unit = "s" if chosen[0]["backend"] == "box2d" else "steps"
+    tmp = f"{target}.tmp.{os.getpid()}{os.path.splitext(target)[1]}"
+    frames = 0
+    try:
+        with writer.saving(fig, tmp, dpi):
+            for number, episode in enumerate(recorded[:episodes]):
+                end = "goal" if episode["reached"] else "step cap"
+                for t in frames_of(episode, fps, seconds):
+                    shown.set_data(picture_at(picture, floor, background, episode, t))
+                    label.set_text(f"{variant}, episode {number + 1}: t = {t:.1f} {unit} ({end})")
+                    writer.grab_frame()
+                    frames += 1
+        os.replace(tmp, target)
+    finally:
+        plt.close(fig)
+        if os.path.exists(tmp):
+            os.remove(tmp)
+    return frames
+
+
+def main(argv):
+    options = {"--out": None, "--episodes": "1", "--fps": "10", "--seconds": "8"}
+    args = []
+    i = 1
+    while i < len(argv):
+        if argv[i] in options:
+            if i + 1 >= len(argv):
+                sys.exit(__doc__)
+            options[argv[i]] = argv[i + 1]
+            i += 2
+            continue
+        if argv[i] != "--quiet":
+            args.append(argv[i])
+        i += 1
+    if len(args) != 2 or options["--out"] is None:
+        sys.exit(__doc__)
+    try:
+        episodes, fps, seconds = int(options["--episodes"]), int(options["--fps"]), float(options["--seconds"])
+    except ValueError:
+        raise results.InputError("--episodes and --fps take integers, --seconds a number")
+    if not (1 <= episodes <= 100 and 1 <= fps <= 60 and 0.5 <= seconds <= 600):
+        raise results.InputError("--episodes must be in [1, 100], --fps in [1, 60], --seconds in [0.5, 600]")
+    frames = write_replay(args[0], args[1], options["--out"], episodes, fps, seconds)
+    if "--quiet" not in argv:
+        print(f"wrote {options['--out']}: {frames} frames at {fps} per second")
+
+
+if __name__ == "__main__":
+    try:
+        main(sys.argv)
+        sys.stdout.flush()
+    except results.InputError as e:
+        print(f"cfq replay: {e}", file=sys.stderr)
+        sys.exit(2)
+    except BrokenPipeError:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        sys.exit(0)

@@ -1,0 +1,147 @@
+"""Reading a cfq output directory (what `cfq run` writes: summary.json, config.yaml, maps/VARIANT.csv,
+traces/VARIANT.csv, figures/) as plain data, for tools/report.py and tools/replay.py. Standard library and
+numpy only."""
+
+import csv
+import importlib.util
+import json
+import math
+import os
+
+
+class InputError(Exception):
+    """A directory or file that is not what cfq writes: the scripts print it as one line and exit 2."""
+
+
+def file_name(variant):
+    """A variant's name as the runner names its files (experiment/persist.cpp): ASCII letters, digits and -_.
+    kept, anything else _, and a leading _ where the name would be empty or start with a dot."""
+    name = "".join(c if (c.isascii() and c.isalnum()) or c in "-_." else "_" for c in variant)
+    return "_" + name if not name or name[0] == "." else name
+
+
+def load_picture():
+    """python/cfq/picture.py (render()'s drawing) by its path: beside this script when installed
+    (PREFIX/share/cfq), in the source tree's python/cfq otherwise. It needs numpy only."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    for candidate in (os.path.join(here, "picture.py"), os.path.join(here, "..", "python", "cfq", "picture.py")):
+        if os.path.exists(candidate):
+            spec = importlib.util.spec_from_file_location("cfq_picture", candidate)
+            module = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(module)
+            return module
+    raise InputError(f"picture.py not found beside {here} nor in the source tree's python/cfq")
+
+
+def read_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def read_summary(out):
+    path = os.path.join(out, "summary.json")
+    if not os.path.isfile(path):
+        raise InputError(f"{out}: no summary.json here (not an output directory of cfq run)")
+    try:
+        with open(path) as f:
+            summary = json.load(f)
+    except (OSError, ValueError) as e:
+        raise InputError(f"{path}: cannot be read as JSON ({e})")
+    if not isinstance(summary.get("variants"), list):
+        raise InputError(f"{path}: has no list of variants")
+    return summary
+
+
+def scenario_name(out):
+    """The scenario's name from an output's config.yaml (its first `name:` line)."""
+    try:
+        with open(os.path.join(out, "config.yaml")) as f:
+            for line in f:
+                if line.startswith("name:"):
+                    return line.split(":", 1)[1].strip().strip('"')
+    except OSError:
+        pass
+    return os.path.basename(os.path.normpath(out))
+
+
+class Floor:
+    """A variant's lattice as its map file has it: the picture's description and cell layers, the greedy
+    actions, the start cells."""
+
+    def __init__(self, rows, robot_radius):
+        import numpy as np
+        if not rows:
+            raise InputError("an empty map file")
+        cols = max(int(r["col"]) for r in rows) + 1
+        count = max(int(r["row"]) for r in rows) + 1
+        xs = [float(r["x"]) for r in rows]
+        ys = [float(r["y"]) for r in rows]
+        dx = (max(xs) - min(xs)) / max(cols - 1, 1)
+        dy = (max(ys) - min(ys)) / max(count - 1, 1)
+        self.bounds = (min(xs) - dx / 2, min(ys) - dy / 2, max(xs) + dx / 2, max(ys) + dy / 2)
+        n = cols * count
+        wall = np.zeros(n, dtype=np.uint8)
+        goal = np.zeros(n, dtype=bool)
+        patch = np.full(n, -1, dtype=np.int64)
+        names = {}
+        self.starts = []
+        for r in rows:
+            i = int(r["row"]) * cols + int(r["col"])
+            kind = r.get("kind") or ("free" if r["free"] == "1" else "wall")
+            wall[i] = 0 if kind == "free" else (2 if kind == "cut_off" else 1)
+            goal[i] = r["goal"] == "1"
+            patch[i] = int(r["patch"])
+            if patch[i] >= 0:
+                names[int(patch[i])] = r.get("patch_name") or f"patch {patch[i]}"
+            if r.get("start") == "1":
+                self.starts.append((float(r["x"]), float(r["y"])))
+        self.patch_names = [names.get(p, f"patch {p}") for p in range(max(names, default=-1) + 1)]
+        self.description = {"cols": cols, "rows": count, "patches": self.patch_names, "bounds": self.bounds,
+                            "robot_radius": robot_radius}
+        self.cells = {"wall": wall, "goal": goal, "patch": patch}
+
+
+def read_floor(out, variant, robot_radius):
+    path = os.path.join(out, "maps", file_name(variant) + ".csv")
+    if not os.path.isfile(path):
+        return None
+    return Floor(read_rows(path), robot_radius)
+
+
+def read_episodes(out, variant):
+    """The greedy episodes of a variant's first run (traces/VARIANT.csv): per episode the times, positions,
+    who chose each decision, whether it reached the goal. [] when there is no trace."""
+    path = os.path.join(out, "traces", file_name(variant) + ".csv")
+    if not os.path.isfile(path):
+        return []
+    episodes = {}
+    for r in read_rows(path):
+        e = episodes.setdefault(r["episode"], {"t": [], "x": [], "y": [], "mode": [], "reached": False,
+                                               "collisions": 0})
+        e["t"].append(float(r["t"]))
+        e["x"].append(float(r["x"]))
+        e["y"].append(float(r["y"]))
+        e["mode"].append(r.get("mode", ""))
+        e["collisions"] += r.get("collided") == "1"
+        e["reached"] = e["reached"] or r.get("terminated") == "1"
+    return [episodes[k] for k in sorted(episodes, key=int)]
+
+
+def position_at(episode, t):
+    """The robot's position at time t of an episode, between the recorded decisions linearly."""
+    ts = episode["t"]
+    if t <= ts[0]:
+        return episode["x"][0], episode["y"][0], 0
+    if t >= ts[-1]:
+        return episode["x"][-1], episode["y"][-1], len(ts) - 1
+    lo, hi = 0, len(ts) - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if ts[mid] <= t:
+            lo = mid
+        else:
+            hi = mid
+    span = ts[hi] - ts[lo]
+    w = 0.0 if span <= 0 or math.isclose(span, 0.0) else (t - ts[lo]) / span
+    return (episode["x"][lo] + w * (episode["x"][hi] - episode["x"][lo]),
+            episode["y"][lo] + w * (episode["y"][hi] - episode["y"][lo]), lo)
