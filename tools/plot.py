@@ -169,7 +169,7 @@ def draw_floor(ax, rows, extent, cols_count, rows_count):
 def patch_label(rows):
     """The legend's entry for the ground patches, by name."""
     names = sorted({r.get("patch_name") or f"patch {r['patch']}" for r in rows if int(r["patch"]) >= 0})
-    return "ground patch: " + ", ".join(names) if names else "ground patch (none)"
+    return "ground patch: " + ", ".join(names)
 
 
 def paper_figure(scenario, number):
@@ -309,11 +309,13 @@ def plot_policy(out, name, rows, written):
                 ax.plot(points[-1][0], points[-1][1], "x", color="black", markersize=8, markeredgewidth=2)
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
-    legend = [Patch(facecolor="black", label="wall"), Patch(facecolor="#8fd18f", label="goal"),
-              Patch(facecolor="#f3d9a4", label=patch_label(rows)),
-              Line2D([], [], color="#1f4e9c", marker=r"$\rightarrow$", linestyle="", label="greedy action"),
-              Line2D([], [], color="#c0392b", marker="o", label="greedy episode from its start"),
-              Line2D([], [], color="black", marker="x", linestyle="", label=f"truncated episode's end ({truncated})")]
+    legend = [Patch(facecolor="black", label="wall"), Patch(facecolor="#8fd18f", label="goal")]
+    if any(int(r["patch"]) >= 0 for r in rows):
+        legend.append(Patch(facecolor="#f3d9a4", label=patch_label(rows)))
+    legend += [Line2D([], [], color="#1f4e9c", marker=r"$\rightarrow$", linestyle="", label="greedy action"),
+               Line2D([], [], color="#c0392b", marker="o", label="greedy episode from its start"),
+               Line2D([], [], color="black", marker="x", linestyle="",
+                      label=f"truncated episode's end ({truncated})")]
     ax.legend(handles=legend, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
     ax.set_xlim(extent[0], extent[1])
     ax.set_ylim(extent[2], extent[3])

@@ -22,6 +22,8 @@ import json
 import os
 import sys
 
+import numpy as np
+
 try:
     import matplotlib
 except ImportError:
@@ -39,6 +41,7 @@ import results  # noqa: E402
 # evenly, its last point kept): the page stays a few MB whatever the run.
 MAX_REPLAY_POINTS = 4000
 PLANNERS = ("planner", "planner-ground")
+START = (31, 78, 156)  # the tint of the start cells on the scenario's map
 # Who chose a decision (the agent's decision_mode in the trace), as the replay colours the disc.
 MODE_COLOURS = {"flow": "#7d3c98", "guard": "#2471a3"}
 MODE_NAMES = {"choose": "the policy", "macro": "the policy", "": "the policy", "flow": "the compulsory flow pi_TF",
@@ -158,9 +161,12 @@ SCRIPT = r"""
     players.push(new Player(root, v, data.floors[v.floor]));
   });
   window.cfqReport = { players: players };
-  // Ready once every map is drawn; the browser test (#selftest) also moves every replay to its end.
+  // Ready once every map is drawn; the browser test (#selftest) also moves every replay to its end, and
+  // #seek=F to the fraction F of its episode (the screenshots of docs/results.md).
   Promise.all(players.map(function (p) { return p.ready; })).then(function () {
-    if (location.hash === "#selftest") players.forEach(function (p) { p.seek(1); });
+    const asked = /seek=([0-9.]+)/.exec(location.hash);
+    const fraction = location.hash === "#selftest" ? 1 : asked ? Number(asked[1]) : null;
+    if (fraction !== null) players.forEach(function (p) { p.seek(fraction); });
     body.dataset.ready = String(players.length);
   });
 })();
@@ -208,6 +214,12 @@ def reference_text(variant, planners):
     return f"{final['mean_time_s'] / best['final']['mean_time_s']:.2f} x {esc(best['name'])}"
 
 
+def reached_text(reached):
+    if reached is None:
+        return "-"
+    return "100 %" if reached >= 1 else f"{100 * reached:.1f} %"
+
+
 def summary_section(summary):
     variants = summary["variants"]
     planners = [v for v in variants if v["algorithm"] in PLANNERS and v["final"].get("reached_goal", 1) > 0]
@@ -217,14 +229,13 @@ def summary_section(summary):
         final = v["final"]
         reached = final.get("reached_goal")
         on_macro = v.get("tables_on_macro_states", True)
-        reached_cell = "-" if reached is None else f"{100 * reached:.0f} %"
         time_cell = f"<td>{mean_text(final, 'mean_time_s', 2)}</td>" if continuous else ""
         rows.append(
-            f"<tr><td>{esc(v['name'])}</td><td>{esc(v['algorithm'])}</td><td>{esc(v['backend'])}</td>"
-            f"<td>{v['macro_states'] if on_macro else '-'}</td><td>{v['runs']} x {v['episodes']:,}</td>"
+            f"<tr><td>{esc(v['name'])}</td><td>{esc(v['algorithm'])}</td>"
+            f"<td>{v['macro_states'] if on_macro else '-'}</td>"
             f"<td>{mean_text(final, 'mean_steps', 1)}</td>{time_cell}"
             f"<td>{mean_text(final, 'mean_return', 1)}</td>"
-            f"<td class=\"{'short' if reached is not None and reached < 1 else ''}\">{reached_cell}</td>"
+            f"<td class=\"{'short' if reached is not None and reached < 1 else ''}\">{reached_text(reached)}</td>"
             f"<td>{mean_text(final, 'collisions', 2)}</td><td>{reference_text(v, planners)}</td></tr>")
     window = variants[0]["final_window"] if variants else 0
     time_head = "<th>time to goal (s)</th>" if continuous else ""
@@ -234,8 +245,8 @@ def summary_section(summary):
         "(- for learners on the lattice's cells), <em>reached</em> the share of the final episodes that reached "
         "the goal (the others stopped at the step cap; red below 100 %), <em>against</em> the final steps over "
         "the exact optimum (or Best-Q), or the time to goal over the best planner's.</p>"
-        "<div class=\"wide\"><table><tr><th>variant</th><th>learner</th><th>world</th><th>M</th>"
-        f"<th>runs x episodes</th><th>steps</th>{time_head}<th>return</th><th>reached</th><th>collisions</th>"
+        "<div class=\"wide\"><table><tr><th>variant</th><th>learner</th><th>M</th>"
+        f"<th>steps</th>{time_head}<th>return</th><th>reached</th><th>collisions</th>"
         f"<th>against</th></tr>{''.join(rows)}</table></div></section>")
 
 
@@ -243,28 +254,29 @@ def scenario_section(floor, name):
     if floor is None:
         return ""
     picture = results.load_picture()
-    image = picture.floor(floor.description, floor.cells)
+    k = picture.pixels_per_cell(floor.description)
+    image = picture.floor(floor.description, floor.cells, k).astype(float)
+    d = floor.description
+    start = floor.start.reshape(d["rows"], d["cols"])[::-1].repeat(k, axis=0).repeat(k, axis=1)
+    image[start] = 0.75 * image[start] + 0.25 * np.array(START)  # the start cells tinted
+    image = image.astype(np.uint8)
     xmin, ymin, xmax, ymax = floor.bounds
     width = 7.0
     height = max(2.5, min(9.0, width * (ymax - ymin) / (xmax - xmin)))
     fig, ax = plt.subplots(figsize=(width + 2.6, height))
     ax.imshow(image, extent=(xmin, xmax, ymin, ymax), interpolation="nearest")
-    if floor.starts:
-        step = max(1, len(floor.starts) // 400)  # a start region of many cells: a sample of them
-        starts = floor.starts[::step]
-        ax.plot([s[0] for s in starts], [s[1] for s in starts], "o", color="#1f4e9c", markersize=3,
-                label=f"start cells ({len(floor.starts):,})")
     from matplotlib.patches import Patch
     rgb = [tuple(c / 255 for c in colour) for colour in (picture.WALL, picture.GOAL, picture.CUT_OFF)]
     handles = [Patch(facecolor=rgb[0], label="wall, unknown"), Patch(facecolor=rgb[1], label="goal"),
                Patch(facecolor=rgb[2], label="cut off from the goal")]
     handles += [Patch(facecolor=tuple(c / 255 for c in picture.PATCHES[i % len(picture.PATCHES)]), label=patch)
                 for i, patch in enumerate(floor.patch_names)]
-    handles += ax.get_legend_handles_labels()[0]
+    if floor.starts:
+        handles.append(Patch(facecolor=tuple(c / 255 for c in START), alpha=0.4,
+                             label=f"start cells ({len(floor.starts):,}), tinted"))
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    d = floor.description
     ax.set_title(f"{name}: {d['cols']} x {d['rows']} cells, {int((floor.cells['wall'] == 0).sum()):,} free")
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=100, bbox_inches="tight")
@@ -450,9 +462,10 @@ def run_report(out, target):
     replays, pictures = replay_data(out, summary, floors)
     timing = summary.get("timing", {})
     variants = summary["variants"]
-    facts = (f"{len(variants)} variant{'s' if len(variants) != 1 else ''}, "
-             f"{', '.join(sorted({v['backend'] for v in variants}))} world, "
-             f"{sum(v['runs'] for v in variants)} runs; {timing.get('wall_seconds', 0):,.1f} s of wall time. "
+    shapes = sorted({f"{v['runs']} runs x {v['episodes']:,} episodes" for v in variants})
+    facts = (f"{len(variants)} variant{'s' if len(variants) != 1 else ''} on the "
+             f"{', '.join(sorted({v['backend'] for v in variants}))} world, {', '.join(shapes)}; "
+             f"{timing.get('wall_seconds', 0):,.1f} s of wall time. "
              f"From {esc(os.path.abspath(out))}.")
     sections = [summary_section(summary), scenario_section(first, name), curves_section(out),
                 replay_section(replays, pictures), variant_figures_section(out, summary), sweep_section(out)]

@@ -85,6 +85,7 @@ class Floor:
         patch = np.full(n, -1, dtype=np.int64)
         names = {}
         self.starts = []
+        start = np.zeros(n, dtype=bool)
         for r in rows:
             i = int(r["row"]) * cols + int(r["col"])
             kind = r.get("kind") or ("free" if r["free"] == "1" else "wall")
@@ -95,10 +96,12 @@ class Floor:
                 names[int(patch[i])] = r.get("patch_name") or f"patch {patch[i]}"
             if r.get("start") == "1":
                 self.starts.append((float(r["x"]), float(r["y"])))
+                start[i] = True
         self.patch_names = [names.get(p, f"patch {p}") for p in range(max(names, default=-1) + 1)]
         self.description = {"cols": cols, "rows": count, "patches": self.patch_names, "bounds": self.bounds,
                             "robot_radius": robot_radius}
         self.cells = {"wall": wall, "goal": goal, "patch": patch}
+        self.start = start  # the cells an episode may start in
 
 
 def read_floor(out, variant, robot_radius):
