@@ -35,6 +35,7 @@ add_library(cfq
   experiment/comparison.cpp
   experiment/execute.cpp
   experiment/flow_maps.cpp
+  experiment/load.cpp
   experiment/outputs.cpp
   experiment/persist.cpp
   experiment/plan.cpp

@@ -37,6 +37,9 @@ target_link_libraries(cfq_tests PRIVATE cfq::cfq Catch2::Catch2 nlohmann_json::n
 target_compile_definitions(cfq_tests PRIVATE CFQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CFQ_BINARY_DIR="${PROJECT_BINARY_DIR}")
 catch_discover_tests(cfq_tests)
 
+# The areas are layers: no include runs up them (docs/architecture.md).
+add_test(NAME layers.includes COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/dev/check_layers.py ${PROJECT_SOURCE_DIR})
+
 # The command line, as a user runs it: exit codes and the lines it prints.
 set(CFQ ${PROJECT_BINARY_DIR}/cfq)
 set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)

@@ -18,6 +18,7 @@
 
 #include "cfq/core/io_error.hpp"
 #include "cfq/discretisation/macro_states.hpp"
+#include "cfq/experiment/load.hpp"
 #include "cfq/experiment/outputs.hpp"
 #include "cfq/experiment/runner.hpp"
 #include "cfq/learning/flow_learning.hpp"
@@ -548,7 +549,7 @@ std::unique_ptr<learning::Agent> make_python_agent(const py::object& agents,
 }
 
 std::vector<scenario::Scenario> load(const std::string& path, const std::vector<std::string>& overrides) {
-  return scenario::load_scenarios(path, overrides);
+  return experiment::load_scenarios(path, overrides);
 }
 
 // The curves of a variant as arrays over blocks: the mean over runs, and each run's.
@@ -613,7 +614,7 @@ py::dict run(const std::string& path, std::optional<int> runs, std::optional<lon
   std::vector<std::string> all = overrides;
   if (runs) all.push_back("experiment.runs=" + std::to_string(*runs));
   if (episodes) all.push_back("experiment.episodes=" + std::to_string(*episodes));
-  const std::vector<scenario::Scenario> variants = scenario::load_scenarios(path, all);
+  const std::vector<scenario::Scenario> variants = experiment::load_scenarios(path, all);
   experiment::RunnerOptions options;
   // Without an output directory the runs still need a place for their records: a fresh temporary folder,
   // removed afterwards, so that nothing of an earlier call is resumed.
@@ -686,7 +687,7 @@ py::tuple exact_flow(const scenario::Scenario& s) {
 // The tables a run wrote of a variant's first run (OUT/tables/VARIANT): Q over S or M, and N_TF for CFQ.
 py::dict tables(const std::filesystem::path& out, const std::string& variant) {
   const std::filesystem::path dir = out / "tables" / experiment::file_name(variant);
-  const std::vector<scenario::Scenario> loaded = scenario::load_scenarios(dir / "scenario.yaml");
+  const std::vector<scenario::Scenario> loaded = experiment::load_scenarios(dir / "scenario.yaml");
   const scenario::Scenario& s = loaded.front();
   const learning::Learner& learner = learning::learner(s.learning.algorithm);
   const Space space(s);

@@ -8,11 +8,6 @@
 #include <sstream>
 
 #include "cfq/core/read_file.hpp"
-#include "cfq/discretisation/free_space.hpp"
-#include "cfq/discretisation/lattice.hpp"
-#include "cfq/discretisation/macro_states.hpp"
-#include "cfq/learning/compulsory_flow.hpp"
-#include "cfq/learning/learners.hpp"
 #include "cfq/scenario/maps.hpp"
 #include "cfq/scenario/occupancy_grid.hpp"
 #include "cfq/scenario/pgm.hpp"
@@ -411,10 +406,9 @@ LearningConfig read_learning(const Node* node) {
   LearningConfig l;
   if (node == nullptr) return l;
   MapReader reader(*node, "learning");
-  if (const Node* algorithm = reader.optional("algorithm")) {
-    const std::vector<std::string_view> names = learning::learner_names();
-    l.algorithm = std::string(names[as_choice(*algorithm, "learning.algorithm", names)]);
-  }
+  // A name of the learner registry, which lives a layer above: checked by experiment::load_scenarios.
+  if (const Node* algorithm = reader.optional("algorithm"))
+    l.algorithm = as_string(*algorithm, "learning.algorithm");
   l.gamma = reader.number("gamma", l.gamma, half_open_unit);
   if (const Node* unit = reader.optional("time_unit");
       unit != nullptr && !(unit->is_scalar() && unit->scalar == "auto")) {
@@ -508,112 +502,6 @@ ExperimentConfig read_experiment(const Node* node) {
   }
   reader.finish();
   return e;
-}
-
-// Checks that need the lattice: the goal, the starts and the macro-states.
-void check_against_lattice(Scenario& s, const Node& document, const std::optional<AsciiMap>& ascii) {
-  const discretisation::Lattice lattice = discretisation::Lattice::from(s);
-  const discretisation::FreeSpace map_space(lattice, s.world);
-  const Node* goal_node = document.find("goal");
-  const Node& goal_where = goal_node != nullptr ? *goal_node : document;
-
-  std::vector<int> goal_cells;
-  std::vector<char> in_goal(lattice.num_cells(), 0);
-  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
-    if (map_space.is_free(cell) && s.goal.contains(lattice.centre(cell))) {
-      goal_cells.push_back(cell);
-      in_goal[cell] = 1;
-    }
-  }
-  if (goal_cells.empty()) {
-    bool any_cell = false;
-    for (int cell = 0; cell < lattice.num_cells() && !any_cell; ++cell)
-      any_cell = s.goal.contains(lattice.centre(cell));
-    if (!any_cell)
-      fail(goal_where, "goal",
-           "the goal holds no cell centre: it lies outside the world bounds or between centres");
-    bool unknown = false;
-    for (int cell = 0; cell < lattice.num_cells() && !unknown; ++cell) {
-      const Vec2 c = lattice.centre(cell);
-      unknown = s.goal.contains(c) && s.world.raster && s.world.raster->value_at(c) == raster_unknown;
-    }
-    fail(goal_where, "goal",
-         unknown
-             ? "the goal lies in unknown space of the map (world.unknown: wall): it holds no free cell centre"
-             : "the goal lies inside walls: it holds no free cell centre");
-  }
-  const std::vector<int> distance = map_space.distances_to(goal_cells);
-
-  // On Box2D the robot is a disc: a start needs room for it (world::Layout's start cells).
-  const bool disc = s.physics.backend == Backend::box2d;
-  const auto room_for_robot = [&](const Vec2& p) {
-    return !disc || s.world.has_clearance(p, s.robot.radius);
-  };
-  std::ostringstream radius_text;
-  radius_text << s.robot.radius;
-  const std::string no_room = "no room for the robot's disc (robot.radius " + radius_text.str() + " m)";
-  if (s.start.random_free) {
-    bool any = false;
-    bool any_with_room = false;
-    for (int cell = 0; cell < lattice.num_cells() && !any_with_room; ++cell) {
-      if (distance[cell] <= 0 || in_goal[cell]) continue;
-      any = true;
-      any_with_room = room_for_robot(lattice.centre(cell));
-    }
-    const Node* start = document.find("start");
-    if (!any)
-      fail(start != nullptr ? *start : document, "start", "no free cell outside the goal reaches the goal");
-    if (!any_with_room) {
-      const Node* robot = document.find("robot");
-      const Node* radius = robot != nullptr ? robot->find("radius") : nullptr;
-      fail(radius != nullptr ? *radius : document, "robot.radius",
-           no_room + " at any free cell that reaches the goal: the world is too narrow for it");
-    }
-  } else {
-    const Node* points = document.find("start") ? document.find("start")->find("points") : nullptr;
-    for (std::size_t i = 0; i < s.start.points.size(); ++i) {
-      // Points from an ascii map's S cells are reported at the map.
-      const Node* ascii_node = ascii ? document.find("world")->find("ascii") : nullptr;
-      const Node& where = points != nullptr && i < points->items.size() ? points->items[i]
-                          : ascii_node != nullptr                       ? *ascii_node
-                                                                        : document;
-      const std::string path = "start.points[" + std::to_string(i) + "]";
-      const int cell = lattice.cell_of(s.start.points[i]);
-      if (cell < 0) fail(where, path, "the start point is outside the world bounds");
-      if (!map_space.is_free(cell)) fail(where, path, "the start point is inside a wall");
-      if (in_goal[cell]) fail(where, path, "the start point is inside the goal");
-      if (distance[cell] < 0) fail(where, path, "the goal cannot be reached from this start point");
-      if (!room_for_robot(s.start.points[i])) fail(where, path, no_room + " at this start point");
-    }
-  }
-
-  if (s.learning.flow.source == FlowSource::file) {
-    const std::string problem =
-        learning::CompulsoryFlow::header_problem(s.learning.flow.file, lattice, map_space.digest());
-    if (!problem.empty())
-      fail(*document.find("learning")->find("flow")->find("file"), "learning.flow.file", problem);
-  }
-
-  // Macro-states partition the task's space, as world::Layout has it.
-  const discretisation::FreeSpace free_space = map_space.reachable_from(goal_cells);
-  const Node* macro_node = document.find("macro_states");
-  if (s.macro_states.kind == MacroKind::automatic && !s.macro_states.auto_target_from_run &&
-      s.macro_states.auto_target > free_space.free_count()) {
-    const Node* target = macro_node->find("auto")->find("target");
-    fail(target != nullptr ? *target : *macro_node->find("auto"), "macro_states.auto.target",
-         "must not exceed the " + std::to_string(free_space.free_count()) +
-             " free cells that reach the goal, got " + std::to_string(s.macro_states.auto_target));
-  }
-  try {
-    (void)discretisation::MacroStates::build(lattice, free_space, s.macro_states, goal_cells);
-  } catch (const discretisation::PartitionError& e) {
-    const Node& where =
-        macro_node != nullptr && !macro_node->entries.empty() ? macro_node->entries.front().value : document;
-    const std::string key = macro_node != nullptr && !macro_node->entries.empty()
-                                ? "macro_states." + macro_node->entries.front().key
-                                : "macro_states";
-    fail(where, key, e.what());
-  }
 }
 
 MacroStatesConfig read_macro_states(const Node* node, const std::string& base_file) {
@@ -793,9 +681,7 @@ Scenario parse_fields(const Node& document, std::optional<AsciiMap>& ascii,
 
 Scenario parse_scenario(const Node& document) {
   std::optional<AsciiMap> ascii;
-  Scenario s = parse_fields(document, ascii);
-  check_against_lattice(s, document, ascii);
-  return s;
+  return parse_fields(document, ascii);
 }
 
 namespace {
@@ -892,11 +778,11 @@ std::vector<std::pair<Node, std::vector<SweepCoordinate>>> expanded_documents(
 
 }  // namespace
 
-std::vector<Node> variant_documents(const std::filesystem::path& file,
-                                    const std::vector<std::string>& overrides) {
-  std::vector<Node> documents;
+std::vector<VariantDocument> variant_documents(const std::filesystem::path& file,
+                                               const std::vector<std::string>& overrides) {
+  std::vector<VariantDocument> documents;
   for (auto& [document, sweep] : expanded_documents(file, overrides))
-    documents.push_back(std::move(document));
+    documents.push_back({std::move(document), std::move(sweep)});
   return documents;
 }
 
@@ -997,15 +883,5 @@ std::vector<std::pair<Node, std::vector<SweepCoordinate>>> expanded_documents(
 }
 
 }  // namespace
-
-std::vector<Scenario> load_scenarios(const std::filesystem::path& file,
-                                     const std::vector<std::string>& overrides) {
-  std::vector<Scenario> scenarios;
-  for (auto& [document, sweep] : expanded_documents(file, overrides)) {
-    scenarios.push_back(parse_scenario(document));
-    scenarios.back().sweep = std::move(sweep);
-  }
-  return scenarios;
-}
 
 }  // namespace cfq::scenario

@@ -18,7 +18,7 @@ namespace {
 std::shared_ptr<const world::Layout> shipped(const std::string& file,
                                              const std::vector<std::string>& overrides) {
   return std::make_shared<const world::Layout>(
-      scenario::load_scenarios(test::source_dir() / file, overrides).front());
+      experiment::load_scenarios(test::source_dir() / file, overrides).front());
 }
 
 }  // namespace

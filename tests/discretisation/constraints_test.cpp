@@ -7,6 +7,7 @@
 #include "cfq/discretisation/free_space.hpp"
 #include "cfq/discretisation/lattice.hpp"
 #include "cfq/discretisation/macro_states.hpp"
+#include "cfq/experiment/load.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "support/shipped_scenarios.hpp"
 #include "support/temp_dir.hpp"
@@ -158,7 +159,7 @@ TEST_CASE("every shipped scenario loads and satisfies all constraints on S and M
     // The floors study's plans are checked below, with each method of deriving macro-states.
     if (file.parent_path().filename() == "floors") continue;
     ++files;
-    for (auto& s : cfq::scenario::load_scenarios(file)) {
+    for (auto& s : cfq::experiment::load_scenarios(file)) {
       INFO(file.string() << " variant " << s.variant);
       // The task's space, as the runner has it: pockets the goal cannot be reached from are closed.
       const cfq::world::Layout layout(std::move(s));
@@ -185,8 +186,8 @@ TEST_CASE(
     for (const char* method : {"rooms", "distance"}) {
       for (const char* target : {"auto", "24"}) {
         const cfq::world::Layout layout(
-            cfq::scenario::load_scenarios(entry.path(), {std::string("macro_states.auto.method=") + method,
-                                                         std::string("macro_states.auto.target=") + target})
+            cfq::experiment::load_scenarios(entry.path(), {std::string("macro_states.auto.method=") + method,
+                                                           std::string("macro_states.auto.target=") + target})
                 .front());
         const ConstraintReport report = check_constraints(layout.lattice(), layout.free_space(),
                                                           *cfq::learning::make_macro_states(layout));
@@ -207,8 +208,8 @@ TEST_CASE("a derived partition covers every free cell: the distance method on th
   // The C3 repair once moved its pieces out and kept the empty shells when nothing could be cut further:
   // 17,555 of the hall's 18,702 free cells were left without a macro-state, and CFQ read Q(-1, a).
   const cfq::world::Layout layout(
-      cfq::scenario::load_scenarios(cfq::test::source_dir() / "scenarios/maps/hall.yaml",
-                                    {"macro_states.auto.method=distance", "macro_states.auto.target=125"})
+      cfq::experiment::load_scenarios(cfq::test::source_dir() / "scenarios/maps/hall.yaml",
+                                      {"macro_states.auto.method=distance", "macro_states.auto.target=125"})
           .front());
   const auto macro_states = cfq::learning::make_macro_states(layout);
   long long uncovered = 0;

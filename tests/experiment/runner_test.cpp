@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include "cfq/experiment/load.hpp"
 #include "cfq/experiment/outputs.hpp"
 #include "cfq/experiment/runner.hpp"
 #include "cfq/scenario/loader.hpp"
@@ -25,7 +26,7 @@ std::vector<scenario::Scenario> small_experiment(const std::vector<std::string>&
                                      "experiment.episodes=120",    "experiment.block=25",
                                      "experiment.final_window=30", "experiment.reference.optimal=true"};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  return scenario::load_scenarios(test::source_dir() / "scenarios/house.yaml", overrides);
+  return experiment::load_scenarios(test::source_dir() / "scenarios/house.yaml", overrides);
 }
 
 std::string read(const std::filesystem::path& file) {
@@ -124,8 +125,9 @@ TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
   const nlohmann::json j = nlohmann::json::parse(read(dir.path() / "summary.json"));
   REQUIRE(j["variants"].size() == 4);
   for (const auto& v : j["variants"]) {
-    for (const char* key : {"name", "algorithm", "states", "macro_states", "actions", "runs", "episodes",
-                            "block", "max_steps", "robot_radius", "tables_on_macro_states", "curve", "final", "reference", "timing"}) {
+    for (const char* key :
+         {"name", "algorithm", "states", "macro_states", "actions", "runs", "episodes", "block", "max_steps",
+          "robot_radius", "tables_on_macro_states", "curve", "final", "reference", "timing"}) {
       INFO(key);
       CHECK(v.contains(key));
     }
@@ -279,7 +281,7 @@ TEST_CASE("output.episodes writes every episode, and a record without its episod
 TEST_CASE("restarts at a cliff are counted per episode, in the curves, the final window and episodes.csv",
           "[experiment][runner]") {
   test::TempDir dir;
-  const auto variants = scenario::load_scenarios(dir.write("cliff.yaml", R"(name: cliff
+  const auto variants = experiment::load_scenarios(dir.write("cliff.yaml", R"(name: cliff
 world:
   bounds: [0, 0, 10, 10]
   ground: {patches: [{name: cliff, rect: [3, 0, 7, 7], reset_to_start: true}]}
@@ -325,7 +327,7 @@ TEST_CASE("the share of episodes that reach the goal is in the curves, the final
   // Q-learning from scratch on the house with a cap of 300 steps: early episodes end at the cap, later ones
   // reach the goal (the optimum is 63.6 steps), so the share lies strictly between 0 and 1.
   test::TempDir dir;
-  std::vector<scenario::Scenario> variants = scenario::load_scenarios(
+  std::vector<scenario::Scenario> variants = experiment::load_scenarios(
       test::source_dir() / "scenarios/house.yaml",
       {"physics.backend=grid", "experiment.runs=2", "experiment.episodes=60", "experiment.block=20",
        "experiment.final_window=20", "experiment.max_steps=300", "output.episodes=true"});
@@ -429,7 +431,7 @@ TEST_CASE("a resumed run redoes the first run when its tables, maps or traces we
 TEST_CASE("sweep.csv gives the macro-states each point obtained and the share that reached the goal",
           "[experiment][runner][sweep]") {
   test::TempDir dir;
-  const auto variants = scenario::load_scenarios(
+  const auto variants = experiment::load_scenarios(
       test::source_dir() / "scenarios/house.yaml",
       {"physics.backend=grid", "experiment.runs=1", "experiment.episodes=40", "experiment.final_window=20",
        "experiment.max_steps=2000", "learning.algorithm=cfq", "macro_states={auto: {target: 1}}",

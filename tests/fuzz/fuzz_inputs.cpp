@@ -22,6 +22,7 @@
 #include "cfq/core/checksum.hpp"
 #include "cfq/discretisation/lattice.hpp"
 #include "cfq/experiment/best_q_record.hpp"
+#include "cfq/experiment/load.hpp"
 #include "cfq/experiment/run_record.hpp"
 #include "cfq/learning/compulsory_flow.hpp"
 #include "cfq/scenario/error.hpp"
@@ -72,7 +73,7 @@ void read_flow(const std::string& values) {
 void read(std::uint8_t reader, const std::string& input) {
   switch (reader % 8) {
     case 0:
-      (void)cfq::scenario::load_scenarios(write("scenario.yaml", input));
+      (void)cfq::experiment::load_scenarios(write("scenario.yaml", input));
       break;
     case 1:
       (void)cfq::scenario::read_map_image(write("image.pgm", input));
@@ -82,9 +83,9 @@ void read(std::uint8_t reader, const std::string& input) {
       break;
     case 3:
       write("map.yaml", input);
-      (void)cfq::scenario::load_scenarios(write("with-map.yaml",
-                                                "name: m\nworld: {map: map.yaml}\n"
-                                                "goal: {rect: [0, 0, 0.5, 0.5]}\n"));
+      (void)cfq::experiment::load_scenarios(write("with-map.yaml",
+                                                  "name: m\nworld: {map: map.yaml}\n"
+                                                  "goal: {rect: [0, 0, 0.5, 0.5]}\n"));
       break;
     case 4:
       (void)cfq::experiment::load_record(0, 0, cfq::experiment::record_shape(120, 25, 30, 1000),

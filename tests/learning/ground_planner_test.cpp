@@ -11,7 +11,7 @@ namespace {
 
 std::shared_ptr<const world::Layout> loop(const std::string& ground) {
   return std::make_shared<const world::Layout>(
-      scenario::load_scenarios(test::source_dir() / ("scenarios/slippery/routes/loop-" + ground + ".yaml"))
+      experiment::load_scenarios(test::source_dir() / ("scenarios/slippery/routes/loop-" + ground + ".yaml"))
           .front());
 }
 

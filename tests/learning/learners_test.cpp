@@ -3,6 +3,7 @@
 #include <set>
 #include <string>
 
+#include "cfq/experiment/load.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
@@ -18,8 +19,8 @@ TEST_CASE("every registered learner has its own name, and the loader accepts exa
   for (const learning::Learner& l : learning::learners()) {
     CHECK(names.insert(std::string(l.name)).second);
     CHECK(!l.summary.empty());
-    const auto loaded = scenario::load_scenarios(test::source_dir() / "scenarios/house/base.yaml",
-                                                 {"learning.algorithm=" + std::string(l.name)});
+    const auto loaded = experiment::load_scenarios(test::source_dir() / "scenarios/house/base.yaml",
+                                                   {"learning.algorithm=" + std::string(l.name)});
     CHECK(loaded.front().learning.algorithm == l.name);
   }
   CHECK(names ==
@@ -42,9 +43,9 @@ TEST_CASE("every built-in learner's factory builds an agent that runs an episode
   for (const learning::Learner& l : learning::learners()) {
     if (l.traits.external) continue;
     INFO(l.name);
-    auto s = scenario::load_scenarios(test::source_dir() / "scenarios/house/base.yaml",
-                                      {"physics.backend=grid", "learning.algorithm=" + std::string(l.name),
-                                       "experiment.max_steps=300"})
+    auto s = experiment::load_scenarios(test::source_dir() / "scenarios/house/base.yaml",
+                                        {"physics.backend=grid", "learning.algorithm=" + std::string(l.name),
+                                         "experiment.max_steps=300"})
                  .front();
     const auto layout = std::make_shared<const world::Layout>(s);
     learning::AgentContext context{layout, learning::make_macro_states(*layout), nullptr};

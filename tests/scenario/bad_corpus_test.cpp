@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "cfq/experiment/load.hpp"
 #include "cfq/scenario/error.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "support/temp_dir.hpp"
@@ -118,7 +119,7 @@ TEST_CASE("every malformed scenario reports its file, line, column and key path"
     const std::filesystem::path file = dir / e.file;
     REQUIRE(std::filesystem::exists(file));
     try {
-      (void)cfq::scenario::load_scenarios(file);
+      (void)cfq::experiment::load_scenarios(file);
       FAIL("no error for " << e.file);
     } catch (const cfq::scenario::ScenarioError& error) {
       INFO(error.what());
@@ -141,7 +142,7 @@ TEST_CASE("every malformed scenario reports its file, line, column and key path"
 TEST_CASE("line breaks to Unicode readers are escaped in the printed line", "[scenario][bad]") {
   const auto file = cfq::test::source_dir() / "tests/data/bad/value_with_line_separator.yaml";
   try {
-    (void)cfq::scenario::load_scenarios(file);
+    (void)cfq::experiment::load_scenarios(file);
     FAIL("no error");
   } catch (const cfq::scenario::ScenarioError& error) {
     CHECK_THAT(std::string(error.what()), Catch::EndsWith("got 'x\\u2028y\\u0085z'"));
@@ -173,7 +174,7 @@ TEST_CASE("no input crashes the loader: truncations of a valid scenario fail cle
   for (std::size_t cut = 0; cut < text.size(); cut += 37) {
     const auto file = dir.write("prefix.yaml", text.substr(0, cut));
     try {
-      (void)cfq::scenario::load_scenarios(file);
+      (void)cfq::experiment::load_scenarios(file);
     } catch (const cfq::scenario::ScenarioError&) {
       ++errors;
     }

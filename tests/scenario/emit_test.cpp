@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "cfq/experiment/load.hpp"
 #include "cfq/scenario/document.hpp"
 #include "cfq/scenario/emit.hpp"
 #include "cfq/scenario/loader.hpp"
@@ -9,6 +10,7 @@
 #include "support/temp_dir.hpp"
 
 using namespace cfq::scenario;
+using cfq::experiment::load_scenarios;
 
 TEST_CASE("the effective scenario reads back as the same scenario", "[scenario][emit]") {
   cfq::test::TempDir dir;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cfq/experiment/load.hpp"
 #include "cfq/experiment/runner.hpp"
 #include "cfq/scenario/document.hpp"
 #include "cfq/scenario/emit.hpp"
@@ -18,6 +19,7 @@
 #include "support/temp_dir.hpp"
 
 using namespace cfq::scenario;
+using cfq::experiment::load_scenarios;
 
 namespace {
 

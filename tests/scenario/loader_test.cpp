@@ -1,15 +1,16 @@
 #include <catch2/catch.hpp>
 
+#include "cfq/experiment/load.hpp"
 #include "cfq/scenario/error.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "support/temp_dir.hpp"
 
 using Catch::Matchers::WithinAbs;
+using cfq::experiment::load_scenarios;
 using cfq::scenario::Backend;
 using cfq::scenario::FlowSource;
 using cfq::scenario::Hold;
 using cfq::scenario::LatticeKind;
-using cfq::scenario::load_scenarios;
 using cfq::scenario::MacroKind;
 using cfq::scenario::merged_rects;
 using cfq::scenario::Raster;

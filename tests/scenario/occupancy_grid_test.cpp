@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cfq/core/checksum.hpp"
+#include "cfq/experiment/load.hpp"
 #include "cfq/scenario/image.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "cfq/scenario/occupancy_grid.hpp"
@@ -26,6 +27,7 @@
 #endif
 
 using namespace cfq::scenario;
+using cfq::experiment::load_scenarios;
 
 namespace {
 

@@ -2,10 +2,11 @@
 
 #include <catch2/catch.hpp>
 
+#include "cfq/experiment/load.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "support/temp_dir.hpp"
 
-using cfq::scenario::load_scenarios;
+using cfq::experiment::load_scenarios;
 using cfq::scenario::Scenario;
 using cfq::scenario::select_variants;
 

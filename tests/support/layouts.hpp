@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cfq/experiment/load.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "cfq/world/layout.hpp"
 #include "support/temp_dir.hpp"
@@ -14,7 +15,7 @@ namespace cfq::test {
 inline scenario::Scenario scenario_from(const std::string& yaml,
                                         const std::vector<std::string>& overrides = {}) {
   TempDir dir;
-  return scenario::load_scenarios(dir.write("scenario.yaml", yaml), overrides).front();
+  return experiment::load_scenarios(dir.write("scenario.yaml", yaml), overrides).front();
 }
 
 inline std::shared_ptr<const world::Layout> layout_from(const std::string& yaml,
@@ -24,7 +25,7 @@ inline std::shared_ptr<const world::Layout> layout_from(const std::string& yaml,
 
 inline std::shared_ptr<const world::Layout> house_layout(const std::vector<std::string>& overrides = {}) {
   return std::make_shared<const world::Layout>(
-      scenario::load_scenarios(source_dir() / "scenarios/house.yaml", overrides).front());
+      experiment::load_scenarios(source_dir() / "scenarios/house.yaml", overrides).front());
 }
 
 // An open 4 m x 4 m room with 40 x 40 cells and the goal in its top-left corner.

@@ -11,6 +11,7 @@
 
 #include "cfq/discretisation/auto_partition.hpp"
 #include "cfq/discretisation/occupancy.hpp"
+#include "cfq/experiment/load.hpp"
 #include "cfq/experiment/runner.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/make_agent.hpp"
@@ -24,8 +25,8 @@ namespace {
 using namespace cfq;
 
 scenario::Scenario house(const std::vector<std::string>& overrides) {
-  return scenario::load_scenarios(std::filesystem::path(CFQ_SOURCE_DIR) / "scenarios/house/base.yaml",
-                                  overrides)
+  return experiment::load_scenarios(std::filesystem::path(CFQ_SOURCE_DIR) / "scenarios/house/base.yaml",
+                                    overrides)
       .front();
 }
 
@@ -176,9 +177,9 @@ void BM_Box2DBareStep(benchmark::State& state) {
 void BM_RunnerThreads(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   const auto variants =
-      scenario::load_scenarios(std::filesystem::path(CFQ_SOURCE_DIR) / "scenarios/house.yaml",
-                               {"physics.backend=grid", "experiment.runs=8", "experiment.episodes=300",
-                                "experiment.block=50", "experiment.final_window=50"});
+      experiment::load_scenarios(std::filesystem::path(CFQ_SOURCE_DIR) / "scenarios/house.yaml",
+                                 {"physics.backend=grid", "experiment.runs=8", "experiment.episodes=300",
+                                  "experiment.block=50", "experiment.final_window=50"});
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() / ("cfq-bench-threads-" + std::to_string(threads));
   for (auto _ : state) {
@@ -196,7 +197,7 @@ void BM_RunnerThreads(benchmark::State& state) {
 // The Nav2 depot on a lattice of `cols` x `rows` cells: the map-derived stages of a large map.
 std::shared_ptr<const world::Layout> depot(int cols, int rows) {
   return std::make_shared<const world::Layout>(
-      scenario::load_scenarios(
+      experiment::load_scenarios(
           std::filesystem::path(CFQ_SOURCE_DIR) / "scenarios/maps/depot.yaml",
           {"discretisation.cells=[" + std::to_string(cols) + "," + std::to_string(rows) + "]",
            "physics.backend=grid"})

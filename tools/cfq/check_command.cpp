@@ -10,6 +10,7 @@
 
 #include "cfq/discretisation/constraints.hpp"
 #include "cfq/discretisation/macro_states.hpp"
+#include "cfq/experiment/load.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "cfq/world/environment.hpp"
@@ -147,7 +148,8 @@ int run(const CheckOptions& options) {
   std::map<std::string, std::string> s_seen;  // text -> the first variant that printed it
   std::map<std::string, std::string> m_seen;
   bool first = true;
-  for (scenario::Scenario& s : scenario::load_scenarios(options.scenario.file, options.scenario.overrides)) {
+  for (scenario::Scenario& s :
+       experiment::load_scenarios(options.scenario.file, options.scenario.overrides)) {
     const VariantCheck check = check_variant(std::move(s), options.sample);
     all_hold = all_hold && check.holds();
     if (options.json) {

@@ -11,6 +11,7 @@
 #ifdef CFQ_HAS_MPI
 #include "cfq/experiment/distributed.hpp"
 #endif
+#include "cfq/experiment/load.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "cfq/scenario/variant_selection.hpp"
 
@@ -117,7 +118,7 @@ std::optional<FileRun> run_file(const std::string& file, const std::filesystem::
   if (options.episodes > 0) overrides.push_back("experiment.episodes=" + std::to_string(options.episodes));
   if (options.no_plots) overrides.push_back("output.plots=false");
   const std::vector<scenario::Scenario> variants =
-      scenario::select_variants(scenario::load_scenarios(file, overrides), options.variants, file);
+      scenario::select_variants(experiment::load_scenarios(file, overrides), options.variants, file);
 
   FileRun run;
   run.name = variants.front().name;

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cfq/experiment/flow_maps.hpp"
+#include "cfq/experiment/load.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "commands.hpp"
@@ -20,7 +21,7 @@ struct FlowOptions {
 
 int run(const FlowOptions& options) {
   std::vector<scenario::Scenario> scenarios =
-      scenario::load_scenarios(options.scenario.file, options.scenario.overrides);
+      experiment::load_scenarios(options.scenario.file, options.scenario.overrides);
   const auto layout = std::make_shared<const world::Layout>(std::move(scenarios.front()));
   core::Random random(core::derive_seed(layout->scenario().seed, "flow", 0));
   const learning::CompulsoryFlow flow = learning::make_flow(layout, random);

@@ -9,6 +9,7 @@
 #include "cfq/scenario/image.hpp"
 
 #include "cfq/discretisation/segmentation_score.hpp"
+#include "cfq/experiment/load.hpp"
 #include "cfq/experiment/runner.hpp"
 #include "cfq/experiment/scenario_map.hpp"
 #include "cfq/learning/make_agent.hpp"
@@ -67,7 +68,8 @@ void print_score(const discretisation::SegmentationScore& score, int macro_state
 
 int run(const MapOptions& options) {
   std::vector<std::string> plot_arguments{"--map"};
-  for (scenario::Scenario& s : scenario::load_scenarios(options.scenario.file, options.scenario.overrides)) {
+  for (scenario::Scenario& s :
+       experiment::load_scenarios(options.scenario.file, options.scenario.overrides)) {
     const auto layout = std::make_shared<const world::Layout>(std::move(s));
     const auto macro_states = learning::make_macro_states(*layout);
     const std::filesystem::path dir =

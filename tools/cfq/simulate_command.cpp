@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cfq/experiment/load.hpp"
 #include "cfq/experiment/recording_environment.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/learners.hpp"
@@ -29,7 +30,7 @@ scenario::Scenario chosen_variant(const SimulateOptions& options) {
   std::vector<std::string> names;
   if (!options.variant.empty()) names.push_back(options.variant);
   return scenario::select_variants(
-             scenario::load_scenarios(options.scenario.file, options.scenario.overrides), names,
+             experiment::load_scenarios(options.scenario.file, options.scenario.overrides), names,
              options.scenario.file)
       .front();
 }

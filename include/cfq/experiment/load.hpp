@@ -1,0 +1,24 @@
+// The front door: a scenario file to validated variants. Parsing and range checks are scenario/'s
+// (scenario::variant_documents, scenario::parse_scenario); every check that needs the lattice, the free
+// space, reachability, the macro-states or the learner registry is made here, a layer above both, each
+// refused at its place in the file (FILE:LINE:COLUMN: KEY: what is wrong).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cfq/scenario/config.hpp"
+#include "cfq/scenario/document.hpp"
+
+namespace cfq::experiment {
+
+// One validated Scenario per variant (or the scenario itself when it has none), sweep points expanded.
+// Throws scenario::ScenarioError on any problem.
+[[nodiscard]] std::vector<scenario::Scenario> load_scenarios(const std::filesystem::path& file,
+                                                             const std::vector<std::string>& overrides = {});
+
+// One merged document (scenario::variant_documents) parsed and checked as load_scenarios does.
+[[nodiscard]] scenario::Scenario load_scenario(const scenario::Node& document);
+
+}  // namespace cfq::experiment
