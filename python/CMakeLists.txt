@@ -1,6 +1,7 @@
 # The Python module: the extension cfq._cfq (pybind11) beside the pure-Python package python/cfq, assembled in
 # BUILD/python/cfq so that `PYTHONPATH=BUILD/python /usr/bin/python3 -c "import cfq"` works from the build tree.
-pybind11_add_module(cfq_python src/module.cpp)
+pybind11_add_module(cfq_python src/module.cpp src/bind_scenario.cpp src/bind_worlds.cpp src/bind_experiment.cpp
+                    src/python_agent.cpp)
 set_target_properties(cfq_python PROPERTIES OUTPUT_NAME _cfq LIBRARY_OUTPUT_DIRECTORY ${CFQ_PYTHON_PACKAGE_DIR})
 target_link_libraries(cfq_python PRIVATE cfq::cfq nlohmann_json::nlohmann_json)
 
