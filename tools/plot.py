@@ -28,18 +28,12 @@ import os
 import re
 import sys
 
-try:
-    import matplotlib
-except ImportError:
-    if os.path.realpath(sys.executable) != os.path.realpath("/usr/bin/python3") and os.path.exists("/usr/bin/python3"):
-        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-    sys.exit("plot.py: matplotlib is missing (Debian: apt-get install python3-matplotlib)")
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import results  # noqa: E402
+
+plt = results.pyplot("plot.py")
+import matplotlib  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 
 # Macro-state colours: cfq gives each macro-state a colour index that no neighbouring macro-state shares

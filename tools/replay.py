@@ -14,19 +14,11 @@ FILE.tmp then renamed, so a failed replay leaves no half file.
 import os
 import sys
 
-try:
-    import matplotlib
-except ImportError:
-    if os.path.realpath(sys.executable) != os.path.realpath("/usr/bin/python3") and os.path.exists("/usr/bin/python3"):
-        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-    sys.exit("replay.py: matplotlib is missing (Debian: apt-get install python3-matplotlib)")
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib import animation  # noqa: E402
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import results  # noqa: E402
+
+plt = results.pyplot("replay.py")
+from matplotlib import animation  # noqa: E402
 
 PATH_LENGTH = 200  # the points of the path behind the robot, as render()'s default path_length
 

@@ -22,20 +22,12 @@ import json
 import os
 import sys
 
-import numpy as np
-
-try:
-    import matplotlib
-except ImportError:
-    if os.path.realpath(sys.executable) != os.path.realpath("/usr/bin/python3") and os.path.exists("/usr/bin/python3"):
-        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-    sys.exit("report.py: matplotlib is missing (Debian: apt-get install python3-matplotlib)")
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import results  # noqa: E402
+
+plt = results.pyplot("report.py")
+import numpy as np  # noqa: E402  (after the re-run with Debian's Python, which has it)
 
 # A replay holds at most this many points per episode (a 20,000-decision episode at the step cap is thinned
 # evenly, its last point kept): the page stays a few MB whatever the run.

@@ -9,6 +9,23 @@ import math
 import os
 
 
+def pyplot(script):
+    """matplotlib.pyplot on the Agg backend. When the Python running `script` lacks matplotlib and Debian's
+    /usr/bin/python3 has it (python3 on PATH can be another Python), the script runs itself again with that one;
+    else it exits naming the package."""
+    import sys
+    try:
+        import matplotlib
+    except ImportError:
+        debian = "/usr/bin/python3"
+        if os.path.exists(debian) and os.path.realpath(sys.executable) != os.path.realpath(debian):
+            os.execv(debian, [debian] + sys.argv)
+        sys.exit(f"{script}: matplotlib is missing (Debian: apt-get install python3-matplotlib)")
+    matplotlib.use("Agg")
+    import matplotlib.pyplot
+    return matplotlib.pyplot
+
+
 class InputError(Exception):
     """A directory or file that is not what cfq writes: the scripts print it as one line and exit 2."""
 
