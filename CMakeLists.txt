@@ -100,8 +100,18 @@ install(TARGETS cfq cfq_options EXPORT cfqTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS cfq_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/cfq DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT cfqTargets NAMESPACE cfq:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfq)
+# The MPI runner is the package's component `mpi` (find_package(cfq COMPONENTS mpi), cfq::mpi): installed when
+# it is built, and its header with it; without it the header is left out, so no installed header lacks its
+# library.
+if(TARGET cfq_mpi)
+  set_target_properties(cfq_mpi PROPERTIES EXPORT_NAME mpi)
+  install(TARGETS cfq_mpi EXPORT cfqMpiTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT cfqMpiTargets NAMESPACE cfq:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfq)
+  install(DIRECTORY include/cfq DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+else()
+  install(DIRECTORY include/cfq DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN distributed.hpp EXCLUDE)
+endif()
 configure_package_config_file(cmake/cfqConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/cfqConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cfq)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cfqConfigVersion.cmake COMPATIBILITY SameMajorVersion)

@@ -10,6 +10,13 @@ cmake --install "$build" --prefix "$work/prefix" > /dev/null
 cmake -S "$source/tests/install/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
 cmake --build "$work/consumer" > /dev/null
 "$work/consumer/consumer" "$source/scenarios/house/base.yaml"
+# The MPI component, when this build has it: found, linked, and run as one rank.
+if [ -e "$work/prefix/lib/cmake/cfq/cfqMpiTargets.cmake" ] || ls "$work"/prefix/lib*/cmake/cfq/cfqMpiTargets.cmake > /dev/null 2>&1; then
+  [ -x "$work/consumer/consumer_mpi" ] || { echo "cfq::mpi is installed but the consumer did not find it"; exit 1; }
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "$work/consumer/consumer_mpi"
+else
+  [ ! -e "$work/prefix/include/cfq/experiment/distributed.hpp" ] || { echo "distributed.hpp installed without cfq::mpi"; exit 1; }
+fi
 # The Python package, where cmake --install put it for Debian's python3 (when the module was built).
 if [ -n "${CFQ_PYTHON_INSTALL_DIR:-}" ]; then
   PYTHONPATH="$work/prefix/$CFQ_PYTHON_INSTALL_DIR" /usr/bin/python3 -c "
