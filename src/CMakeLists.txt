@@ -21,6 +21,7 @@ add_library(cfq
   discretisation/occupancy.cpp
   discretisation/room_segmentation.cpp
   discretisation/segmentation_score.cpp
+  world/backends.cpp
   world/box2d_world.cpp
   world/environment.cpp
   world/grid_world.cpp

@@ -28,6 +28,7 @@ add_executable(cfq_tests
   learning/q_learning_test.cpp
   learning/q_table_test.cpp
   learning/value_iteration_test.cpp
+  world/backends_test.cpp
   world/box2d_world_test.cpp
   world/conformance_test.cpp
   world/grid_world_test.cpp

@@ -46,7 +46,7 @@ py::dict describe(const Space& space) {
   py::dict d;
   d["name"] = s.name;
   d["variant"] = s.variant;
-  d["backend"] = std::string(scenario::name_of(scenario::backend_names, s.physics.backend));
+  d["backend"] = s.physics.backend;
   d["lattice"] = std::string(scenario::name_of(scenario::lattice_names, s.discretisation.lattice));
   d["cols"] = lattice.cols();
   d["rows"] = lattice.rows();

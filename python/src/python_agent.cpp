@@ -122,7 +122,7 @@ py::dict agent_spec(const learning::AgentContext& context, int run) {
   py::dict spec;
   spec["variant"] = s.variant;
   spec["run"] = run;
-  spec["backend"] = std::string(scenario::name_of(scenario::backend_names, s.physics.backend));
+  spec["backend"] = s.physics.backend;
   spec["actions"] = layout.lattice().num_actions();
   spec["states"] = layout.lattice().num_cells();
   spec["macro_states"] = context.macro_states->count();

@@ -8,20 +8,93 @@
 #include "cfq/learning/compulsory_flow.hpp"
 #include "cfq/learning/learners.hpp"
 #include "cfq/scenario/loader.hpp"
+#include "cfq/scenario/maps.hpp"
 #include "cfq/scenario/reader.hpp"
 
 namespace cfq::experiment {
 
 namespace {
 
-using scenario::Backend;
+using scenario::DiscretisationConfig;
 using scenario::fail;
 using scenario::FlowSource;
+using scenario::Hold;
 using scenario::MacroKind;
+using scenario::max_physics_steps_per_decision;
+using scenario::max_wall_boxes;
+using scenario::merged_rects;
 using scenario::Node;
+using scenario::Raster;
 using scenario::raster_unknown;
 using scenario::Scenario;
 using scenario::Vec2;
+
+// A backend with wall bodies (Box2D) gets one box for every merged rectangle of a map's walls: counted before
+// it is built, so that a map of speckles (a checkerboard: one box per pixel) is refused at the check rather
+// than exhausting memory.
+void check_wall_boxes(const Node& document, const Scenario& s, const world::BackendTraits& traits) {
+  if (!traits.wall_bodies) return;
+  long long boxes = static_cast<long long>(s.world.walls.size());
+  for (const Raster* raster : s.world.rasters()) {
+    if (raster != nullptr) boxes += static_cast<long long>(merged_rects(*raster).size());
+  }
+  if (boxes <= max_wall_boxes) return;
+  const Node* world = document.find("world");
+  const Node* map = world != nullptr ? world->find("map") : nullptr;
+  const Node* ascii = world != nullptr ? world->find("ascii") : nullptr;
+  const Node& where = map != nullptr     ? *map
+                      : ascii != nullptr ? *ascii
+                      : world != nullptr ? *world
+                                         : document;
+  const std::string key = map != nullptr ? "world.map" : ascii != nullptr ? "world.ascii" : "world";
+  fail(where, key,
+       "the walls make " + std::to_string(boxes) + " Box2D boxes (about " +
+           std::to_string(boxes * 800 / 1000000) + " MB), above the limit of " +
+           std::to_string(max_wall_boxes) +
+           ": the map is speckled (clean it, or coarsen its pixels), or use physics.backend: grid");
+}
+
+// The longest decision in physics steps, refused beyond max_physics_steps_per_decision where it is set: at
+// the interval that makes it long, else at physics.dt (a tiny dt with the default intervals).
+void check_decision_length(const Node& document, const Scenario& s, const world::BackendTraits& traits) {
+  if (!traits.continuous_time) return;
+  const DiscretisationConfig& d = s.discretisation;
+  const bool fixed = d.hold == Hold::fixed;
+  const double longest = fixed ? d.interval : d.max_interval;
+  const double steps = longest / s.physics.dt;
+  if (steps <= static_cast<double>(max_physics_steps_per_decision)) return;
+  const char* interval_key = fixed ? "interval" : "max_interval";
+  const Node* discretisation = document.find("discretisation");
+  const Node* interval = discretisation != nullptr ? discretisation->find(interval_key) : nullptr;
+  const Node* physics = document.find("physics");
+  const Node* dt = physics != nullptr ? physics->find("dt") : nullptr;
+  const bool at_dt = interval == nullptr && dt != nullptr;
+  const Node& where = interval != nullptr ? *interval : at_dt ? *dt : document;
+  std::ostringstream message;
+  message << "a decision of up to " << longest << " s at physics.dt " << s.physics.dt << " s is " << steps
+          << " physics steps (about " << steps * 8 / (1024 * 1024)
+          << " MB of discount table and as many Box2D"
+          << " steps per decision), above the limit of " << max_physics_steps_per_decision << ": "
+          << (at_dt ? "raise physics.dt" : "lower it or raise physics.dt");
+  fail(where, at_dt ? "physics.dt" : std::string("discretisation.") + interval_key, message.str());
+}
+
+// physics.backend names a backend of the registry (world/backends.hpp).
+const world::Backend& checked_backend(const Node& document, const Scenario& s,
+                                      const world::BackendRegistry& backends) {
+  const Node* physics = document.find("physics");
+  const Node* backend = physics != nullptr ? physics->find("backend") : nullptr;
+  if (backend != nullptr) (void)scenario::as_choice(*backend, "physics.backend", backends.names());
+  return backends.find(s.physics.backend);
+}
+
+// Headings bin the velocity's direction: a backend that moves cell to cell has none (every pose at rest).
+void check_headings(const Node& document, const Scenario& s, const world::Backend& backend) {
+  if (s.discretisation.headings <= 1 || backend.traits.has_velocity) return;
+  fail(*document.find("discretisation")->find("headings"), "discretisation.headings",
+       "the " + std::string(backend.name) +
+           " world has no velocity; headings > 1 needs physics.backend: box2d");
+}
 
 // learning.algorithm names a learner of the registry (learning/learners.hpp).
 void check_learner(const Node& document) {
@@ -32,7 +105,7 @@ void check_learner(const Node& document) {
 }
 
 // Checks that need the lattice: the goal, the starts and the macro-states.
-void check_against_lattice(const Scenario& s, const Node& document) {
+void check_against_lattice(const Scenario& s, const Node& document, const world::BackendTraits& traits) {
   const discretisation::Lattice lattice = discretisation::Lattice::from(s);
   const discretisation::FreeSpace map_space(lattice, s.world);
   const Node* goal_node = document.find("goal");
@@ -66,7 +139,7 @@ void check_against_lattice(const Scenario& s, const Node& document) {
   const std::vector<int> distance = map_space.distances_to(goal_cells);
 
   // On Box2D the robot is a disc: a start needs room for it (world::Layout's start cells).
-  const bool disc = s.physics.backend == Backend::box2d;
+  const bool disc = traits.robot_extent;
   const auto room_for_robot = [&](const Vec2& p) {
     return !disc || s.world.has_clearance(p, s.robot.radius);
   };
@@ -140,18 +213,23 @@ void check_against_lattice(const Scenario& s, const Node& document) {
 
 }  // namespace
 
-Scenario load_scenario(const Node& document) {
+Scenario load_scenario(const Node& document, const world::BackendRegistry& backends) {
   check_learner(document);
   Scenario s = scenario::parse_scenario(document);
-  check_against_lattice(s, document);
+  const world::Backend& backend = checked_backend(document, s, backends);
+  check_headings(document, s, backend);
+  check_decision_length(document, s, backend.traits);
+  check_wall_boxes(document, s, backend.traits);
+  check_against_lattice(s, document, backend.traits);
   return s;
 }
 
 std::vector<Scenario> load_scenarios(const std::filesystem::path& file,
-                                     const std::vector<std::string>& overrides) {
+                                     const std::vector<std::string>& overrides,
+                                     const world::BackendRegistry& backends) {
   std::vector<Scenario> scenarios;
   for (scenario::VariantDocument& v : scenario::variant_documents(file, overrides)) {
-    scenarios.push_back(load_scenario(v.document));
+    scenarios.push_back(load_scenario(v.document, backends));
     scenarios.back().sweep = std::move(v.sweep);
   }
   return scenarios;

@@ -187,7 +187,7 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
     const auto& e = v.scenario.experiment;
     nlohmann::json j{{"name", v.scenario.variant},
                      {"algorithm", algorithm_of(v.scenario)},
-                     {"backend", v.scenario.physics.backend == scenario::Backend::grid ? "grid" : "box2d"},
+                     {"backend", v.scenario.physics.backend},
                      {"states", v.states},
                      {"free_states", v.free_states},
                      {"macro_states", v.macro_states},

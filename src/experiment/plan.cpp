@@ -88,7 +88,7 @@ void plan_runs(Plan& plan, int v, const RunnerOptions& options, PlanRole role, W
   vr.macro_states = s.macro_states->count();
   vr.actions = s.layout->lattice().num_actions();
   vr.runs.resize(variant.experiment.runs);
-  if (variant.physics.backend == scenario::Backend::grid && variant.experiment.reference.optimal) {
+  if (s.layout->backend().traits.exact_optimum && variant.experiment.reference.optimal) {
     vr.optimal_mean_steps = learning::optimal_steps(*s.layout).mean_from_starts;
   }
   if (role == PlanRole::writer) {

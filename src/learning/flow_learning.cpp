@@ -10,11 +10,11 @@ namespace cfq::learning {
 
 std::vector<int> walk_start_cells(const world::Layout& layout) {
   const auto& s = layout.scenario();
-  const bool grid = s.physics.backend == scenario::Backend::grid;
+  const bool disc = layout.backend().traits.robot_extent;
   std::vector<int> cells;
   for (int cell = 0; cell < layout.lattice().num_cells(); ++cell) {
     if (!layout.free_space().is_free(cell)) continue;
-    if (!grid && !s.world.has_clearance(layout.lattice().centre(cell), s.robot.radius)) continue;
+    if (disc && !s.world.has_clearance(layout.lattice().centre(cell), s.robot.radius)) continue;
     cells.push_back(cell);
   }
   return cells;
@@ -62,7 +62,7 @@ std::vector<std::uint8_t> flow_model_blocked(const world::Layout& layout) {
   // A cliff's cells (a reset_to_start patch) end a walk like walls. On Box2D the robot's centre never reaches
   // a cell whose centre is nearer a wall than the robot's radius: those cells are obstacles of the model too
   // (reading F2).
-  const bool disc = s.physics.backend == scenario::Backend::box2d;
+  const bool disc = layout.backend().traits.robot_extent;
   std::vector<std::uint8_t> blocked(n, 0);
   for (int cell = 0; cell < n; ++cell) {
     const int patch = layout.patch_of_cell(cell);

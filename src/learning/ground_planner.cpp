@@ -22,7 +22,7 @@ GroundPlanner::GroundPlanner(std::shared_ptr<const world::Layout> layout, int lo
     : layout_(std::move(layout)),
       lookahead_(lookahead),
       num_actions_(layout_->lattice().num_actions()),
-      momentum_(layout_->scenario().physics.backend == scenario::Backend::box2d),
+      momentum_(layout_->backend().traits.has_velocity),
       usable_(routable_cells(*layout_)) {
   const auto& s = layout_->scenario();
   const auto& lattice = layout_->lattice();

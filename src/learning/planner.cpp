@@ -10,7 +10,7 @@ namespace cfq::learning {
 std::vector<char> routable_cells(const world::Layout& layout) {
   const auto& s = layout.scenario();
   const auto& lattice = layout.lattice();
-  const bool disc = s.physics.backend == scenario::Backend::box2d;
+  const bool disc = layout.backend().traits.robot_extent;
   const double room = s.robot.radius + 0.5 * lattice.step_length();
   std::vector<char> usable(lattice.num_cells(), 0);
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {

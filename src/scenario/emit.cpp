@@ -248,7 +248,7 @@ void robot_and_physics(Writer& w, const RobotConfig& r, const PhysicsConfig& p) 
   w.end_map();
   w.key("physics");
   w.begin_map();
-  w.entry("backend", name_of(backend_names, p.backend));
+  w.entry("backend", std::string_view(p.backend));
   w.entry("dt", p.dt);
   w.entry("velocity_iterations", p.velocity_iterations);
   w.entry("position_iterations", p.position_iterations);

@@ -322,64 +322,10 @@ DiscretisationConfig read_discretisation(const Node* node, const PhysicsConfig& 
   if (const Node* headings = reader.optional("headings")) {
     d.headings =
         static_cast<int>(as_integer(*headings, "discretisation.headings", Range{1, double(max_headings)}));
-    // The grid world moves cell to cell with no velocity: every pose would be "at rest".
-    if (d.headings > 1 && physics.backend == Backend::grid) {
-      fail(*headings, "discretisation.headings",
-           "the grid world has no velocity; headings > 1 needs physics.backend: box2d");
-    }
   }
   d.rest_speed = reader.number("rest_speed", d.rest_speed, Range{0, 1e308});
   reader.finish();
   return d;
-}
-
-// Box2D gets one box for every merged rectangle of a map's walls: counted before it is built, so that a map
-// of speckles (a checkerboard: one box per pixel) is refused at the check rather than exhausting memory.
-void check_wall_boxes(const Node& document, const Scenario& s) {
-  if (s.physics.backend != Backend::box2d) return;
-  long long boxes = static_cast<long long>(s.world.walls.size());
-  for (const Raster* raster : s.world.rasters()) {
-    if (raster != nullptr) boxes += static_cast<long long>(merged_rects(*raster).size());
-  }
-  if (boxes <= max_wall_boxes) return;
-  const Node* world = document.find("world");
-  const Node* map = world != nullptr ? world->find("map") : nullptr;
-  const Node* ascii = world != nullptr ? world->find("ascii") : nullptr;
-  const Node& where = map != nullptr     ? *map
-                      : ascii != nullptr ? *ascii
-                      : world != nullptr ? *world
-                                         : document;
-  const std::string key = map != nullptr ? "world.map" : ascii != nullptr ? "world.ascii" : "world";
-  fail(where, key,
-       "the walls make " + std::to_string(boxes) + " Box2D boxes (about " +
-           std::to_string(boxes * 800 / 1000000) + " MB), above the limit of " +
-           std::to_string(max_wall_boxes) +
-           ": the map is speckled (clean it, or coarsen its pixels), or use physics.backend: grid");
-}
-
-// The longest decision in physics steps, refused beyond max_physics_steps_per_decision where it is set: at
-// the interval that makes it long, else at physics.dt (a tiny dt with the default intervals).
-void check_decision_length(const Node& document, const Scenario& s) {
-  if (s.physics.backend != Backend::box2d) return;
-  const DiscretisationConfig& d = s.discretisation;
-  const bool fixed = d.hold == Hold::fixed;
-  const double longest = fixed ? d.interval : d.max_interval;
-  const double steps = longest / s.physics.dt;
-  if (steps <= static_cast<double>(max_physics_steps_per_decision)) return;
-  const char* interval_key = fixed ? "interval" : "max_interval";
-  const Node* discretisation = document.find("discretisation");
-  const Node* interval = discretisation != nullptr ? discretisation->find(interval_key) : nullptr;
-  const Node* physics = document.find("physics");
-  const Node* dt = physics != nullptr ? physics->find("dt") : nullptr;
-  const bool at_dt = interval == nullptr && dt != nullptr;
-  const Node& where = interval != nullptr ? *interval : at_dt ? *dt : document;
-  std::ostringstream message;
-  message << "a decision of up to " << longest << " s at physics.dt " << s.physics.dt << " s is " << steps
-          << " physics steps (about " << steps * 8 / (1024 * 1024)
-          << " MB of discount table and as many Box2D"
-          << " steps per decision), above the limit of " << max_physics_steps_per_decision << ": "
-          << (at_dt ? "raise physics.dt" : "lower it or raise physics.dt");
-  fail(where, at_dt ? "physics.dt" : std::string("discretisation.") + interval_key, message.str());
 }
 
 // A schedule; `paper` is the decay that `decay: auto` stretches over the run (none: auto is refused).
@@ -569,13 +515,8 @@ MacroStatesConfig read_macro_states(const Node* node, const std::string& base_fi
 
 namespace {
 
-// Which checks across keys parse_fields makes: the file's own values are checked alone when overrides replace
-// some (a cross-key limit may be met only with the overrides, say physics.backend: grid for a speckled map).
-enum class CrossChecks { made, skipped };
-
 // Every key of a document read and range-checked; what needs the lattice is checked by parse_scenario.
-Scenario parse_fields(const Node& document, std::optional<AsciiMap>& ascii,
-                      CrossChecks cross = CrossChecks::made) {
+Scenario parse_fields(const Node& document, std::optional<AsciiMap>& ascii) {
   MapReader top(document, "");
   Scenario s;
   s.source_file = document.where.file;
@@ -598,7 +539,8 @@ Scenario parse_fields(const Node& document, std::optional<AsciiMap>& ascii,
   if (const Node* physics = top.optional("physics")) {
     MapReader p(*physics, "physics");
     PhysicsConfig& physics_config = s.physics;
-    physics_config.backend = p.choice("backend", physics_config.backend, backend_names);
+    // A name of the backend registry, which lives a layer above: checked by experiment::load_scenarios.
+    physics_config.backend = p.string("backend", physics_config.backend);
     physics_config.dt = p.number("dt", physics_config.dt, Range{0.0, 0.1, true, false});
     const Range iterations{1, 100};
     physics_config.velocity_iterations =
@@ -610,10 +552,6 @@ Scenario parse_fields(const Node& document, std::optional<AsciiMap>& ascii,
     p.finish();
   }
   s.discretisation = read_discretisation(top.optional("discretisation"), s.physics);
-  if (cross == CrossChecks::made) {
-    check_decision_length(document, s);
-    check_wall_boxes(document, s);
-  }
   s.macro_states = read_macro_states(top.optional("macro_states"), s.source_file);
 
   if (const Node* goal = top.optional("goal")) {
@@ -861,7 +799,7 @@ std::vector<std::pair<Node, std::vector<SweepCoordinate>>> expanded_documents(
       Node unswept = document;
       unswept.erase("sweep");
       std::optional<AsciiMap> ascii;
-      (void)parse_fields(unswept, ascii, CrossChecks::skipped);
+      (void)parse_fields(unswept, ascii);
     }
   }
   // Overrides first, so that --set can give a sweep too; the swept keys then take the sweep's values.

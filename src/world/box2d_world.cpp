@@ -220,4 +220,15 @@ StepResult Box2DWorld::do_step(int action, core::Random& random) {
   return result;
 }
 
+const Backend& box2d_backend() {
+  static const Backend backend{
+      "box2d",
+      "Box2D 2.4: a disc tracking the commanded velocity through limited traction",
+      {},
+      [](std::shared_ptr<const Layout> layout, long long max_steps) -> std::unique_ptr<Environment> {
+        return std::make_unique<Box2DWorld>(std::move(layout), max_steps);
+      }};
+  return backend;
+}
+
 }  // namespace cfq::world

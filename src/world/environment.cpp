@@ -3,8 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "cfq/world/box2d_world.hpp"
-#include "cfq/world/grid_world.hpp"
+#include "cfq/world/layout.hpp"
 
 namespace cfq::world {
 
@@ -44,10 +43,8 @@ void Environment::reject_action(int action) const {
 
 std::unique_ptr<Environment> make_environment(std::shared_ptr<const Layout> layout) {
   const long long max_steps = layout->scenario().experiment.max_steps;
-  if (layout->scenario().physics.backend == scenario::Backend::grid) {
-    return std::make_unique<GridWorld>(std::move(layout), max_steps);
-  }
-  return std::make_unique<Box2DWorld>(std::move(layout), max_steps);
+  const BackendFactory make = layout->backend().make;
+  return make(std::move(layout), max_steps);
 }
 
 }  // namespace cfq::world

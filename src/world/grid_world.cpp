@@ -94,4 +94,19 @@ StepResult GridWorld::do_step(int action, core::Random& random) {
   return result;
 }
 
+const Backend& grid_backend() {
+  static const Backend backend{
+      "grid",
+      "the paper's discrete simulation (Section 5): a move goes to the neighbouring cell",
+      {.continuous_time = false,
+       .robot_extent = false,
+       .has_velocity = false,
+       .wall_bodies = false,
+       .exact_optimum = true},
+      [](std::shared_ptr<const Layout> layout, long long max_steps) -> std::unique_ptr<Environment> {
+        return std::make_unique<GridWorld>(std::move(layout), max_steps);
+      }};
+  return backend;
+}
+
 }  // namespace cfq::world

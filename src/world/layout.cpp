@@ -4,8 +4,9 @@
 
 namespace cfq::world {
 
-Layout::Layout(scenario::Scenario scenario)
+Layout::Layout(scenario::Scenario scenario, const BackendRegistry& backends)
     : scenario_(std::move(scenario)),
+      backend_(&backends.find(scenario_.physics.backend)),
       lattice_(discretisation::Lattice::from(scenario_)),
       headings_(scenario_.discretisation.headings, scenario_.discretisation.rest_speed),
       free_space_(lattice_, scenario_.world) {
@@ -20,12 +21,10 @@ Layout::Layout(scenario::Scenario scenario)
     }
     patch_of_cell_[cell] = patch_at(centre);
   }
-  const bool grid = scenario_.physics.backend == scenario::Backend::grid;
-  if (grid) {
-    time_unit_ = 1.0;
-  } else {
-    time_unit_ = scenario_.learning.time_unit.value_or(lattice_.step_length() / scenario_.robot.speed);
-  }
+  const BackendTraits& traits = backend_->traits;
+  time_unit_ = traits.continuous_time
+                   ? scenario_.learning.time_unit.value_or(lattice_.step_length() / scenario_.robot.speed)
+                   : 1.0;
   // The task's S: free cells from which the goal cannot be reached are closed (cfq check counts them).
   const discretisation::FreeSpace map_space = free_space_;
   map_digest_ = map_space.digest();
@@ -36,13 +35,13 @@ Layout::Layout(scenario::Scenario scenario)
   const std::vector<int> distance = free_space_.distances_to(goal_cells_);
   for (int cell = 0; cell < n; ++cell) {
     if (distance[cell] <= 0 || goal_cell_[cell]) continue;
-    if (!grid && !has_room_for_robot(cell)) continue;
+    if (traits.robot_extent && !has_room_for_robot(cell)) continue;
     start_cells_.push_back(cell);
   }
   if (scenario_.start.random_free && start_cells_.empty()) {
     throw std::invalid_argument(
         "no cell can start an episode: none is free, outside the goal, reaches the goal" +
-        std::string(grid ? "" : " and has room for the robot"));
+        std::string(traits.robot_extent ? " and has room for the robot" : ""));
   }
 }
 

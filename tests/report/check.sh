@@ -44,6 +44,7 @@ set -e
 [ "$code" -eq 2 ] && grep -q "no summary.json here" "$work/not-a-run.txt"
 
 "$cfq" compare "$scenarios/slippery/normal.yaml" "$scenarios/slippery/oil.yaml" --runs 1 --episodes 4 --quiet \
+  --set physics.backend=grid \
   --set experiment.block=2 --set experiment.final_window=2 --set experiment.max_steps=3000 \
   --out "$work/compare" > /dev/null
 body=$(load "$work/compare/report.html")

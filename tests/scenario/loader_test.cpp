@@ -7,7 +7,6 @@
 
 using Catch::Matchers::WithinAbs;
 using cfq::experiment::load_scenarios;
-using cfq::scenario::Backend;
 using cfq::scenario::FlowSource;
 using cfq::scenario::Hold;
 using cfq::scenario::LatticeKind;
@@ -48,7 +47,7 @@ TEST_CASE("defaults are filled when only the required keys are given", "[scenari
   CHECK(s.robot.mass == 5.0);
   CHECK(s.robot.speed == 1.0);
   CHECK(s.robot.direction_noise == 0.0);
-  CHECK(s.physics.backend == Backend::box2d);
+  CHECK(s.physics.backend == "box2d");
   CHECK_THAT(s.physics.dt, WithinAbs(1.0 / 60.0, 1e-15));
   CHECK(s.physics.velocity_iterations == 8);
   CHECK(s.physics.position_iterations == 3);
@@ -201,7 +200,7 @@ output: {dir: out/full, plots: false}
   CHECK(s.robot.mass == 3.0);
   CHECK(s.robot.speed == 0.5);
   CHECK(s.robot.direction_noise == 0.1);
-  CHECK(s.physics.backend == Backend::grid);
+  CHECK(s.physics.backend == "grid");
   CHECK(s.physics.dt == 0.01);
   CHECK(s.physics.velocity_iterations == 6);
   CHECK(s.physics.position_iterations == 2);
@@ -545,5 +544,5 @@ TEST_CASE("limits across keys are checked with the overrides applied, not on the
   // A decision of 1 s at dt 1e-9 is refused on Box2D, and fine on the grid world the override asks for.
   const auto file = dir.write("dt.yaml", std::string(minimal) + "physics:\n  dt: 1e-9\n");
   CHECK_THROWS_WITH(load_scenarios(file), Catch::Contains("physics steps"));
-  CHECK(load_one(file, {"physics.backend=grid"}).physics.backend == Backend::grid);
+  CHECK(load_one(file, {"physics.backend=grid"}).physics.backend == "grid");
 }

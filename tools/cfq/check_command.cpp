@@ -134,8 +134,7 @@ std::string m_text(const VariantCheck& check) {
 
 void print_sample(const VariantCheck& check) {
   const world::TransitionSample& sample = *check.sample;
-  const bool grid = check.layout->scenario().physics.backend == scenario::Backend::grid;
-  std::cout << "  C2 sampled (" << (grid ? "grid" : "box2d") << ", " << sample.decisions
+  std::cout << "  C2 sampled (" << check.layout->backend().name << ", " << sample.decisions
             << " random decisions, " << sample.episodes
             << " episodes): " << (sample.violations == 0 ? "holds" : "violated") << " (" << sample.violations
             << " transitions to a non-neighbour, " << sample.same_cell

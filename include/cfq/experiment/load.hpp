@@ -10,15 +10,18 @@
 
 #include "cfq/scenario/config.hpp"
 #include "cfq/scenario/document.hpp"
+#include "cfq/world/backends.hpp"
 
 namespace cfq::experiment {
 
-// One validated Scenario per variant (or the scenario itself when it has none), sweep points expanded.
-// Throws scenario::ScenarioError on any problem.
-[[nodiscard]] std::vector<scenario::Scenario> load_scenarios(const std::filesystem::path& file,
-                                                             const std::vector<std::string>& overrides = {});
+// One validated Scenario per variant (or the scenario itself when it has none), sweep points expanded;
+// physics.backend must name one of `backends`. Throws scenario::ScenarioError on any problem.
+[[nodiscard]] std::vector<scenario::Scenario> load_scenarios(
+    const std::filesystem::path& file, const std::vector<std::string>& overrides = {},
+    const world::BackendRegistry& backends = world::builtin_backends());
 
 // One merged document (scenario::variant_documents) parsed and checked as load_scenarios does.
-[[nodiscard]] scenario::Scenario load_scenario(const scenario::Node& document);
+[[nodiscard]] scenario::Scenario load_scenario(
+    const scenario::Node& document, const world::BackendRegistry& backends = world::builtin_backends());
 
 }  // namespace cfq::experiment

@@ -136,11 +136,9 @@ struct RobotConfig {
   double direction_noise = 0.0;  // rad, standard deviation of the commanded direction
 };
 
-enum class Backend { box2d, grid };
-inline constexpr std::array<std::string_view, 2> backend_names{"box2d", "grid"};
-
 struct PhysicsConfig {
-  Backend backend = Backend::box2d;
+  // A name of the backend registry (world/backends.hpp), checked by the front door (experiment/load.hpp).
+  std::string backend = "box2d";
   double dt = 1.0 / 60.0;  // s, the fixed physics step
   int velocity_iterations = 8;
   int position_iterations = 3;

@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "cfq/world/backend.hpp"
 #include "cfq/world/environment.hpp"
 
 namespace cfq::world {
@@ -58,5 +59,8 @@ class Box2DWorld final : public Environment {
   long long substeps_ = 0;
   int patch_ = -1;
 };
+
+// physics.backend: box2d (world/backends.cpp registers it).
+[[nodiscard]] const Backend& box2d_backend();
 
 }  // namespace cfq::world

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "cfq/world/backend.hpp"
 #include "cfq/world/environment.hpp"
 
 namespace cfq::world {
@@ -41,5 +42,8 @@ class GridWorld final : public Environment {
   int cell_ = -1;
   double time_ = 0.0;
 };
+
+// physics.backend: grid (world/backends.cpp registers it).
+[[nodiscard]] const Backend& grid_backend();
 
 }  // namespace cfq::world

@@ -10,6 +10,7 @@
 #include "cfq/discretisation/headings.hpp"
 #include "cfq/discretisation/lattice.hpp"
 #include "cfq/scenario/config.hpp"
+#include "cfq/world/backends.hpp"
 
 namespace cfq::world {
 
@@ -17,10 +18,13 @@ using scenario::Vec2;
 
 class Layout {
  public:
-  // Throws std::invalid_argument when no cell can start an episode (for Box2D: none with room for the robot).
-  explicit Layout(scenario::Scenario scenario);
+  // Throws std::invalid_argument when no cell can start an episode (for a backend with robot_extent: none
+  // with room for the robot), or when `backends` has no physics.backend of the scenario.
+  explicit Layout(scenario::Scenario scenario, const BackendRegistry& backends = builtin_backends());
 
   [[nodiscard]] const scenario::Scenario& scenario() const { return scenario_; }
+  // The scenario's backend (physics.backend), resolved once: its traits and its factory.
+  [[nodiscard]] const Backend& backend() const { return *backend_; }
   [[nodiscard]] const discretisation::Lattice& lattice() const { return lattice_; }
   [[nodiscard]] const discretisation::Headings& headings() const { return headings_; }
   // |S| of the learners on S: cells x heading bins (= the cells with discretisation.headings: 1).
@@ -53,11 +57,11 @@ class Layout {
   [[nodiscard]] double friction_at_patch(int patch) const;
 
   // Cells an episode may start from (start.random: free): free, outside the goal, from which the goal is
-  // reachable, and on the Box2D backend with room for the robot's disc.
+  // reachable, and with room for the robot's disc on a backend with robot_extent.
   [[nodiscard]] const std::vector<int>& start_cells() const { return start_cells_; }
   [[nodiscard]] Vec2 sample_start(core::Random& random) const;
 
-  // Seconds per time unit on Box2D (auto: lattice step / speed); 1 (one step) on the grid world.
+  // Seconds per time unit with continuous time (auto: lattice step / speed); 1 (one step) otherwise.
   [[nodiscard]] double time_unit() const { return time_unit_; }
   [[nodiscard]] double gamma() const { return scenario_.learning.gamma; }
 
@@ -65,6 +69,7 @@ class Layout {
   [[nodiscard]] bool has_room_for_robot(int cell) const;
 
   scenario::Scenario scenario_;
+  const Backend* backend_;
   discretisation::Lattice lattice_;
   discretisation::Headings headings_;
   discretisation::FreeSpace free_space_;
