@@ -37,6 +37,7 @@ add_library(cfq
   experiment/execute.cpp
   experiment/flow_maps.cpp
   experiment/load.cpp
+  experiment/request.cpp
   experiment/outputs.cpp
   experiment/persist.cpp
   experiment/plan.cpp

@@ -7,7 +7,7 @@ from .env import load_scenario, overrides_list
 
 
 def run(path, runs=None, episodes=None, threads=None, overrides=None, out=None, resume=False, force=False,
-        agent=None):
+        agent=None, variants=None):
     """Runs the experiment of scenario file `path` as `cfq run` does (with `out`, the same files in `out`) and
     returns {"curves": {variant: {"block_end_episode", "steps", "time_s", "return", "collisions"}},
     "summary": {variant: final means and standard errors, optimum}, "warnings", "threads", "wall_seconds",
@@ -16,9 +16,14 @@ def run(path, runs=None, episodes=None, threads=None, overrides=None, out=None, 
 
     `agent`: a class following cfq.Agent (or a dict variant name -> class) for the variants whose
     learning.algorithm is python; each run makes one instance, cfq's runner runs it on cfq's worlds with the
-    run's seeds, beside cfq's own learners."""
+    run's seeds, beside cfq's own learners.
+
+    `variants`: a list of variant names to run (as `cfq run --variant NAME`); all when None."""
+    if isinstance(variants, str):
+        variants = [variants]
     return _cfq.run(str(path), runs, episodes, threads, overrides_list(overrides),
-                    None if out is None else os.fspath(out), bool(resume), bool(force), agent)
+                    None if out is None else os.fspath(out), bool(resume), bool(force), agent,
+                    [] if variants is None else [str(v) for v in variants])
 
 
 def exact_flow(scenario):

@@ -12,6 +12,7 @@
 #include "bindings.hpp"
 #include "cfq/experiment/load.hpp"
 #include "cfq/experiment/outputs.hpp"
+#include "cfq/experiment/request.hpp"
 #include "cfq/experiment/runner.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/learners.hpp"
@@ -82,11 +83,10 @@ py::dict final_stats(const experiment::VariantResult& v) {
 
 py::dict run(const std::string& path, std::optional<int> runs, std::optional<long long> episodes,
              std::optional<int> threads, const std::vector<std::string>& overrides,
-             std::optional<std::filesystem::path> out, bool resume, bool force, const py::object& agents) {
-  std::vector<std::string> all = overrides;
-  if (runs) all.push_back("experiment.runs=" + std::to_string(*runs));
-  if (episodes) all.push_back("experiment.episodes=" + std::to_string(*episodes));
-  const std::vector<scenario::Scenario> variants = experiment::load_scenarios(path, all);
+             std::optional<std::filesystem::path> out, bool resume, bool force, const py::object& agents,
+             const std::vector<std::string>& variant_names) {
+  const std::vector<scenario::Scenario> variants =
+      experiment::load_request({path, overrides, variant_names, runs, episodes});
   experiment::RunnerOptions options;
   // Without an output directory the runs still need a place for their records: a fresh temporary folder,
   // removed afterwards, so that nothing of an earlier call is resumed.
@@ -199,7 +199,7 @@ void bind_experiment(py::module_& m) {
   m.def("run", &run, py::arg("path"), py::arg("runs") = py::none(), py::arg("episodes") = py::none(),
         py::arg("threads") = py::none(), py::arg("overrides") = std::vector<std::string>{},
         py::arg("out") = py::none(), py::arg("resume") = false, py::arg("force") = false,
-        py::arg("agent") = py::none());
+        py::arg("agent") = py::none(), py::arg("variants") = std::vector<std::string>{});
   m.def("exact_flow", &exact_flow, py::arg("scenario"));
   m.def("optimum", &optimum, py::arg("scenario"));
   m.def("tables", &tables, py::arg("out"), py::arg("variant"));

@@ -5,9 +5,10 @@ import json
 import subprocess
 
 import numpy as np
+import pytest
 
 import cfq
-from conftest import BINARY, SOURCE
+from conftest import BINARY, GRID, SOURCE
 
 SCENARIO = SOURCE / "scenarios" / "house.yaml"
 SETTINGS = ["physics.backend=grid", "experiment.block=20", "experiment.final_window=20",
@@ -77,3 +78,11 @@ def test_tables_of_a_run_as_arrays(tmp_path):
     # The file's numbers, read back exactly.
     lines = (tmp_path / "tables" / "cfq-16" / "q.txt").read_text().split("\n")
     assert [float(v) for v in lines[1].split()] == list(cfq16["q"][0])
+
+
+def test_run_chooses_variants_by_name():
+    house = SOURCE / "scenarios" / "house.yaml"
+    result = cfq.run(house, runs=1, episodes=3, overrides=GRID, variants=["cfq-16", "q-100x100"])
+    assert sorted(result["summary"]) == ["cfq-16", "q-100x100"]
+    with pytest.raises(ValueError, match=r"no variant 'nope' \(there are: q-100x100, coarse-q-16, cfq-16"):
+        cfq.run(house, runs=1, episodes=3, overrides=GRID, variants="nope")

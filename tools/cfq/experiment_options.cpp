@@ -8,12 +8,10 @@
 #include <iostream>
 
 #include "cfq/experiment/outputs.hpp"
+#include "cfq/experiment/request.hpp"
 #ifdef CFQ_HAS_MPI
 #include "cfq/experiment/distributed.hpp"
 #endif
-#include "cfq/experiment/load.hpp"
-#include "cfq/scenario/loader.hpp"
-#include "cfq/scenario/variant_selection.hpp"
 
 namespace cfq::cli {
 
@@ -113,16 +111,15 @@ void add_experiment_options(CLI::App& command, ExperimentOptions& options) {
 std::optional<FileRun> run_file(const std::string& file, const std::filesystem::path& out,
                                 const ExperimentOptions& options, bool below_out,
                                 const experiment::MpiSession* mpi) {
-  std::vector<std::string> overrides = options.overrides;
-  if (options.runs > 0) overrides.push_back("experiment.runs=" + std::to_string(options.runs));
-  if (options.episodes > 0) overrides.push_back("experiment.episodes=" + std::to_string(options.episodes));
-  if (options.no_plots) overrides.push_back("output.plots=false");
-  const std::vector<scenario::Scenario> variants =
-      scenario::select_variants(experiment::load_scenarios(file, overrides), options.variants, file);
+  experiment::Request request{file, options.overrides, options.variants, std::nullopt, std::nullopt};
+  if (options.no_plots) request.overrides.push_back("output.plots=false");
+  if (options.runs > 0) request.runs = options.runs;
+  if (options.episodes > 0) request.episodes = options.episodes;
+  const std::vector<scenario::Scenario> variants = experiment::load_request(request);
 
   FileRun run;
   run.name = variants.front().name;
-  run.out = out.empty() ? std::filesystem::path(variants.front().output.dir) : out;
+  run.out = out.empty() ? experiment::default_output(variants) : out;
   if (below_out) run.out /= run.name;
   run.plots = variants.front().output.plots;
   experiment::RunnerOptions runner;
