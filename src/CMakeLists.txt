@@ -11,6 +11,7 @@ add_library(cfq
   scenario/pgm.cpp
   scenario/reader.cpp
   scenario/referenced_files.cpp
+  scenario/variant_documents.cpp
   scenario/variant_selection.cpp
   discretisation/auto_partition.cpp
   discretisation/constraints.cpp

@@ -10,6 +10,7 @@
 #include "cfq/scenario/loader.hpp"
 #include "cfq/scenario/maps.hpp"
 #include "cfq/scenario/reader.hpp"
+#include "cfq/scenario/variant_documents.hpp"
 
 namespace cfq::experiment {
 

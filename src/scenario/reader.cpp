@@ -242,4 +242,29 @@ void MapReader::finish() const {
   }
 }
 
+// A scenario's and a variant's name name output files and JSON fields: valid UTF-8, no control characters,
+// and short enough for a file name with its suffixes.
+void check_name(const Node& node, const std::string& path, const std::string& name) {
+  constexpr std::size_t max_name_bytes = 128;
+  if (name.empty()) fail(node, path, "must not be empty");
+  if (name.size() > max_name_bytes)
+    fail(node, path,
+         "has " + std::to_string(name.size()) + " bytes, above the limit of " +
+             std::to_string(max_name_bytes));
+  for (std::size_t i = 0; i < name.size();) {
+    const auto byte = static_cast<unsigned char>(name[i]);
+    if (byte < 0x20 || byte == 0x7f) fail(node, path, "must not contain control characters");
+    const std::size_t length = byte < 0x80            ? 1
+                               : (byte >> 5U) == 0x6  ? 2
+                               : (byte >> 4U) == 0xe  ? 3
+                               : (byte >> 3U) == 0x1e ? 4
+                                                      : 0;
+    bool valid = length > 0 && i + length <= name.size();
+    for (std::size_t k = 1; valid && k < length; ++k)
+      valid = (static_cast<unsigned char>(name[i + k]) >> 6U) == 0x2;
+    if (!valid) fail(node, path, "is not valid UTF-8 (byte " + std::to_string(i) + ")");
+    i += length;
+  }
+}
+
 }  // namespace cfq::scenario

@@ -36,7 +36,8 @@ std::vector<Scenario> select_variants(std::vector<Scenario> variants, const std:
     }
   }
   std::erase_if(variants, [&](const Scenario& v) {
-    return std::none_of(names.begin(), names.end(), [&](const std::string& name) { return is_named(v, name); });
+    return std::none_of(names.begin(), names.end(),
+                        [&](const std::string& name) { return is_named(v, name); });
   });
   return variants;
 }

@@ -127,4 +127,8 @@ class MapReader {
   std::vector<std::string> known_;
 };
 
+// A scenario's or a variant's name names output files and JSON fields: refused (ScenarioError at `node`) when
+// empty, longer than 128 bytes, not valid UTF-8 or holding control characters.
+void check_name(const Node& node, const std::string& path, const std::string& name);
+
 }  // namespace cfq::scenario
