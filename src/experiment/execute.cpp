@@ -78,9 +78,8 @@ void execute_run(const Plan& plan, const Job& job, const RunnerOptions& options,
   const scenario::Scenario& variant = plan.variants[job.variant];
   const VariantSpace& space = plan.spaces[job.variant];
   const learning::AgentContext context{space.layout, space.macro_states, space.flow};
-  const auto agent = learning::learner(variant.learning.algorithm).traits.external
-                         ? options.external_agent(context, job.run)
-                         : learning::make_agent(context);
+  const auto agent = space.learner->traits.external ? options.external_agent(context, job.run)
+                                                    : learning::make_agent(context);
   const auto environment = world::make_environment(space.layout);
   core::Random random(run_seed(variant, job.run));
   RunRecorder recorder(variant.experiment.episodes, variant.experiment.block,

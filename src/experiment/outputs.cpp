@@ -198,8 +198,7 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
                      {"final_window", e.final_window},
                      {"max_steps", e.max_steps},
                      {"robot_radius", v.scenario.robot.radius},
-                     {"tables_on_macro_states",
-                      learning::learner(v.scenario.learning.algorithm).traits.tables_on_macro_states},
+                     {"tables_on_macro_states", v.learner_traits.tables_on_macro_states},
                      {"curve", curve_json(v)},
                      {"final", means_json(v.runs, &RunRecord::final_window)}};
     nlohmann::json reference = nlohmann::json::object();
@@ -253,7 +252,7 @@ std::string summary_table(const ExperimentResult& result) {
     std::snprintf(reached_text, sizeof reached_text, "%.0f%%", 100.0 * reached.mean);
     std::snprintf(collisions_text, sizeof collisions_text, "%.2f +- %.2f", collisions.mean, collisions.error);
     // Learners on S (Q-learning, the planners) do not use the macro-states.
-    const bool on_cells = !learning::learner(v.scenario.learning.algorithm).traits.tables_on_macro_states;
+    const bool on_cells = !v.learner_traits.tables_on_macro_states;
     rows.push_back({v.scenario.variant, algorithm_of(v.scenario), std::to_string(v.states),
                     on_cells ? "-" : std::to_string(v.macro_states), steps_text, reached_text,
                     collisions_text, reference});

@@ -143,7 +143,7 @@ std::string first_run_problem(const std::filesystem::path& out, const std::strin
 void persist_first_run(learning::Agent& agent, const scenario::Scenario& variant, const VariantSpace& space,
                        const std::filesystem::path& out) {
   const std::string name = file_name(variant.variant);
-  const learning::LearnerTraits& traits = learning::learner(variant.learning.algorithm).traits;
+  const learning::LearnerTraits& traits = space.learner->traits;
   if (traits.writes_tables) {
     const std::filesystem::path dir = out / "tables" / name;
     std::filesystem::create_directories(dir);

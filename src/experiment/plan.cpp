@@ -34,6 +34,7 @@ int resolved_threads(const std::vector<scenario::Scenario>& variants, const Runn
 // written).
 VariantSpace prepare_space(const scenario::Scenario& variant) {
   VariantSpace space;
+  space.learner = &learning::learner(variant.learning.algorithm);
   space.layout = std::make_shared<const world::Layout>(variant);
   space.macro_states = learning::make_macro_states(*space.layout);
   return space;
@@ -44,7 +45,7 @@ VariantSpace prepare_space(const scenario::Scenario& variant) {
 template <typename Warn>
 void check_macro_constraints(const scenario::Scenario& variant, const VariantSpace& space, bool strict,
                              Warn warn) {
-  if (!learning::learner(variant.learning.algorithm).traits.tables_on_macro_states) return;
+  if (!space.learner->traits.tables_on_macro_states) return;
   if (const std::string note = discretisation::target_note(variant.macro_states, space.macro_states->count());
       !note.empty())
     warn("variant " + variant.variant + ": " + note);
@@ -63,7 +64,7 @@ void check_macro_constraints(const scenario::Scenario& variant, const VariantSpa
 // What the variant's runs share beyond its space: the precomputed flow, the fingerprint and the folders.
 void prepare_runs(const scenario::Scenario& variant, const std::filesystem::path& out, PlanRole role,
                   VariantSpace& space) {
-  if (learning::learner(variant.learning.algorithm).traits.needs_precomputed_flow) {
+  if (space.learner->traits.needs_precomputed_flow) {
     core::Random random(core::derive_seed(variant.seed, variant.variant + "/flow", 0));
     space.flow = std::make_shared<const learning::CompulsoryFlow>(learning::make_flow(space.layout, random));
     if (role == PlanRole::writer)
@@ -83,6 +84,7 @@ void plan_runs(Plan& plan, int v, const RunnerOptions& options, PlanRole role, W
   const VariantSpace& s = plan.spaces[v];
   VariantResult vr;
   vr.scenario = variant;
+  vr.learner_traits = s.learner->traits;
   vr.states = s.layout->num_states();
   vr.free_states = s.layout->free_space().free_count();
   vr.macro_states = s.macro_states->count();
@@ -229,7 +231,7 @@ Plan plan_experiment(const std::vector<scenario::Scenario>& variants, const Runn
       throw std::invalid_argument(
           "variant " + variant.variant +
           ": learning.algorithm python names a Python agent; run it with cfq.run(..., "
-          "agent=YourAgent) from Python (docs/python.md)");
+          "agent=YourAgent) from Python (docs/python.md)");  // refused before any space is built
     }
     plan.spaces.push_back(prepare_space(variant));
     check_macro_constraints(variant, plan.spaces.back(), options.strict, warn);

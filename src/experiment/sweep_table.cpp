@@ -73,9 +73,8 @@ void write_sweep_table(const ExperimentResult& result, const std::filesystem::pa
     for (const std::string& k : keys) csv << ',' << csv_field(value_of(v, k));
     csv << ',' << v.runs.size() << ',' << v.macro_states << ',' << number(steps.mean) << ','
         << number(steps.error) << ',' << number(reached.mean) << ',' << number(collisions.mean) << ','
-        << number(collisions.error) << ','
-        << (v.optimal_mean_steps ? number(*v.optimal_mean_steps) : "") << ','
-        << (reach ? std::to_string(*reach) : "") << '\n';
+        << number(collisions.error) << ',' << (v.optimal_mean_steps ? number(*v.optimal_mean_steps) : "")
+        << ',' << (reach ? std::to_string(*reach) : "") << '\n';
   }
   core::write_file_atomically(out / "sweep.csv", csv.str());
 }

@@ -20,6 +20,8 @@ namespace cfq::experiment {
 
 // What one variant's runs share: built once, read by every thread.
 struct VariantSpace {
+  const learning::Learner* learner =
+      nullptr;  // learning.algorithm's entry, looked up once: its traits, factory
   std::shared_ptr<const world::Layout> layout;
   std::shared_ptr<const discretisation::MacroStates> macro_states;
   std::shared_ptr<const learning::CompulsoryFlow> flow;

@@ -53,6 +53,7 @@ struct RunnerOptions {
 
 struct VariantResult {
   scenario::Scenario scenario;
+  learning::LearnerTraits learner_traits;  // its learner's (learning/learner.hpp), as the plan found them
   int states = 0;
   int free_states = 0;
   int macro_states = 0;
