@@ -32,6 +32,8 @@ add_executable(cfq_tests
   world/box2d_world_test.cpp
   world/conformance_test.cpp
   world/grid_world_test.cpp
+  world/layout_test.cpp
+  world/vector_environment_test.cpp
 )
 target_include_directories(cfq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${STB_INCLUDE_DIR})
 target_link_libraries(cfq_tests PRIVATE cfq::cfq Catch2::Catch2 nlohmann_json::nlohmann_json)
