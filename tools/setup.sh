@@ -7,7 +7,7 @@ packages=(build-essential cmake pkg-config libbox2d-dev libeigen3-dev libyaml-cp
           pybind11-dev python3-dev python3-numpy python3-pytest libopenmpi-dev openmpi-bin
           chromium ffmpeg)
 
-# The fuzzing toolchain, only when asked (tools/fuzz.sh; CI asks): CFQ_FUZZ=1 bash tools/setup.sh
+# The fuzzing toolchain, only when asked (tools/dev/fuzz.sh; CI asks): CFQ_FUZZ=1 bash tools/setup.sh
 [ "${CFQ_FUZZ:-0}" = 1 ] && packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)
 
 missing=()

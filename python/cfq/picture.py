@@ -1,6 +1,6 @@
 """The picture of a scenario's world as render() draws it: walls, patches, the goal, the robot's disc and its
 recent path, as an H x W x 3 uint8 array. Needs numpy only (not the compiled module), so that `cfq replay`
-(tools/replay.py) and the HTML report (tools/report.py) load this file by its path and draw the same picture."""
+(tools/cfq/replay.py) and the HTML report (tools/cfq/report.py) load this file by its path and draw the same picture."""
 
 import numpy as np
 

@@ -11,8 +11,8 @@ from conftest import GRID, HOUSE, SOURCE
 
 
 def tool(name):
-    sys.path.insert(0, str(SOURCE / "tools"))
-    spec = importlib.util.spec_from_file_location(name, SOURCE / "tools" / f"{name}.py")
+    sys.path.insert(0, str(SOURCE / "tools" / "cfq"))
+    spec = importlib.util.spec_from_file_location(name, SOURCE / "tools" / "cfq" / f"{name}.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module

@@ -8,7 +8,7 @@ endif()
 target_compile_definitions(cfq_tool PRIVATE CFQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CFQ_VERSION="${PROJECT_VERSION}")
 # The drawing scripts the program runs, beside it in PREFIX/share/cfq (tools/cfq/plots.cpp finds them there),
 # with the picture module they share with the Python package's render().
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot.py ${PROJECT_SOURCE_DIR}/tools/report.py
-                 ${PROJECT_SOURCE_DIR}/tools/replay.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cfq)
-install(FILES ${PROJECT_SOURCE_DIR}/tools/results.py ${PROJECT_SOURCE_DIR}/python/cfq/picture.py
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/cfq/plot.py ${PROJECT_SOURCE_DIR}/tools/cfq/report.py
+                 ${PROJECT_SOURCE_DIR}/tools/cfq/replay.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cfq)
+install(FILES ${PROJECT_SOURCE_DIR}/tools/cfq/results.py ${PROJECT_SOURCE_DIR}/python/cfq/picture.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/cfq)

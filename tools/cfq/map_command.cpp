@@ -1,5 +1,5 @@
 // cfq map FILE --out DIR: pictures of each variant's scenario as cfq sees it (walls and unknown space,
-// patches, goal, reachable starts, cut-off pockets, macro-states), drawn by tools/plot.py from
+// patches, goal, reachable starts, cut-off pockets, macro-states), drawn by tools/cfq/plot.py from
 // DIR/VARIANT/cells.csv.
 #include <cmath>
 #include <cstdio>

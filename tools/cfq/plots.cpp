@@ -28,7 +28,7 @@ std::filesystem::path script_path(const std::string& script) {
     const std::filesystem::path installed = self.parent_path().parent_path() / "share" / "cfq" / script;
     if (std::filesystem::exists(installed)) return installed;
   }
-  return std::filesystem::path(CFQ_SOURCE_DIR) / "tools" / script;
+  return std::filesystem::path(CFQ_SOURCE_DIR) / "tools" / "cfq" / script;
 }
 
 std::string python_with_matplotlib() {

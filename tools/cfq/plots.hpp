@@ -1,5 +1,5 @@
 // The figures, the HTML report and the replays of an output directory are drawn by Python scripts beside the
-// program (tools/plot.py, report.py, replay.py; installed in PREFIX/share/cfq), when a Python with matplotlib
+// program (tools/cfq/plot.py, report.py, replay.py; installed in PREFIX/share/cfq), when a Python with matplotlib
 // is there.
 #pragma once
 

@@ -1,6 +1,6 @@
-// cfq report RESULTS_DIR: one self-contained HTML page of an output directory of cfq run (tools/report.py),
+// cfq report RESULTS_DIR: one self-contained HTML page of an output directory of cfq run (tools/cfq/report.py),
 // and cfq replay RESULTS_DIR VARIANT --out FILE.gif|.mp4: a variant's greedy episodes as a video
-// (tools/replay.py). Both read only what the run wrote.
+// (tools/cfq/replay.py). Both read only what the run wrote.
 #include <filesystem>
 #include <iostream>
 #include <memory>

@@ -16,6 +16,6 @@ set -euo pipefail
 srun ./build/cfq run scenarios/paper/box2d/fig9-11.yaml --runs 200 --episodes 10000 --threads 1 --resume \
      --no-plots --out results/paper/box2d-full
 # The figures, once, on the login node or here:
-#   /usr/bin/python3 tools/plot.py --curves results/paper/box2d-full 'fig9=^(q-100x100|coarse-q-)' \
+#   /usr/bin/python3 tools/cfq/plot.py --curves results/paper/box2d-full 'fig9=^(q-100x100|coarse-q-)' \
 #       'fig10=^(q-100x100|cfq-[0-9])' 'fig11=^(q-100x100|cfq-online-)'
 

@@ -1,5 +1,5 @@
 """Reading a cfq output directory (what `cfq run` writes: summary.json, config.yaml, maps/VARIANT.csv,
-traces/VARIANT.csv, figures/) as plain data, for tools/report.py and tools/replay.py. Standard library and
+traces/VARIANT.csv, figures/) as plain data, for tools/cfq/report.py and tools/cfq/replay.py. Standard library and
 numpy only."""
 
 import csv
@@ -41,7 +41,7 @@ def load_picture():
     """python/cfq/picture.py (render()'s drawing) by its path: beside this script when installed
     (PREFIX/share/cfq), in the source tree's python/cfq otherwise. It needs numpy only."""
     here = os.path.dirname(os.path.abspath(__file__))
-    for candidate in (os.path.join(here, "picture.py"), os.path.join(here, "..", "python", "cfq", "picture.py")):
+    for candidate in (os.path.join(here, "picture.py"), os.path.join(here, "..", "..", "python", "cfq", "picture.py")):
         if os.path.exists(candidate):
             spec = importlib.util.spec_from_file_location("cfq_picture", candidate)
             module = importlib.util.module_from_spec(spec)

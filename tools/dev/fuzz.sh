@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Builds the fuzz target with clang-14 (CFQ_FUZZ=ON) and fuzzes cfq's input readers for SECONDS (default 60),
 # from a seed corpus made of the shipped scenarios, the bad corpus, the map images, run records and flow values.
-#   tools/fuzz.sh [SECONDS [BUILD_DIR]]   (needs clang-14 and libfuzzer-14-dev: CFQ_FUZZ=1 bash tools/setup.sh)
+#   tools/dev/fuzz.sh [SECONDS [BUILD_DIR]]   (needs clang-14 and libfuzzer-14-dev: CFQ_FUZZ=1 bash tools/setup.sh)
 # Exits non-zero on a finding (libFuzzer saves the input as crash-* or leak-* in the working directory).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 seconds=${1:-60}
 build=${2:-build-fuzz}
 CC=clang-14 CXX=clang++-14 cmake -S . -B "$build" -DCFQ_FUZZ=ON -DCFQ_BUILD_TESTS=OFF -DCFQ_BUILD_BENCHMARKS=OFF \
