@@ -479,11 +479,4 @@ def draw_output(out, written):
 
 
 if __name__ == "__main__":
-    try:
-        main(sys.argv)
-        sys.stdout.flush()
-    except BrokenPipeError:
-        # Whoever read the paths went away (`cfq flow ... | head -1`): the figures are written, so say nothing
-        # more; stdout goes to /dev/null so that Python's own flush at exit does not fail again.
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        sys.exit(0)
+    results.run_script(main, "plot.py")

@@ -505,12 +505,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    try:
-        main(sys.argv)
-        sys.stdout.flush()
-    except results.InputError as e:
-        print(f"cfq report: {e}", file=sys.stderr)
-        sys.exit(2)
-    except BrokenPipeError:
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        sys.exit(0)
+    results.run_script(main, "cfq report")

@@ -30,6 +30,21 @@ class InputError(Exception):
     """A directory or file that is not what cfq writes: the scripts print it as one line and exit 2."""
 
 
+def run_script(main, label):
+    """main(sys.argv), as every drawing script ends: an InputError is one line `LABEL: what is wrong` and exit
+    2; a reader that went away (`| head -1`) ends it quietly, what it wrote being complete."""
+    import sys
+    try:
+        main(sys.argv)
+        sys.stdout.flush()
+    except InputError as e:
+        print(f"{label}: {e}", file=sys.stderr)
+        sys.exit(2)
+    except BrokenPipeError:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        sys.exit(0)
+
+
 def file_name(variant):
     """A variant's name as the runner names its files (experiment/persist.cpp): ASCII letters, digits and -_.
     kept, anything else _, and a leading _ where the name would be empty or start with a dot."""
