@@ -221,13 +221,10 @@ StepResult Box2DWorld::do_step(int action, core::Random& random) {
 }
 
 const Backend& box2d_backend() {
-  static const Backend backend{
-      "box2d",
-      "Box2D 2.4: a disc tracking the commanded velocity through limited traction",
-      {},
-      [](std::shared_ptr<const Layout> layout, long long max_steps) -> std::unique_ptr<Environment> {
-        return std::make_unique<Box2DWorld>(std::move(layout), max_steps);
-      }};
+  static const Backend backend{"box2d",
+                               "Box2D 2.4: a disc tracking the commanded velocity through limited traction",
+                               {},
+                               make_world<Box2DWorld>};
   return backend;
 }
 

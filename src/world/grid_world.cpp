@@ -103,9 +103,7 @@ const Backend& grid_backend() {
        .has_velocity = false,
        .wall_bodies = false,
        .exact_optimum = true},
-      [](std::shared_ptr<const Layout> layout, long long max_steps) -> std::unique_ptr<Environment> {
-        return std::make_unique<GridWorld>(std::move(layout), max_steps);
-      }};
+      make_world<GridWorld>};
   return backend;
 }
 

@@ -38,10 +38,7 @@ const world::Backend mirror{"mirror",
                              .has_velocity = false,
                              .wall_bodies = false,
                              .exact_optimum = false},
-                            [](std::shared_ptr<const world::Layout> layout,
-                               long long max_steps) -> std::unique_ptr<world::Environment> {
-                              return std::make_unique<MirrorWorld>(std::move(layout), max_steps);
-                            }};
+                            world::make_world<MirrorWorld>};
 
 const char* const room = R"(name: room
 world: {bounds: [0, 0, 5, 5]}

@@ -31,6 +31,13 @@ struct BackendTraits {
 using BackendFactory = std::unique_ptr<Environment> (*)(std::shared_ptr<const Layout> layout,
                                                         long long max_steps);
 
+// The factory of a backend whose environment is World(layout, max_steps): instantiated in the backend's own
+// file, where World is complete.
+template <typename World>
+std::unique_ptr<Environment> make_world(std::shared_ptr<const Layout> layout, long long max_steps) {
+  return std::make_unique<World>(std::move(layout), max_steps);
+}
+
 struct Backend {
   std::string_view name;     // physics.backend's value
   std::string_view summary;  // one line for the docs
