@@ -35,6 +35,7 @@ add_executable(cfq_tests
   world/conformance_test.cpp
   world/grid_world_test.cpp
   world/layout_test.cpp
+  world/sampling_test.cpp
   world/vector_environment_test.cpp
 )
 target_include_directories(cfq_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${STB_INCLUDE_DIR})

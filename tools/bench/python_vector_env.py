@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Box2D decisions per second from Python (cfq.make_vec_env, random actions drawn beforehand) against the C++
+"""Box2D decisions per second from Python (cfq.make_vec_env, random actions drawn in blocks of 4,096 steps,
+never repeated) against the C++
 runner's own rate on the same scenario, both on one thread: Q-learning on S (the cheapest learner) and the same
 with epsilon 1 (random actions, as the Python side takes them; a random walk turns back more often, and a decision
 lasts until the robot leaves its cell, so it costs more physics). Then make_vec_env(8) at threads 0, 1 and 2
@@ -28,13 +29,15 @@ RANDOM = {"learning.algorithm": "q", "learning.epsilon.initial": "1", "learning.
 def vector_rate(num_envs, seconds, threads=None, copy=True):
     vec = cfq.make_vec_env(HOUSE, num_envs, threads=threads, copy=copy)
     vec.reset(seed=0)
-    actions = np.random.default_rng(0).integers(0, 8, size=(256, num_envs))
+    # Never repeated within a measurement: a short table cycled over is a walk with a drift, which presses the
+    # robots into walls, where a decision (until the robot leaves its cell) lasts many more physics steps.
+    rng = np.random.default_rng(0)
     steps = 0
     start = time.perf_counter()
     while time.perf_counter() - start < seconds:
-        for row in actions:
+        for row in rng.integers(0, 8, size=(4096, num_envs)):
             vec.step(row)
-        steps += len(actions)
+        steps += 4096
     return steps * num_envs / (time.perf_counter() - start)
 
 
