@@ -1,0 +1,106 @@
+#include "cfq/experiment/outputs.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "cfq/experiment/best_q_record.hpp"
+#include "cfq/experiment/sweep_table.hpp"
+#include "cfq/learning/learners.hpp"
+#include "support/layouts.hpp"
+#include "support/temp_dir.hpp"
+
+using namespace cfq;
+
+namespace {
+
+// A variant of `runs` runs, each of two blocks of 10 episodes with the given mean steps, reaching the goal in
+// every episode but the first block's.
+experiment::VariantResult variant(const std::string& name, const std::string& algorithm,
+                                  const std::vector<std::pair<double, double>>& runs) {
+  experiment::VariantResult v;
+  v.scenario = test::scenario_from(
+      "name: s\nworld: {bounds: [0, 0, 4, 4]}\ngoal: {rect: [0, 3, 1, 4]}\nvariant: " + name +
+      "\nlearning: {algorithm: " + algorithm + "}\n");
+  v.learner_traits = learning::learner(algorithm).traits;
+  v.macro_states = 16;
+  v.states = 1600;
+  for (const auto& [first, second] : runs) {
+    experiment::RunRecord r;
+    r.blocks.push_back({10, {10, first, first, -first, 0, 0, 0.5}});
+    r.blocks.push_back({20, {10, second, second, -second, 0, 0, 1.0}});
+    r.final_window = r.blocks.back().means;
+    v.runs.push_back(r);
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("outputs: a CSV field is quoted only when it must be", "[experiment][outputs]") {
+  CHECK(experiment::csv_field("cfq-16") == "cfq-16");
+  CHECK(experiment::csv_field("n_min=5,gamma=0.97") == "\"n_min=5,gamma=0.97\"");
+  CHECK(experiment::csv_field("say \"hi\"") == "\"say \"\"hi\"\"\"");
+}
+
+TEST_CASE("outputs: means and standard errors over runs", "[experiment][outputs]") {
+  const experiment::MeanError m = experiment::mean_and_error({10.0, 12.0, 14.0});
+  CHECK(m.mean == 12.0);
+  CHECK(m.error == Approx(2.0 / std::sqrt(3.0)));  // sample deviation 2 over sqrt(3 runs)
+  CHECK(experiment::mean_and_error({5.0}).error == 0.0);
+  const auto v = variant("cfq-16", "cfq", {{100, 40}, {120, 60}});
+  CHECK(experiment::final_mean(v, &experiment::EpisodeMeans::steps).mean == 50.0);
+  CHECK(experiment::final_mean(v, &experiment::EpisodeMeans::reached_goal).mean == 1.0);
+}
+
+TEST_CASE("outputs: the printed table aligns its columns and gives M only to learners on M",
+          "[experiment][outputs]") {
+  experiment::ExperimentResult result;
+  result.variants = {variant("cfq-16", "cfq", {{100, 40}}),
+                     variant("planner-ground", "planner-ground", {{9, 9}})};
+  std::istringstream table(experiment::summary_table(result));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(table, line);) lines.push_back(line);
+  REQUIRE(lines.size() >= 3);
+  const std::size_t goal = lines[0].find("goal");
+  REQUIRE(goal != std::string::npos);
+  CHECK(lines[1].find("100%") == goal);  // the share right-aligned under its heading, both four wide
+  CHECK(lines[2].find("100%") == lines[1].find("100%"));
+  CHECK(lines[1].find(" 16 ") != std::string::npos);
+  CHECK(lines[2].find(" 16 ") == std::string::npos);  // the planner is on the cells: "-"
+}
+
+TEST_CASE("sweep table: episodes until the mean steps fall to a factor of the optimum",
+          "[experiment][sweep]") {
+  auto v = variant("cfq-16,n_min=5", "cfq", {{100, 40}, {120, 60}});
+  CHECK_FALSE(experiment::episodes_to_reach(v, 1.5));  // no optimum
+  v.optimal_mean_steps = 40.0;
+  CHECK(experiment::episodes_to_reach(v, 1.5) == 20);  // the second block's mean 50 <= 60
+  CHECK_FALSE(experiment::episodes_to_reach(v, 1.1));  // 50 > 44: never
+  experiment::ExperimentResult result;
+  result.variants = {v};
+  CHECK_FALSE(experiment::has_sweep(result));
+  result.variants.front().scenario.sweep = {{"learning.flow.n_min", "5"}};
+  CHECK(experiment::has_sweep(result));
+}
+
+TEST_CASE("Best-Q record: written and read back, refused when edited or another run's",
+          "[experiment][best_q]") {
+  test::TempDir dir;
+  const auto file = dir.path() / "best-q-0.txt";
+  experiment::save_best_q_record(63.5, 42, 0, file);
+  CHECK(experiment::load_best_q_record(42, 0, file).mean_steps == 63.5);
+  CHECK_FALSE(experiment::load_best_q_record(42, 0, dir.path() / "absent.txt").mean_steps);
+  CHECK(experiment::load_best_q_record(42, 1, file).problem.size() > 0);             // another run's record
+  CHECK_THROWS_AS(experiment::load_best_q_record(43, 0, file), std::runtime_error);  // another configuration
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  text[text.find("63.5")] = '7';
+  dir.write("best-q-0.txt", text);
+  const experiment::LoadedBestQ edited = experiment::load_best_q_record(42, 0, file);
+  CHECK_FALSE(edited.mean_steps);
+  CHECK_FALSE(edited.problem.empty());
+}
