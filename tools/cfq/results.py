@@ -96,29 +96,38 @@ def scenario_name(out):
     return os.path.basename(os.path.normpath(out))
 
 
-class Floor:
-    """A variant's lattice as its map file has it: the picture's description and cell layers, the greedy
-    actions, the start cells."""
+def map_rows(path):
+    """The rows of a map file one at a time (a floor of a million cells is never held as dicts)."""
+    with open(path, newline="") as f:
+        yield from csv.DictReader(f)
 
-    def __init__(self, rows, robot_radius):
+
+class Floor:
+    """A variant's lattice as its map file (maps/VARIANT.csv) has it: the picture's description and cell layers
+    and the start cells, as numpy arrays. The file is read twice, streaming: its extent, then its cells."""
+
+    def __init__(self, path, robot_radius):
         import numpy as np
-        if not rows:
-            raise InputError("an empty map file")
-        cols = max(int(r["col"]) for r in rows) + 1
-        count = max(int(r["row"]) for r in rows) + 1
-        xs = [float(r["x"]) for r in rows]
-        ys = [float(r["y"]) for r in rows]
-        dx = (max(xs) - min(xs)) / max(cols - 1, 1)
-        dy = (max(ys) - min(ys)) / max(count - 1, 1)
-        self.bounds = (min(xs) - dx / 2, min(ys) - dy / 2, max(xs) + dx / 2, max(ys) + dy / 2)
+        cols = count = 0
+        xmin = ymin = float("inf")
+        xmax = ymax = float("-inf")
+        for r in map_rows(path):
+            cols, count = max(cols, int(r["col"]) + 1), max(count, int(r["row"]) + 1)
+            x, y = float(r["x"]), float(r["y"])
+            xmin, xmax, ymin, ymax = min(xmin, x), max(xmax, x), min(ymin, y), max(ymax, y)
+        if cols == 0:
+            raise InputError(f"{path}: an empty map file")
+        dx = (xmax - xmin) / max(cols - 1, 1)
+        dy = (ymax - ymin) / max(count - 1, 1)
+        self.bounds = (xmin - dx / 2, ymin - dy / 2, xmax + dx / 2, ymax + dy / 2)
         n = cols * count
-        wall = np.zeros(n, dtype=np.uint8)
+        wall = np.ones(n, dtype=np.uint8)
         goal = np.zeros(n, dtype=bool)
         patch = np.full(n, -1, dtype=np.int64)
+        start = np.zeros(n, dtype=bool)
         names = {}
         self.starts = []
-        start = np.zeros(n, dtype=bool)
-        for r in rows:
+        for r in map_rows(path):
             i = int(r["row"]) * cols + int(r["col"])
             kind = r.get("kind") or ("free" if r["free"] == "1" else "wall")
             wall[i] = 0 if kind == "free" else (2 if kind == "cut_off" else 1)
@@ -140,7 +149,7 @@ def read_floor(out, variant, robot_radius):
     path = os.path.join(out, "maps", file_name(variant) + ".csv")
     if not os.path.isfile(path):
         return None
-    return Floor(read_rows(path), robot_radius)
+    return Floor(path, robot_radius)
 
 
 def read_episodes(out, variant):
