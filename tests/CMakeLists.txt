@@ -13,6 +13,7 @@ add_executable(cfq_tests
   discretisation/room_segmentation_test.cpp
   discretisation/constraints_test.cpp
   experiment/recording_environment_test.cpp
+  experiment/comparison_test.cpp
   experiment/flow_maps_test.cpp
   experiment/outputs_test.cpp
   experiment/request_test.cpp

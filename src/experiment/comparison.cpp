@@ -37,11 +37,12 @@ void write_comparison(const std::vector<GroundResult>& grounds, const std::files
       const MeanError reward = final_mean(v, &EpisodeMeans::reward);
       const MeanError reached = final_mean(v, &EpisodeMeans::reached_goal);
       const std::string algorithm = v.scenario.learning.algorithm;
-      csv << g.ground << ',' << v.scenario.variant << ',' << algorithm << ',' << number(time.mean) << ','
-          << number(time.error) << ',' << number(collisions.mean) << ',' << number(collisions.error) << ','
-          << number(restarts.mean) << ',' << number(restarts.error) << ',' << number(steps.mean) << ','
-          << number(steps.error) << ',' << number(reward.mean) << ',' << number(reward.error) << ','
-          << number(reached.mean) << ',' << number(reached.error) << '\n';
+      // Quoted where a name holds a comma (a sweep point's, "cfq-16,n_min=5"), as every CSV of cfq is.
+      csv << csv_field(g.ground) << ',' << csv_field(v.scenario.variant) << ',' << algorithm << ','
+          << number(time.mean) << ',' << number(time.error) << ',' << number(collisions.mean) << ','
+          << number(collisions.error) << ',' << number(restarts.mean) << ',' << number(restarts.error) << ','
+          << number(steps.mean) << ',' << number(steps.error) << ',' << number(reward.mean) << ','
+          << number(reward.error) << ',' << number(reached.mean) << ',' << number(reached.error) << '\n';
       char row[512];
       std::snprintf(row, sizeof row,
                     "| %s | %s | %s | %.1f +- %.1f | %.2f +- %.2f | %.2f +- %.2f | %.0f +- %.0f | %.1f +- "

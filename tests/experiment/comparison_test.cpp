@@ -1,0 +1,53 @@
+#include "cfq/experiment/comparison.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include "support/layouts.hpp"
+#include "support/temp_dir.hpp"
+
+using namespace cfq;
+
+namespace {
+
+experiment::VariantResult variant(const std::string& name, double time) {
+  experiment::VariantResult v;
+  v.scenario =
+      test::scenario_from("name: s\nworld: {bounds: [0, 0, 4, 4]}\ngoal: {rect: [0, 3, 1, 4]}\nvariant: \"" +
+                          name + "\"\nlearning: {algorithm: q}\n");
+  for (const double t : {time - 1.0, time + 1.0}) {
+    experiment::RunRecord r;
+    r.final_window = {10, 2 * t, t, -t, 3, 0, 0.5};
+    v.runs.push_back(r);
+  }
+  return v;
+}
+
+std::vector<std::string> lines_of(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
+TEST_CASE("comparison: one row per ground and variant, names with commas quoted",
+          "[experiment][comparison]") {
+  experiment::ExperimentResult normal, oil;
+  normal.variants = {variant("q", 10.0)};
+  oil.variants = {variant("q", 20.0), variant("q,n_min=5", 30.0)};
+  test::TempDir dir;
+  experiment::write_comparison({{"normal", dir.path(), normal}, {"oil", dir.path(), oil}}, dir.path());
+  const auto csv = lines_of(dir.path() / "compare.csv");
+  REQUIRE(csv.size() == 4);
+  CHECK(csv[1].rfind("normal,q,q,10,1,3,0,", 0) == 0);  // time 10 +- 1 over the two runs, 3 collisions
+  CHECK(csv[2].rfind("oil,q,q,20,1,", 0) == 0);
+  CHECK(csv[3].rfind("oil,\"q,n_min=5\",q,30,1,", 0) == 0);
+  CHECK(csv[3].substr(csv[3].rfind(',') - 3) == "0.5,0");  // reached the goal in half the episodes, every run
+  const auto md = lines_of(dir.path() / "compare.md");
+  REQUIRE(md.size() == 5);
+  CHECK(md[4].find("| oil | q,n_min=5 | q | 30.0 +- 1.0 |") == 0);
+  CHECK(md[4].find("| 50% |") != std::string::npos);
+}
