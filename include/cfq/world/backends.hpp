@@ -17,7 +17,9 @@ class BackendRegistry {
   // Throws std::invalid_argument naming the known backends when `name` is none of them.
   [[nodiscard]] const Backend& find(std::string_view name) const;
   [[nodiscard]] std::vector<std::string_view> names() const;
-  // This registry and `extra` (a name already here is refused: std::invalid_argument).
+  // This registry and `extra` (a name already here is refused: std::invalid_argument). The registry holds
+  // `extra` by address, and so does every Layout built with it: it must outlive them (a static or a global
+  // constant, as the built-in entries are).
   [[nodiscard]] BackendRegistry with(const Backend& extra) const;
 
  private:
