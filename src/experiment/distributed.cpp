@@ -222,7 +222,8 @@ ExperimentResult run_experiment_distributed(const std::vector<scenario::Scenario
     rank_options.on_progress = progress_of_all(options.out, report, all, session.size());
   }
   agree(nullptr);  // the stale files are gone before any rank reports
-  if (!session.writer())
+  // Every rank is started with the same options: a progress file only when the writer shows progress.
+  if (!session.writer() && report)
     rank_options.on_progress = progress_writer(options.out, session.rank(), plan->progress);
   plan->result.plan_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

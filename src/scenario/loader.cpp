@@ -488,10 +488,9 @@ MacroStatesConfig read_macro_states(const Node* node, const std::string& base_fi
 
 }  // namespace
 
-namespace {
-
-// Every key of a document read and range-checked; what needs the lattice is checked by parse_scenario.
-Scenario parse_fields(const Node& document, std::optional<AsciiMap>& ascii) {
+// Every key of a document read and range-checked; what needs the lattice is checked by the front door
+// (experiment/load.cpp).
+Scenario parse_scenario(const Node& document) {
   MapReader top(document, "");
   Scenario s;
   s.source_file = document.where.file;
@@ -586,15 +585,7 @@ Scenario parse_fields(const Node& document, std::optional<AsciiMap>& ascii) {
   }
   (void)top.optional("variants");  // expanded before parsing
   top.finish();
-  ascii = std::move(world.ascii);
   return s;
-}
-
-}  // namespace
-
-Scenario parse_scenario(const Node& document) {
-  std::optional<AsciiMap> ascii;
-  return parse_fields(document, ascii);
 }
 
 }  // namespace cfq::scenario

@@ -58,11 +58,6 @@ DIRECTIONS = {
 }
 
 
-def read_rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
 def read_matrix(path):
     with open(path, newline="") as f:
         return [[float(v) if v not in ("",) else math.nan for v in row] for row in csv.reader(f)]
@@ -229,7 +224,7 @@ def plot_macro(out, name, rows, written, scenario=""):
 def plot_scenario_map(dir_, written):
     """cfq map: the scenario as cfq sees it, and its macro-states."""
     from matplotlib.patches import Patch
-    rows = read_rows(os.path.join(dir_, "cells.csv"))
+    rows = results.read_rows(os.path.join(dir_, "cells.csv"))
     extent, cols_count, rows_count = extent_of(rows)
     name = os.path.basename(os.path.normpath(dir_))
     kinds = {"wall": (0.1, 0.1, 0.1), "unknown": (0.55, 0.55, 0.6), "cut_off": (0.93, 0.6, 0.6)}
@@ -291,7 +286,7 @@ def plot_policy(out, name, rows, written):
     truncated = 0
     if os.path.exists(trace):
         episodes, reached = {}, set()
-        for r in read_rows(trace):
+        for r in results.csv_rows(trace):
             episodes.setdefault(r["episode"], []).append((float(r["x"]), float(r["y"])))
             if r.get("terminated") == "1":  # the trace says which episodes reached the goal
                 reached.add(r["episode"])
@@ -355,7 +350,7 @@ def plot_sweep(out, written):
     path = os.path.join(out, "sweep.csv")
     if not os.path.exists(path):
         return
-    rows = read_rows(path)
+    rows = results.read_rows(path)
     fixed = {"variant", "runs", "macro_states", "final_steps", "final_steps_stderr", "reached_goal", "collisions",
              "collisions_stderr", "optimal_steps", "episodes_to_1_5x_optimum"}
     keys = [k for k in rows[0].keys() if k not in fixed]
@@ -473,7 +468,7 @@ def draw_output(out, written):
         plot_flow(out, name, written, scenario)
         map_path = os.path.join(out, "maps", f"{name}.csv")
         if os.path.exists(map_path):
-            rows = read_rows(map_path)
+            rows = results.read_rows(map_path)
             plot_macro(out, name, rows, written, scenario)
             plot_policy(out, name, rows, written)
 

@@ -1,6 +1,6 @@
 // The figures, the HTML report and the replays of an output directory are drawn by Python scripts beside the
-// program (tools/cfq/plot.py, report.py, replay.py; installed in PREFIX/share/cfq), when a Python with matplotlib
-// is there.
+// program (tools/cfq/plot.py, report.py, replay.py; installed in PREFIX/share/cfq), when a Python with
+// matplotlib is there.
 #pragma once
 
 #include <string>

@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """A replay of a variant's greedy episodes as a video file (cfq replay calls this script):
 
-    replay.py OUT VARIANT --out FILE.gif|FILE.mp4 [--episodes N] [--fps F] [--seconds S] [--quiet]
+    replay.py OUT VARIANT [--out FILE.gif|FILE.mp4] [--episodes N] [--fps F] [--seconds S] [--quiet]
+
+--out defaults to replay.gif, --episodes to 1 (at most 100), --fps to 10 (at most 60), --seconds to 8 (0.5 to
+600).
 
 OUT is an output directory of cfq run; the episodes are those of the variant's first run in
 OUT/traces/VARIANT.csv (the report's replays). Each frame is the picture Python's render() draws
@@ -89,7 +92,8 @@ def write_replay(out, variant, target, episodes, fps, seconds):
 
 
 def main(argv):
-    options = {"--out": None, "--episodes": "1", "--fps": "10", "--seconds": "8"}
+    # The defaults and bounds of cfq replay's options live here alone (cfq replay forwards what it is given).
+    options = {"--out": "replay.gif", "--episodes": "1", "--fps": "10", "--seconds": "8"}
     args = []
     i = 1
     while i < len(argv):
@@ -102,7 +106,7 @@ def main(argv):
         if argv[i] != "--quiet":
             args.append(argv[i])
         i += 1
-    if len(args) != 2 or options["--out"] is None:
+    if len(args) != 2:
         sys.exit(__doc__)
     try:
         episodes, fps, seconds = int(options["--episodes"]), int(options["--fps"]), float(options["--seconds"])

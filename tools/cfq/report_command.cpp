@@ -1,9 +1,12 @@
-// cfq report RESULTS_DIR: one self-contained HTML page of an output directory of cfq run (tools/cfq/report.py),
-// and cfq replay RESULTS_DIR VARIANT --out FILE.gif|.mp4: a variant's greedy episodes as a video
-// (tools/cfq/replay.py). Both read only what the run wrote.
+// cfq report RESULTS_DIR: one self-contained HTML page of an output directory of cfq run
+// (tools/cfq/report.py), and cfq replay RESULTS_DIR VARIANT --out FILE.gif|.mp4: a variant's greedy episodes
+// as a video (tools/cfq/replay.py). Both read only what the run wrote.
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "commands.hpp"
 #include "plots.hpp"
@@ -30,20 +33,18 @@ int report(const ReportOptions& options) {
   return script_exit(run_python_script("report.py", arguments));
 }
 
+// The replay's options as given: their defaults and bounds are replay.py's alone (it refuses a bad value,
+// exit 2).
 struct ReplayOptions {
   std::string dir;
   std::string variant;
-  std::string out = "replay.gif";
-  int episodes = 1;
-  int fps = 10;
-  double seconds = 8.0;
+  std::vector<std::pair<std::string, std::string>> given;  // (--option, value) in the order given
 };
 
 int replay(const ReplayOptions& options) {
-  return script_exit(run_python_script(
-      "replay.py",
-      {options.dir, options.variant, "--out", options.out, "--episodes", std::to_string(options.episodes),
-       "--fps", std::to_string(options.fps), "--seconds", std::to_string(options.seconds)}));
+  std::vector<std::string> arguments{options.dir, options.variant};
+  for (const auto& [name, value] : options.given) arguments.insert(arguments.end(), {name, value});
+  return script_exit(run_python_script("replay.py", arguments));
 }
 
 }  // namespace
@@ -63,12 +64,19 @@ Subcommand add_replay(CLI::App& app) {
       app.add_subcommand("replay", "Write a variant's greedy episodes as a video (.gif or .mp4)");
   command->add_option("results", options->dir, "output directory of cfq run")->required();
   command->add_option("variant", options->variant, "the variant's name")->required();
-  command->add_option("--out", options->out, "FILE.gif (Pillow) or FILE.mp4 (ffmpeg)");
-  command->add_option("--episodes", options->episodes, "greedy episodes of the first run, one after another")
-      ->check(CLI::Range(1, 100));
-  command->add_option("--fps", options->fps, "frames per second")->check(CLI::Range(1, 60));
-  command->add_option("--seconds", options->seconds, "seconds of video per episode")
-      ->check(CLI::Range(0.5, 600.0));
+  const std::pair<const char*, const char*> forwarded[] = {
+      {"--out", "FILE.gif (Pillow) or FILE.mp4 (ffmpeg); default replay.gif"},
+      {"--episodes", "greedy episodes of the first run, one after another (1 to 100; default 1)"},
+      {"--fps", "frames per second (1 to 60; default 10)"},
+      {"--seconds", "seconds of video per episode (0.5 to 600; default 8)"}};
+  for (const auto& [name, help] : forwarded) {
+    command->add_option_function<std::string>(
+        name,
+        [options, name = std::string(name)](const std::string& value) {
+          options->given.emplace_back(name, value);
+        },
+        help);
+  }
   return {command, [options](const Context&) { return replay(*options); }};
 }
 

@@ -65,9 +65,14 @@ def load_picture():
     raise InputError(f"picture.py not found beside {here} nor in the source tree's python/cfq")
 
 
-def read_rows(path):
+def csv_rows(path):
+    """The rows of a CSV file with a header, one at a time (a map of a million cells is never held whole)."""
     with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+        yield from csv.DictReader(f)
+
+
+def read_rows(path):
+    return list(csv_rows(path))
 
 
 def read_summary(out):
@@ -96,12 +101,6 @@ def scenario_name(out):
     return os.path.basename(os.path.normpath(out))
 
 
-def map_rows(path):
-    """The rows of a map file one at a time (a floor of a million cells is never held as dicts)."""
-    with open(path, newline="") as f:
-        yield from csv.DictReader(f)
-
-
 class Floor:
     """A variant's lattice as its map file (maps/VARIANT.csv) has it: the picture's description and cell layers
     and the start cells, as numpy arrays. The file is read twice, streaming: its extent, then its cells."""
@@ -111,7 +110,7 @@ class Floor:
         cols = count = 0
         xmin = ymin = float("inf")
         xmax = ymax = float("-inf")
-        for r in map_rows(path):
+        for r in csv_rows(path):
             cols, count = max(cols, int(r["col"]) + 1), max(count, int(r["row"]) + 1)
             x, y = float(r["x"]), float(r["y"])
             xmin, xmax, ymin, ymax = min(xmin, x), max(xmax, x), min(ymin, y), max(ymax, y)
@@ -127,7 +126,7 @@ class Floor:
         start = np.zeros(n, dtype=bool)
         names = {}
         self.starts = []
-        for r in map_rows(path):
+        for r in csv_rows(path):
             i = int(r["row"]) * cols + int(r["col"])
             kind = r.get("kind") or ("free" if r["free"] == "1" else "wall")
             wall[i] = 0 if kind == "free" else (2 if kind == "cut_off" else 1)
@@ -159,7 +158,7 @@ def read_episodes(out, variant):
     if not os.path.isfile(path):
         return []
     episodes = {}
-    for r in read_rows(path):
+    for r in csv_rows(path):
         e = episodes.setdefault(r["episode"], {"t": [], "x": [], "y": [], "mode": [], "reached": False,
                                                "collisions": 0})
         e["t"].append(float(r["t"]))

@@ -19,8 +19,8 @@ enum class CellKind { free, wall, unknown, cut_off };
 [[nodiscard]] CellKind cell_kind(const world::Layout& layout, int cell);
 
 // A colour index per macro-state such that two macro-states with lattice-neighbouring cells never share one
-// (greedy colouring in index order: at most the largest number of neighbours + 1 colours). tools/cfq/plot.py maps
-// the index onto its palette.
+// (greedy colouring in index order: at most the largest number of neighbours + 1 colours). tools/cfq/plot.py
+// maps the index onto its palette.
 [[nodiscard]] std::vector<int> macro_colours(const discretisation::Lattice& lattice,
                                              const discretisation::MacroStates& macro_states);
 
