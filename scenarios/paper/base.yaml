@@ -13,6 +13,7 @@ learning:
   alpha: {initial: 0.3, decay: 0.9999}
   epsilon: {initial: 0.2, decay: 0.99975}
   flow: {n_min: 17, source: exact}
+  cfq: {replay: 0}  # Table 1 as written: no experience replay (R13 is cfq's addition, docs/algorithms.md)
 experiment:
   runs: 200
   episodes: 10000

@@ -172,7 +172,8 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
                         parameters_.flow_gamma);
     }
     if (step.terminated) {
-      if (learn) update_macro(q_, macro, -1, alpha);
+      if (learn) learn_macro(macro, -1, alpha);
+      if (learn) replay_lessons(alpha);
       return stats;
     }
     const int m_next = macro_states_->of(s_next);
@@ -182,23 +183,46 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
       // actions that do not turn back on the border, and the update bootstraps from those.
       const ActionSet choices =
           parameters_.entry_choice == scenario::EntryChoice::forward ? forward_[action] : every_action;
-      if (learn) update_macro(q_, macro, m_next, alpha, choices);
+      if (learn) learn_macro(macro, m_next, alpha, choices);
       m = m_next;
       action = enter(s_next, m, choices);
     } else if (timeout > 0 && macro.steps >= timeout) {
       // R4: a macro action that stays too long in one macro-state ends in place, and any other action may
       // follow (the one that timed out would repeat its loop: the greedy policy learns nothing to leave it).
-      if (learn) update_macro(q_, macro, m, alpha);
+      if (learn) learn_macro(macro, m, alpha);
       action = enter(s_next, m, every_action & ~(ActionSet{1} << macro.action));
     } else {
       action = control(s_next, macro.action, action, action, random);
     }
     if (step.truncated) {
-      if (learn && macro.steps > 0) update_macro(q_, macro, m, alpha);
+      if (learn && macro.steps > 0) learn_macro(macro, m, alpha);
+      if (learn) replay_lessons(alpha);
       return stats;
     }
     s = s_next;
   }
+}
+
+void CfqLearning::learn_macro(const MacroAction& macro, int next_macro_state, double alpha,
+                              ActionSet next_choices) {
+  update_macro(q_, macro, next_macro_state, alpha, next_choices);
+  if (parameters_.replay == 0) return;
+  if (lessons_.empty()) lessons_.emplace_back();
+  lessons_.back().push_back({macro, next_macro_state, next_choices});
+}
+
+void CfqLearning::replay_lessons(double alpha) {
+  // R13 (Lin 1992's experience replay): backwards, so that one pass carries the goal's reward along the
+  // whole path; the newest episode first. A macro transition depends on where it began, not on the policy
+  // that chose it, so Table 1's off-policy update holds for old ones as for new.
+  if (parameters_.replay == 0 || lessons_.empty()) return;
+  for (auto lesson = lessons_.rbegin(); lesson != lessons_.rend(); ++lesson) {
+    for (auto t = lesson->rbegin(); t != lesson->rend(); ++t) {
+      update_macro(q_, t->macro, t->next_macro_state, alpha, t->next_choices);
+    }
+  }
+  while (static_cast<int>(lessons_.size()) >= parameters_.replay) lessons_.pop_front();
+  lessons_.emplace_back();
 }
 
 std::string_view CfqLearning::decision_mode() const {
@@ -264,6 +288,7 @@ CfqParameters parameters_of(const AgentContext& context) {
   parameters.entry_direction = learning.cfq.entry_direction;
   parameters.entry_choice = learning.cfq.entry_choice;
   parameters.repeat_entry = learning.cfq.repeat_entry;
+  parameters.replay = learning.cfq.replay;
   parameters.release_moves = release_moves(layout.lattice(), learning);
   return parameters;
 }

@@ -371,6 +371,7 @@ void learning(Writer& w, const LearningConfig& l) {
   w.entry("entry_direction", name_of(entry_direction_names, l.cfq.entry_direction));
   w.entry("entry_choice", name_of(entry_choice_names, l.cfq.entry_choice));
   w.entry("repeat_entry", name_of(repeat_entry_names, l.cfq.repeat_entry));
+  w.entry("replay", static_cast<long long>(l.cfq.replay));
   w.end_map();
   w.end_map();
 }

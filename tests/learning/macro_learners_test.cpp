@@ -63,9 +63,41 @@ TEST_CASE("CFQ-Learning: exact arithmetic of Table 1 where the flow stays out", 
   CfqParameters parameters;
   parameters.macro_timeout = {0, 0};
   parameters.release_moves = release_moves(layout->lattice(), layout->scenario().learning);
+  parameters.replay = 0;  // Table 1 as written
   CfqLearning agent(macro, flow, parameters, alpha_half(), no_exploration());
   expect_corridor_updates(agent, agent.q(), *layout);
   CHECK(agent.flow_decisions() == 0);
+}
+
+TEST_CASE("CFQ-Learning: R13 learns the episode's macro transitions again, backwards, after it ends",
+          "[learning][cfq]") {
+  // The corridor episode of Table 1's test above leaves Q(m0, E) = 0 and Q(m1, E) = 0.5. The replay then
+  // repeats its two updates, the last one first:
+  //   Q(m1, E) = 0.5 + 0.5 (-1 - 0.5) = -0.25 (the goal: no bootstrap);
+  //   Q(m0, E) = 0 + 0.5 (-1.5 + 0.25 max{Q(m1, E), Q(m1, N), Q(m1, S)} - 0) = -0.75, the max over R11's
+  //   forward choices now 0 (N and S, never tried), where the first pass bootstrapped from Q(m1, E) = 2.
+  const auto layout = test::layout_from(corridor);
+  const auto macro = make_macro_states(*layout);
+  auto flow = std::make_shared<CompulsoryFlow>(layout->lattice(), 17.0, scenario::PiTfRule::safe);
+  flow->fill(100.0);
+  CfqParameters parameters;
+  parameters.macro_timeout = {0, 0};
+  parameters.release_moves = release_moves(layout->lattice(), layout->scenario().learning);
+  parameters.replay = 1;
+  CfqLearning agent(macro, flow, parameters, alpha_half(), no_exploration());
+  agent.q()(0, 0) = 1.0;
+  agent.q()(1, 0) = 2.0;
+  const auto env = world::make_environment(layout);
+  core::Random random(1);
+  const EpisodeStats stats = agent.learn_episode(*env, random, 0);
+  CHECK(stats.steps == 3);
+  CHECK(agent.q()(1, 0) == Approx(-0.25).epsilon(1e-15));
+  CHECK(agent.q()(0, 0) == Approx(-0.75).epsilon(1e-15));
+  CHECK(agent.q().sum() == Approx(-1.0));
+  // A greedy episode learns nothing and replays nothing.
+  const QTable before = agent.q();
+  agent.greedy_episode(*env, random);
+  CHECK(agent.q() == before);
 }
 
 TEST_CASE("CFQ-Learning: a macro action that outlasts its timeout is updated in place", "[learning][cfq]") {
@@ -79,6 +111,7 @@ TEST_CASE("CFQ-Learning: a macro action that outlasts its timeout is updated in 
   CfqParameters parameters;
   parameters.macro_timeout = {2, 2};
   parameters.release_moves = release_moves(layout->lattice(), layout->scenario().learning);
+  parameters.replay = 0;
   CfqLearning agent(macro, flow, parameters, alpha_half(), no_exploration());
   agent.q()(0, 2) = 1.0;  // square4: E N W S, so W is 2
   const auto env = world::make_environment(layout);

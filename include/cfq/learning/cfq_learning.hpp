@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -30,6 +31,9 @@ struct CfqParameters {
       scenario::RepeatEntry::allow;  // R12: avoid, no choice repeated at an entry
   std::vector<long long>
       macro_timeout;  // R4: per macro-state, S steps before a macro action ends in place; 0 = never
+  int replay =
+      scenario::CfqConfig{}
+          .replay;  // R13: the episodes whose macro transitions are learnt again, backwards, after each
   // On-line CFQ (Section 5): the flow is learnt by Eq. 5 from the agent's own transitions.
   bool online = false;
   double flow_gamma = 1.0;
@@ -109,6 +113,16 @@ class CfqLearning final : public Agent {
   std::vector<ActionSet> forward_;  // per direction of motion, the actions within 90 degrees of it (R11)
   // R12, this episode's choices per entry (cell and direction of motion): the macro actions chosen there.
   std::unordered_map<std::uint64_t, ActionSet> chosen_at_entry_;
+  // R13: the macro transitions of the latest episodes (the newest last), each as Table 1's step 5 saw it.
+  struct MacroTransition {
+    MacroAction macro;
+    int next_macro_state;
+    ActionSet next_choices;
+  };
+  std::deque<std::vector<MacroTransition>> lessons_;
+  void learn_macro(const MacroAction& macro, int next_macro_state, double alpha,
+                   ActionSet next_choices = ~ActionSet{0});
+  void replay_lessons(double alpha);
 };
 
 // learning.algorithm: cfq — off-line CFQ-Learning, the flow given before it starts (learning.flow.source);

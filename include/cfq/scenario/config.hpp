@@ -289,6 +289,9 @@ struct CfqConfig {
   EntryDirection entry_direction = EntryDirection::motion;
   EntryChoice entry_choice = EntryChoice::forward;
   RepeatEntry repeat_entry = RepeatEntry::allow;
+  // R13 (an addition to the paper, docs/algorithms.md): after each episode its macro transitions, and those
+  // of the episodes before it up to this many in all, are learnt again backwards; 0 = Table 1 as written.
+  int replay = 1;
 };
 
 struct LearningConfig {
