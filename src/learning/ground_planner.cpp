@@ -30,7 +30,10 @@ GroundPlanner::GroundPlanner(std::shared_ptr<const world::Layout> layout, int lo
     const int patch = layout_->patch_of_cell(cell);
     if (patch >= 0 && s.world.ground.patches[patch].reset_to_start) usable_[cell] = 0;
   }
-  for (const int goal : layout_->goal_cells()) usable_[goal] = 1;
+  for (const int goal : layout_->goal_cells()) {
+    usable_[goal] = 1;
+    goal_middle_ += lattice.centre(goal) / static_cast<double>(layout_->goal_cells().size());
+  }
   turn_sine_.assign(static_cast<std::size_t>(num_actions_ + 1) * num_actions_, 0.0);
   for (int arrival = 0; arrival < num_actions_; ++arrival) {
     for (int a = 0; a < num_actions_; ++a) {
@@ -154,6 +157,18 @@ std::vector<GroundPlanner::PathStep> GroundPlanner::path_from(const world::Obser
   return path;
 }
 
+double GroundPlanner::turn_speed_limit(double cosine, double traction) const {
+  // The fastest speed at which a turn of theta (cos theta given) is made within one lattice step: the change
+  // of velocity 2 v sin(theta / 2) at traction's rate mu g during the step's time L / v, so
+  // v <= sqrt(mu g L / (2 sin(theta / 2))); never below v cos theta, the speed kept along the new direction.
+  const double speed = layout_->scenario().robot.speed;
+  const double half_sine = std::sqrt(std::max(0.0, 0.5 * (1.0 - cosine)));
+  const double kept = speed * std::max(0.0, cosine);
+  if (half_sine < 1e-9) return speed;
+  const double grip = std::sqrt(traction * layout_->lattice().step_length() / (2.0 * half_sine));
+  return std::min(speed, std::max(kept, grip));
+}
+
 double GroundPlanner::allowed_speed(const std::vector<PathStep>& path, int arrival) const {
   const auto& s = layout_->scenario();
   const auto& lattice = layout_->lattice();
@@ -163,9 +178,9 @@ double GroundPlanner::allowed_speed(const std::vector<PathStep>& path, int arriv
     if (step.action < 0) break;
     if (previous < num_actions_ && previous != step.action) {
       const double cosine = lattice.action_direction(previous).dot(lattice.action_direction(step.action));
-      const double turn_speed = s.robot.speed * std::max(0.0, cosine);
       const double traction =
           std::max(std::min(friction(step.cell), friction(path.front().cell)), 1e-3) * s.physics.gravity;
+      const double turn_speed = turn_speed_limit(cosine, traction);
       allowed = std::min(allowed, std::sqrt(turn_speed * turn_speed + 2.0 * traction * step.distance));
     }
     previous = step.action;
@@ -173,32 +188,48 @@ double GroundPlanner::allowed_speed(const std::vector<PathStep>& path, int arriv
   return allowed;
 }
 
+int GroundPlanner::action_towards(const world::Vec2& heading) const {
+  const auto& lattice = layout_->lattice();
+  int best = 0;
+  for (int a = 1; a < num_actions_; ++a) {
+    if (lattice.action_direction(a).dot(heading) > lattice.action_direction(best).dot(heading)) best = a;
+  }
+  return best;
+}
+
 int GroundPlanner::action_at(const world::Observation& observation) const {
   const auto& lattice = layout_->lattice();
   const int arrival = arrival_of(observation.velocity);
   const std::vector<PathStep> path = path_from(observation, arrival);
-  if (path.front().action < 0) return 0;
+  // In a goal cell (its centre in the goal) but not yet in the goal, as on the goal's very edge: on to the
+  // middle of the goal cells.
+  if (path.front().action < 0) return action_towards(goal_middle_ - observation.position);
   // Without momentum (the grid world) the plan is the policy.
   if (!momentum_) return path.front().action;
   const int target = path[std::min<std::size_t>(lookahead_, path.size() - 1)].cell;
   const world::Vec2 to_target = lattice.centre(target) - observation.position;
   const world::Vec2 aim = to_target.norm() > 1e-9 ? world::Vec2(to_target.normalized())
                                                   : lattice.action_direction(path.front().action);
-  const double speed = layout_->scenario().robot.speed;
-  const world::Vec2 wanted = aim * allowed_speed(path, arrival) - observation.velocity;
-  const bool steer = wanted.norm() > 0.1 * speed;
+  const auto& s = layout_->scenario();
+  const double speed = s.robot.speed;
+  const world::Vec2 wanted = aim * allowed_speed(path, arrival);
+  // Traction pulls the velocity towards the command at mu g at most: over one lattice step's time at the
+  // commanded speed, the command whose velocity comes nearest the wanted one (braking included).
+  const double reach =
+      std::max(friction(observation.cell), 1e-3) * s.physics.gravity * lattice.step_length() / speed;
   int best = -1;
-  double best_score = -infinite;
+  double best_miss = infinite;
   for (int a = 0; a < num_actions_; ++a) {
     const int next = layout_->free_space().move_target(observation.cell, a);
     if (next < 0 || !std::isfinite(value_[index(next, a)])) continue;
-    // Traction pulls the velocity along command - velocity: the command whose pull best matches the wanted
-    // change (braking included); near the wanted velocity, the command nearest the aim.
-    const world::Vec2 pull = lattice.action_direction(a) * speed - observation.velocity;
-    const double score = steer && pull.norm() > 1e-9 ? pull.normalized().dot(wanted.normalized())
-                                                     : lattice.action_direction(a).dot(aim);
-    if (score > best_score) {
-      best_score = score;
+    const world::Vec2 command = lattice.action_direction(a) * speed;
+    const world::Vec2 change = command - observation.velocity;
+    const double length = change.norm();
+    const world::Vec2 after =
+        length <= reach ? command : world::Vec2(observation.velocity + change * (reach / length));
+    const double miss = (after - wanted).norm();
+    if (miss < best_miss) {
+      best_miss = miss;
       best = a;
     }
   }

@@ -118,3 +118,21 @@ TEST_CASE("CFQ passes a 0.8 m door on the Box2D world: the greedy policy reaches
   INFO("earlier readings reached " << before.reached << " of " << before.starts);
   CHECK(before.reached < before.starts * 9 / 10);
 }
+
+TEST_CASE(
+    "planner-ground passes the 0.8 m door on the Box2D world from every start, its goal's edge on cell "
+    "centres",
+    "[learning][planner][door]") {
+  // 0.2 m cells: the goal's left and lower edges run through cell centres, so a robot can stand in a goal
+  // cell (its centre in the goal) on the edge, outside the goal. Measured before: planner-ground commanded
+  // action 0 there and ran back and forth across the edge until the cap; and it chose its command by the
+  // direction of the velocity change alone, which on full grip overshoots every braking (39 % and 59 % of
+  // the Box2D floors' episodes reached the goal, docs/maps.md).
+  const std::vector<std::string> box2d{"physics.backend=box2d", "discretisation.cells=[31, 15]",
+                                       "goal.rect=[5.5, 2.1, 6.2, 3.0]", "learning.algorithm=planner-ground",
+                                       "experiment.episodes=1"};
+  const Outcome outcome = greedy_from_every_start(box2d);
+  INFO("reached " << outcome.reached << " of " << outcome.starts);
+  REQUIRE(outcome.starts > 300);
+  CHECK(outcome.reached == outcome.starts);
+}

@@ -49,10 +49,13 @@ class GroundPlanner final : public Agent {
   [[nodiscard]] int arrival_of(const world::Vec2& velocity) const;
   [[nodiscard]] std::vector<PathStep> path_from(const world::Observation& observation, int arrival) const;
   [[nodiscard]] double allowed_speed(const std::vector<PathStep>& path, int arrival) const;
+  [[nodiscard]] double turn_speed_limit(double cosine, double traction) const;
+  [[nodiscard]] int action_towards(const world::Vec2& heading) const;
   void plan();
 
   std::shared_ptr<const world::Layout> layout_;
   int lookahead_;
+  world::Vec2 goal_middle_ = world::Vec2::Zero();  // the mean of the goal cells' centres
   int num_actions_;
   bool momentum_;  // Box2D: velocity carries over; the grid world: it does not
   std::vector<char> usable_;
