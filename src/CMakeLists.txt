@@ -39,6 +39,7 @@ add_library(cfq
   experiment/flow_maps.cpp
   experiment/load.cpp
   experiment/request.cpp
+  experiment/spaces.cpp
   experiment/outputs.cpp
   experiment/persist.cpp
   experiment/plan.cpp

@@ -85,9 +85,11 @@ py::dict run(const std::string& path, std::optional<int> runs, std::optional<lon
              std::optional<int> threads, const std::vector<std::string>& overrides,
              std::optional<std::filesystem::path> out, bool resume, bool force, const py::object& agents,
              const std::vector<std::string>& variant_names) {
-  const std::vector<scenario::Scenario> variants =
+  const experiment::LoadedRequest loaded =
       experiment::load_request({path, overrides, variant_names, runs, episodes});
+  const std::vector<scenario::Scenario>& variants = loaded.variants;
   experiment::RunnerOptions options;
+  options.spaces = loaded.spaces;
   // Without an output directory the runs still need a place for their records: a fresh temporary folder,
   // removed afterwards, so that nothing of an earlier call is resumed.
   const bool temporary = !out;
@@ -159,10 +161,9 @@ py::tuple exact_flow(const scenario::Scenario& s) {
 // The tables a run wrote of a variant's first run (OUT/tables/VARIANT): Q over S or M, and N_TF for CFQ.
 py::dict tables(const std::filesystem::path& out, const std::string& variant) {
   const std::filesystem::path dir = out / "tables" / experiment::file_name(variant);
-  const std::vector<scenario::Scenario> loaded = experiment::load_scenarios(dir / "scenario.yaml");
-  const scenario::Scenario& s = loaded.front();
+  const Space space = experiment::load_spaces(dir / "scenario.yaml").front();
+  const scenario::Scenario& s = space.layout->scenario();
   const learning::Learner& learner = learning::learner(s.learning.algorithm);
-  const Space space(s);
   const auto& lattice = space.layout->lattice();
   const bool on_macro = learner.traits.tables_on_macro_states;
   py::dict d;

@@ -82,7 +82,7 @@ std::unique_lock<std::mutex> take_turn(std::mutex& turn) {
 class World {
  public:
   explicit World(const scenario::Scenario& s)
-      : space_(s), environment_(world::make_environment(space_.layout)) {}
+      : space_(space_of(s)), environment_(world::make_environment(space_.layout)) {}
 
   py::tuple reset(std::optional<std::uint64_t> seed) {
     const auto turn = take_turn(turn_);
@@ -133,7 +133,7 @@ class VectorWorld {
 
   VectorWorld(const scenario::Scenario& s, int count, int threads, const std::string& observation, bool copy,
               const std::string& autoreset)
-      : space_(s),
+      : space_(space_of(s)),
         environments_(space_.layout, count, threads, autoreset_of(autoreset)),
         kind_(kind_of(observation)),
         actions_(static_cast<std::size_t>(environments_.count())),

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cfq/discretisation/macro_states.hpp"
+#include "cfq/experiment/spaces.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/world/layout.hpp"
 
@@ -17,14 +18,16 @@ namespace cfq::python {
 
 namespace py = pybind11;
 
-struct Space {
-  std::shared_ptr<const world::Layout> layout;
-  std::shared_ptr<const discretisation::MacroStates> macro_states;
+using experiment::Space;
 
-  explicit Space(const scenario::Scenario& s)
-      : layout(std::make_shared<const world::Layout>(s)),
-        macro_states(learning::make_macro_states(*layout)) {}
-};
+// The spaces of a scenario object given from Python (it may have been changed since it was loaded, so the
+// front door's spaces are not its own): built once per environment.
+inline Space space_of(const scenario::Scenario& s) {
+  Space space;
+  space.layout = std::make_shared<const world::Layout>(s);
+  space.macro_states = learning::make_macro_states(*space.layout);
+  return space;
+}
 
 template <typename T>
 inline py::array_t<T> array_of(const std::vector<T>& values, std::vector<py::ssize_t> shape) {

@@ -7,6 +7,7 @@
 #include "cfq/discretisation/macro_states.hpp"
 #include "cfq/learning/compulsory_flow.hpp"
 #include "cfq/learning/learners.hpp"
+#include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "cfq/scenario/maps.hpp"
 #include "cfq/scenario/reader.hpp"
@@ -105,135 +106,174 @@ void check_learner(const Node& document) {
     (void)scenario::as_choice(*algorithm, "learning.algorithm", learning::learner_names());
 }
 
-// Checks that need the lattice: the goal, the starts and the macro-states.
-void check_against_lattice(const Scenario& s, const Node& document, const world::BackendTraits& traits) {
+std::string no_room_text(const Scenario& s) {
+  std::ostringstream radius;
+  radius << s.robot.radius;
+  return "no room for the robot's disc (robot.radius " + radius.str() + " m)";
+}
+
+[[noreturn]] void fail_empty_goal(const Scenario& s, const Node& document,
+                                  const discretisation::Lattice& lattice);
+
+// Why no cell can start an episode (world::Layout refused the scenario): the goal, else the starts, at their
+// place. Only on this error path are the lattice and free space built apart from the layout.
+[[noreturn]] void explain_no_start(const Scenario& s, const Node& document,
+                                   const world::BackendTraits& traits, const std::string& layout_error) {
   const discretisation::Lattice lattice = discretisation::Lattice::from(s);
   const discretisation::FreeSpace map_space(lattice, s.world);
-  const Node* goal_node = document.find("goal");
-  const Node& goal_where = goal_node != nullptr ? *goal_node : document;
-
   std::vector<int> goal_cells;
-  std::vector<char> in_goal(lattice.num_cells(), 0);
   for (int cell = 0; cell < lattice.num_cells(); ++cell) {
-    if (map_space.is_free(cell) && s.goal.contains(lattice.centre(cell))) {
-      goal_cells.push_back(cell);
-      in_goal[cell] = 1;
-    }
+    if (map_space.is_free(cell) && s.goal.contains(lattice.centre(cell))) goal_cells.push_back(cell);
   }
-  if (goal_cells.empty()) {
-    bool any_cell = false;
-    for (int cell = 0; cell < lattice.num_cells() && !any_cell; ++cell)
-      any_cell = s.goal.contains(lattice.centre(cell));
-    if (!any_cell)
-      fail(goal_where, "goal",
-           "the goal holds no cell centre: it lies outside the world bounds or between centres");
-    bool unknown = false;
-    for (int cell = 0; cell < lattice.num_cells() && !unknown; ++cell) {
-      const Vec2 c = lattice.centre(cell);
-      unknown = s.goal.contains(c) && s.world.raster && s.world.raster->value_at(c) == raster_unknown;
-    }
-    fail(goal_where, "goal",
-         unknown
-             ? "the goal lies in unknown space of the map (world.unknown: wall): it holds no free cell centre"
-             : "the goal lies inside walls: it holds no free cell centre");
-  }
+  if (goal_cells.empty()) fail_empty_goal(s, document, lattice);
   const std::vector<int> distance = map_space.distances_to(goal_cells);
-
-  // On Box2D the robot is a disc: a start needs room for it (world::Layout's start cells).
-  const bool disc = traits.robot_extent;
-  const auto room_for_robot = [&](const Vec2& p) {
-    return !disc || s.world.has_clearance(p, s.robot.radius);
-  };
-  std::ostringstream radius_text;
-  radius_text << s.robot.radius;
-  const std::string no_room = "no room for the robot's disc (robot.radius " + radius_text.str() + " m)";
-  if (s.start.random_free) {
-    bool any = false;
-    bool any_with_room = false;
-    for (int cell = 0; cell < lattice.num_cells() && !any_with_room; ++cell) {
-      if (distance[cell] <= 0 || in_goal[cell]) continue;
-      any = true;
-      any_with_room = room_for_robot(lattice.centre(cell));
-    }
-    const Node* start = document.find("start");
-    if (!any)
-      fail(start != nullptr ? *start : document, "start", "no free cell outside the goal reaches the goal");
-    if (!any_with_room) {
-      const Node* robot = document.find("robot");
-      const Node* radius = robot != nullptr ? robot->find("radius") : nullptr;
-      fail(radius != nullptr ? *radius : document, "robot.radius",
-           no_room + " at any free cell that reaches the goal: the world is too narrow for it");
-    }
-  } else {
-    const Node* points = document.find("start") ? document.find("start")->find("points") : nullptr;
-    for (std::size_t i = 0; i < s.start.points.size(); ++i) {
-      // Points from an ascii map's S cells are reported at the map.
-      const Node* world = document.find("world");
-      const Node* ascii_node = world != nullptr ? world->find("ascii") : nullptr;
-      const Node& where = points != nullptr && i < points->items.size() ? points->items[i]
-                          : ascii_node != nullptr                       ? *ascii_node
-                                                                        : document;
-      const std::string path = "start.points[" + std::to_string(i) + "]";
-      const int cell = lattice.cell_of(s.start.points[i]);
-      if (cell < 0) fail(where, path, "the start point is outside the world bounds");
-      if (!map_space.is_free(cell)) fail(where, path, "the start point is inside a wall");
-      if (in_goal[cell]) fail(where, path, "the start point is inside the goal");
-      if (distance[cell] < 0) fail(where, path, "the goal cannot be reached from this start point");
-      if (!room_for_robot(s.start.points[i])) fail(where, path, no_room + " at this start point");
-    }
+  bool any = false;
+  for (int cell = 0; cell < lattice.num_cells() && !any; ++cell) {
+    any = distance[cell] > 0 && !s.goal.contains(lattice.centre(cell));
   }
-
-  if (s.learning.flow.source == FlowSource::file) {
-    const std::string problem =
-        learning::CompulsoryFlow::header_problem(s.learning.flow.file, lattice, map_space.digest());
-    if (!problem.empty())
-      fail(*document.find("learning")->find("flow")->find("file"), "learning.flow.file", problem);
+  const Node* start = document.find("start");
+  if (!any)
+    fail(start != nullptr ? *start : document, "start", "no free cell outside the goal reaches the goal");
+  if (traits.robot_extent) {
+    const Node* robot = document.find("robot");
+    const Node* radius = robot != nullptr ? robot->find("radius") : nullptr;
+    fail(radius != nullptr ? *radius : document, "robot.radius",
+         no_room_text(s) + " at any free cell that reaches the goal: the world is too narrow for it");
   }
+  fail(start != nullptr ? *start : document, "start", layout_error);
+}
 
-  // Macro-states partition the task's space, as world::Layout has it.
-  const discretisation::FreeSpace free_space = map_space.reachable_from(goal_cells);
-  const Node* macro_node = document.find("macro_states");
-  if (s.macro_states.kind == MacroKind::automatic && !s.macro_states.auto_target_from_run &&
-      s.macro_states.auto_target > free_space.free_count()) {
-    const Node* target = macro_node->find("auto")->find("target");
-    fail(target != nullptr ? *target : *macro_node->find("auto"), "macro_states.auto.target",
-         "must not exceed the " + std::to_string(free_space.free_count()) +
-             " free cells that reach the goal, got " + std::to_string(s.macro_states.auto_target));
+// The goal holds no free cell centre: outside the bounds or between centres, in unknown space, or in walls.
+[[noreturn]] void fail_empty_goal(const Scenario& s, const Node& document,
+                                  const discretisation::Lattice& lattice) {
+  const Node* goal_node = document.find("goal");
+  const Node& where = goal_node != nullptr ? *goal_node : document;
+  bool any_cell = false;
+  bool unknown = false;
+  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
+    const Vec2 c = lattice.centre(cell);
+    if (!s.goal.contains(c)) continue;
+    any_cell = true;
+    unknown = unknown || (s.world.raster && s.world.raster->value_at(c) == raster_unknown);
   }
-  try {
-    (void)discretisation::MacroStates::build(lattice, free_space, s.macro_states, goal_cells);
-  } catch (const discretisation::PartitionError& e) {
-    const Node& where =
-        macro_node != nullptr && !macro_node->entries.empty() ? macro_node->entries.front().value : document;
-    const std::string key = macro_node != nullptr && !macro_node->entries.empty()
-                                ? "macro_states." + macro_node->entries.front().key
-                                : "macro_states";
-    fail(where, key, e.what());
+  if (!any_cell)
+    fail(where, "goal", "the goal holds no cell centre: it lies outside the world bounds or between centres");
+  fail(where, "goal",
+       unknown
+           ? "the goal lies in unknown space of the map (world.unknown: wall): it holds no free cell centre"
+           : "the goal lies inside walls: it holds no free cell centre");
+}
+
+// Each start point, at its place in the file (an ascii map's S cells at the map).
+void check_start_points(const Scenario& s, const Node& document, const world::Layout& layout) {
+  const discretisation::Lattice& lattice = layout.lattice();
+  const Node* points = document.find("start") ? document.find("start")->find("points") : nullptr;
+  const Node* world = document.find("world");
+  const Node* ascii_node = world != nullptr ? world->find("ascii") : nullptr;
+  for (std::size_t i = 0; i < s.start.points.size(); ++i) {
+    const Node& where = points != nullptr && i < points->items.size() ? points->items[i]
+                        : ascii_node != nullptr                       ? *ascii_node
+                                                                      : document;
+    const std::string path = "start.points[" + std::to_string(i) + "]";
+    const int cell = lattice.cell_of(s.start.points[i]);
+    if (cell < 0) fail(where, path, "the start point is outside the world bounds");
+    const bool reaches = layout.free_space().is_free(cell);
+    if (!reaches && !layout.is_cut_off(cell)) fail(where, path, "the start point is inside a wall");
+    if (layout.is_goal_cell(cell)) fail(where, path, "the start point is inside the goal");
+    if (!reaches) fail(where, path, "the goal cannot be reached from this start point");
+    if (layout.backend().traits.robot_extent && !s.world.has_clearance(s.start.points[i], s.robot.radius))
+      fail(where, path, no_room_text(s) + " at this start point");
   }
 }
 
-}  // namespace
+// The macro-states of the task's space, as the runner uses them; a partition that cannot be made is refused
+// at macro_states' first key.
+std::shared_ptr<const discretisation::MacroStates> checked_macro_states(const Scenario& s,
+                                                                        const Node& document,
+                                                                        const world::Layout& layout) {
+  const Node* macro_node = document.find("macro_states");
+  const int free_cells = layout.free_space().free_count();
+  if (s.macro_states.kind == MacroKind::automatic && !s.macro_states.auto_target_from_run &&
+      s.macro_states.auto_target > free_cells) {
+    const Node* target = macro_node->find("auto")->find("target");
+    fail(target != nullptr ? *target : *macro_node->find("auto"), "macro_states.auto.target",
+         "must not exceed the " + std::to_string(free_cells) + " free cells that reach the goal, got " +
+             std::to_string(s.macro_states.auto_target));
+  }
+  try {
+    return learning::make_macro_states(layout);
+  } catch (const discretisation::PartitionError& e) {
+    const bool keyed = macro_node != nullptr && !macro_node->entries.empty();
+    fail(keyed ? macro_node->entries.front().value : document,
+         keyed ? "macro_states." + macro_node->entries.front().key : "macro_states", e.what());
+  }
+}
 
-Scenario load_scenario(const Node& document, const world::BackendRegistry& backends) {
+// The checks that need the spaces, made on the spaces the runner will use: the goal, the starts, a flow file
+// and the macro-states.
+Space checked_space(const Scenario& s, const Node& document, const world::BackendRegistry& backends,
+                    const world::Backend& backend) {
+  std::shared_ptr<const world::Layout> layout;
+  try {
+    layout = std::make_shared<const world::Layout>(s, backends);
+  } catch (const std::invalid_argument& e) {
+    explain_no_start(s, document, backend.traits, e.what());
+  }
+  if (layout->goal_cells().empty()) fail_empty_goal(s, document, layout->lattice());
+  if (!s.start.random_free) check_start_points(s, document, *layout);
+  if (s.learning.flow.source == FlowSource::file) {
+    const std::string problem = learning::CompulsoryFlow::header_problem(
+        s.learning.flow.file, layout->lattice(), layout->map_digest());
+    if (!problem.empty())
+      fail(*document.find("learning")->find("flow")->find("file"), "learning.flow.file", problem);
+  }
+  Space space;
+  space.macro_states = checked_macro_states(s, document, *layout);
+  space.layout = std::move(layout);
+  return space;
+}
+
+Scenario checked_scenario(const Node& document, const world::BackendRegistry& backends, Space& space) {
   check_learner(document);
   Scenario s = scenario::parse_scenario(document);
   const world::Backend& backend = checked_backend(document, s, backends);
   check_headings(document, s, backend);
   check_decision_length(document, s, backend.traits);
   check_wall_boxes(document, s, backend.traits);
-  check_against_lattice(s, document, backend.traits);
+  space = checked_space(s, document, backends, backend);
+  return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const Node& document, const world::BackendRegistry& backends, Spaces* spaces) {
+  Space space;
+  Scenario s = checked_scenario(document, backends, space);
+  if (spaces != nullptr) spaces->keep(s, std::move(space));
   return s;
 }
 
 std::vector<Scenario> load_scenarios(const std::filesystem::path& file,
                                      const std::vector<std::string>& overrides,
-                                     const world::BackendRegistry& backends) {
+                                     const world::BackendRegistry& backends, Spaces* spaces) {
   std::vector<Scenario> scenarios;
   for (scenario::VariantDocument& v : scenario::variant_documents(file, overrides)) {
-    scenarios.push_back(load_scenario(v.document, backends));
+    Space space;
+    scenarios.push_back(checked_scenario(v.document, backends, space));
     scenarios.back().sweep = std::move(v.sweep);
+    // Kept under the scenario as returned, its sweep point included; dropped at once when not asked for.
+    if (spaces != nullptr) spaces->keep(scenarios.back(), std::move(space));
   }
   return scenarios;
+}
+
+std::vector<Space> load_spaces(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                               const world::BackendRegistry& backends) {
+  Spaces spaces;
+  std::vector<Space> ordered;
+  for (const Scenario& s : load_scenarios(file, overrides, backends, &spaces))
+    ordered.push_back(*spaces.find(s));
+  return ordered;
 }
 
 }  // namespace cfq::experiment

@@ -30,12 +30,18 @@ int resolved_threads(const std::vector<scenario::Scenario>& variants, const Runn
   return std::min(threads, scenario::max_threads);  // the scenario key's cap holds for every caller
 }
 
-// The variant's space: its layout and macro-states (cheap; built for every variant before anything is
-// written).
-VariantSpace prepare_space(const scenario::Scenario& variant) {
+// The variant's space: its layout and macro-states, as the front door built them, else built here (for every
+// variant before anything is written).
+VariantSpace prepare_space(const scenario::Scenario& variant, const RunnerOptions& options) {
   VariantSpace space;
   space.learner = &learning::learner(variant.learning.algorithm);
-  space.layout = std::make_shared<const world::Layout>(variant);
+  if (const Space* built = options.spaces ? options.spaces->find(variant) : nullptr) {
+    space.layout = built->layout;
+    space.macro_states = built->macro_states;
+    return space;
+  }
+  space.layout = std::make_shared<const world::Layout>(
+      variant, options.backends != nullptr ? *options.backends : world::builtin_backends());
   space.macro_states = learning::make_macro_states(*space.layout);
   return space;
 }
@@ -233,7 +239,7 @@ Plan plan_experiment(const std::vector<scenario::Scenario>& variants, const Runn
           ": learning.algorithm python names a Python agent; run it with cfq.run(..., "
           "agent=YourAgent) from Python (docs/python.md)");  // refused before any space is built
     }
-    plan.spaces.push_back(prepare_space(variant));
+    plan.spaces.push_back(prepare_space(variant, options));
     check_macro_constraints(variant, plan.spaces.back(), options.strict, warn);
   }
   // A final window longer than the run is the whole run: said once, not left for the user to find.

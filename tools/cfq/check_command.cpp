@@ -37,10 +37,10 @@ struct VariantCheck {
   [[nodiscard]] bool holds() const { return report.all_hold() && (!sample || sample->violations == 0); }
 };
 
-VariantCheck check_variant(scenario::Scenario s, long long sample) {
+VariantCheck check_variant(const experiment::Space& space, long long sample) {
   VariantCheck check;
-  check.layout = std::make_shared<const world::Layout>(std::move(s));
-  check.macro_states = learning::make_macro_states(*check.layout);
+  check.layout = space.layout;
+  check.macro_states = space.macro_states;
   check.report = discretisation::check_constraints(check.layout->lattice(), check.layout->free_space(),
                                                    *check.macro_states);
   if (sample > 0) {
@@ -147,9 +147,9 @@ int run(const CheckOptions& options) {
   std::map<std::string, std::string> s_seen;  // text -> the first variant that printed it
   std::map<std::string, std::string> m_seen;
   bool first = true;
-  for (scenario::Scenario& s :
-       experiment::load_scenarios(options.scenario.file, options.scenario.overrides)) {
-    const VariantCheck check = check_variant(std::move(s), options.sample);
+  for (const experiment::Space& space :
+       experiment::load_spaces(options.scenario.file, options.scenario.overrides)) {
+    const VariantCheck check = check_variant(space, options.sample);
     all_hold = all_hold && check.holds();
     if (options.json) {
       std::cout << to_json(check).dump() << "\n";

@@ -115,7 +115,8 @@ std::optional<FileRun> run_file(const std::string& file, const std::filesystem::
   if (options.no_plots) request.overrides.push_back("output.plots=false");
   if (options.runs > 0) request.runs = options.runs;
   if (options.episodes > 0) request.episodes = options.episodes;
-  const std::vector<scenario::Scenario> variants = experiment::load_request(request);
+  const experiment::LoadedRequest loaded = experiment::load_request(request);
+  const std::vector<scenario::Scenario>& variants = loaded.variants;
 
   FileRun run;
   run.name = variants.front().name;
@@ -124,6 +125,7 @@ std::optional<FileRun> run_file(const std::string& file, const std::filesystem::
   run.plots = variants.front().output.plots;
   experiment::RunnerOptions runner;
   runner.out = run.out;
+  runner.spaces = loaded.spaces;
   runner.threads = options.threads;
   runner.resume = options.resume;
   runner.force = options.force;

@@ -20,9 +20,8 @@ struct FlowOptions {
 };
 
 int run(const FlowOptions& options) {
-  std::vector<scenario::Scenario> scenarios =
-      experiment::load_scenarios(options.scenario.file, options.scenario.overrides);
-  const auto layout = std::make_shared<const world::Layout>(std::move(scenarios.front()));
+  const auto layout =
+      experiment::load_spaces(options.scenario.file, options.scenario.overrides).front().layout;
   core::Random random(core::derive_seed(layout->scenario().seed, "flow", 0));
   const learning::CompulsoryFlow flow = learning::make_flow(layout, random);
   experiment::write_flow_maps(flow, *layout, options.out);

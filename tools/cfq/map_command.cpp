@@ -68,10 +68,10 @@ void print_score(const discretisation::SegmentationScore& score, int macro_state
 
 int run(const MapOptions& options) {
   std::vector<std::string> plot_arguments{"--map"};
-  for (scenario::Scenario& s :
-       experiment::load_scenarios(options.scenario.file, options.scenario.overrides)) {
-    const auto layout = std::make_shared<const world::Layout>(std::move(s));
-    const auto macro_states = learning::make_macro_states(*layout);
+  for (const experiment::Space& space :
+       experiment::load_spaces(options.scenario.file, options.scenario.overrides)) {
+    const auto& layout = space.layout;
+    const auto& macro_states = space.macro_states;
     const std::filesystem::path dir =
         std::filesystem::path(options.out) / experiment::file_name(layout->scenario().variant);
     std::filesystem::create_directories(dir);

@@ -7,6 +7,7 @@
 
 #include "cfq/experiment/load.hpp"
 #include "cfq/experiment/recording_environment.hpp"
+#include "cfq/experiment/request.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
@@ -26,13 +27,13 @@ struct SimulateOptions {
   std::string trace = "trace.csv";
 };
 
-scenario::Scenario chosen_variant(const SimulateOptions& options) {
+// The chosen variant's space, as the front door built it.
+experiment::Space chosen_space(const SimulateOptions& options) {
   std::vector<std::string> names;
   if (!options.variant.empty()) names.push_back(options.variant);
-  return scenario::select_variants(
-             experiment::load_scenarios(options.scenario.file, options.scenario.overrides), names,
-             options.scenario.file)
-      .front();
+  const experiment::LoadedRequest loaded = experiment::load_request(
+      {options.scenario.file, options.scenario.overrides, names, std::nullopt, std::nullopt});
+  return *loaded.spaces->find(loaded.variants.front());
 }
 
 // Episodes of a fixed rule: random or constant:A.
@@ -85,8 +86,9 @@ void run_learnt(experiment::RecordingEnvironment& environment,
 }
 
 int run(const SimulateOptions& options) {
-  const auto layout = std::make_shared<const world::Layout>(chosen_variant(options));
-  const auto macro_states = learning::make_macro_states(*layout);
+  const experiment::Space space = chosen_space(options);
+  const auto& layout = space.layout;
+  const auto& macro_states = space.macro_states;
   experiment::RecordingEnvironment environment(world::make_environment(layout));
   core::Random random(core::derive_seed(layout->scenario().seed, "simulate", 0));
   if (std::filesystem::is_directory(options.policy)) {

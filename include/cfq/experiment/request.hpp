@@ -4,11 +4,14 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cfq/experiment/spaces.hpp"
 #include "cfq/scenario/config.hpp"
+#include "cfq/world/backends.hpp"
 
 namespace cfq::experiment {
 
@@ -20,10 +23,17 @@ struct Request {
   std::optional<long long> episodes;   // experiment.episodes, after the overrides
 };
 
+// The variants to run and the spaces the front door built for them, to hand on in RunnerOptions::spaces.
+struct LoadedRequest {
+  std::vector<scenario::Scenario> variants;
+  std::shared_ptr<const Spaces> spaces;
+};
+
 // The request's variants: the file through the front door (experiment::load_scenarios) with the overrides,
-// then runs and episodes, then chosen by name (scenario::select_variants). Throws ScenarioError or
-// std::invalid_argument with the located message.
-[[nodiscard]] std::vector<scenario::Scenario> load_request(const Request& request);
+// then runs and episodes, then chosen by name (scenario::select_variants), with the spaces of those chosen.
+// Throws ScenarioError or std::invalid_argument with the located message.
+[[nodiscard]] LoadedRequest load_request(const Request& request,
+                                         const world::BackendRegistry& backends = world::builtin_backends());
 
 // Where a run's outputs go unless a folder is given: the first variant's output.dir.
 [[nodiscard]] std::filesystem::path default_output(const std::vector<scenario::Scenario>& variants);

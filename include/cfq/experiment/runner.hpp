@@ -13,6 +13,7 @@
 
 #include "cfq/core/folder_lock.hpp"
 #include "cfq/experiment/run_record.hpp"
+#include "cfq/experiment/spaces.hpp"
 #include "cfq/learning/learner.hpp"
 #include "cfq/scenario/config.hpp"
 
@@ -49,6 +50,12 @@ struct RunnerOptions {
   // class through cfq.run(agent=...); called from the runner's threads. Without it such a variant is refused
   // before any work.
   std::function<std::unique_ptr<learning::Agent>(const learning::AgentContext&, int run)> external_agent;
+  // The spaces the front door built for these variants (experiment::load_request): taken, not built again.
+  // A variant without one (a scenario changed after loading) gets its own.
+  std::shared_ptr<const Spaces> spaces;
+  // The backends a variant's space is built with when it has none; null: world::builtin_backends(). Must
+  // outlive the run.
+  const world::BackendRegistry* backends = nullptr;
 };
 
 struct VariantResult {
