@@ -17,6 +17,10 @@ add_executable(cfq_tests
   experiment/flow_maps_test.cpp
   experiment/outputs_test.cpp
   experiment/request_test.cpp
+  experiment/plan_test.cpp
+  experiment/execute_test.cpp
+  experiment/persist_test.cpp
+  experiment/load_test.cpp
   experiment/scenario_map_test.cpp
   experiment/run_record_test.cpp
   experiment/runner_test.cpp

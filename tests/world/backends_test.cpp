@@ -6,6 +6,8 @@
 #include <catch2/catch.hpp>
 
 #include "cfq/experiment/load.hpp"
+#include "cfq/experiment/request.hpp"
+#include "cfq/experiment/runner.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/world/grid_world.hpp"
 #include "support/temp_dir.hpp"
@@ -93,4 +95,38 @@ TEST_CASE(
   for (int e = 0; e < 60; ++e) last = agent->learn_episode(*environment, random, e).steps;
   CHECK(last < 200);                                              // reached the goal before the cap
   CHECK(agent->greedy_episode(*environment, random).steps <= 6);  // the shortest way: 2 diagonal moves
+}
+
+TEST_CASE("the runner runs a backend of one's own: through the front door's spaces, or building its own",
+          "[world][backends][experiment]") {
+  test::TempDir dir;
+  const auto file = dir.write("room.yaml", room);
+  const world::BackendRegistry backends = world::builtin_backends().with(mirror);
+  const experiment::LoadedRequest loaded = experiment::load_request(
+      {file, {"experiment.runs=2", "experiment.block=10", "experiment.final_window=10"}, {}, {}, 60},
+      backends);
+  experiment::RunnerOptions options;
+  options.out = dir.path() / "spaces";
+  options.threads = 1;
+  options.spaces = loaded.spaces;
+  const experiment::ExperimentResult result = experiment::run_experiment(loaded.variants, options);
+  REQUIRE(result.complete);
+  REQUIRE(result.variants.front().runs.size() == 2);
+  // Learnt: the last ten episodes all reach the goal, faster than the first ten.
+  const experiment::RunRecord& first = result.variants.front().runs[0];
+  CHECK(first.final_window.reached_goal == 1.0);
+  CHECK(first.final_window.steps < first.blocks.front().means.steps);
+
+  // Without the spaces the runner builds the layout itself, with the registry it is given (the built-in
+  // one does not know the mirror backend).
+  options.spaces = nullptr;
+  options.out = dir.path() / "builtin";
+  CHECK_THROWS_WITH(experiment::run_experiment(loaded.variants, options),
+                    Catch::Contains("unknown backend 'mirror'"));
+  options.backends = &backends;
+  options.out = dir.path() / "own";
+  const experiment::ExperimentResult own = experiment::run_experiment(loaded.variants, options);
+  REQUIRE(own.complete);
+  CHECK(own.variants.front().runs[0].final_window.steps ==
+        result.variants.front().runs[0].final_window.steps);
 }

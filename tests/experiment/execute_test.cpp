@@ -1,0 +1,84 @@
+// experiment/execute: jobs over threads or split between callers (as MPI ranks split them), and the result
+// assembled from their outcomes.
+#include "cfq/experiment/execute.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "cfq/experiment/load.hpp"
+#include "cfq/experiment/run_record.hpp"
+#include "support/temp_dir.hpp"
+
+using namespace cfq;
+
+namespace {
+
+const char* const room = R"(name: room
+world: {bounds: [0, 0, 4, 4]}
+goal: {rect: [3, 3, 4, 4]}
+physics: {backend: grid}
+discretisation: {cells: [8, 8]}
+macro_states: {uniform: [2, 2]}
+experiment: {runs: 4, episodes: 30, block: 10, final_window: 10, max_steps: 300}
+variants:
+  - {name: cfq, learning: {algorithm: cfq}}
+  - {name: coarse-q, learning: {algorithm: coarse-q}}
+)";
+
+std::vector<std::string> records(const experiment::ExperimentResult& result) {
+  std::vector<std::string> texts;
+  for (const auto& v : result.variants) {
+    for (std::size_t r = 0; r < v.runs.size(); ++r)
+      texts.push_back(experiment::record_text(v.runs[r], 0, static_cast<int>(r)));
+  }
+  return texts;
+}
+
+}  // namespace
+
+TEST_CASE("jobs split between two callers give the records of one caller on two threads, byte for byte",
+          "[experiment][execute]") {
+  test::TempDir dir;
+  const auto variants = experiment::load_scenarios(dir.write("room.yaml", room));
+
+  experiment::RunnerOptions together;
+  together.out = dir.path() / "together";
+  together.threads = 2;
+  experiment::Plan plan = experiment::plan_experiment(variants, together);
+  const auto all = experiment::execute_jobs(plan, together, [](std::size_t) { return true; });
+  REQUIRE(all.size() == 8);
+  for (const auto& outcome : all) CHECK(outcome.done);
+  const experiment::ExperimentResult one = experiment::assemble(std::move(plan), all, 0.0);
+  CHECK(one.complete);
+
+  experiment::RunnerOptions split;
+  split.out = dir.path() / "split";
+  split.threads = 1;
+  experiment::Plan halves = experiment::plan_experiment(variants, split);
+  const auto even = experiment::execute_jobs(halves, split, [](std::size_t job) { return job % 2 == 0; });
+  const auto odd = experiment::execute_jobs(halves, split, [](std::size_t job) { return job % 2 == 1; });
+  // Half the outcomes alone leave the result incomplete.
+  CHECK_FALSE(experiment::assemble(halves, even, 0.0).complete);
+  std::vector<experiment::JobOutcome> both(even.size());
+  for (std::size_t j = 0; j < both.size(); ++j) both[j] = even[j].done ? even[j] : odd[j];
+  const experiment::ExperimentResult two = experiment::assemble(std::move(halves), both, 0.0);
+  REQUIRE(two.complete);
+  CHECK(records(two) == records(one));
+  // Every run learnt something: the final window of each run is shorter than its first block.
+  for (const auto& v : two.variants) {
+    for (const auto& run : v.runs) CHECK(run.final_window.steps < run.blocks.front().means.steps);
+  }
+}
+
+TEST_CASE("a stop before the jobs leaves them undone and the result incomplete", "[experiment][execute]") {
+  test::TempDir dir;
+  const auto variants = experiment::load_scenarios(dir.write("room.yaml", room));
+  const std::atomic<bool> stop{true};
+  experiment::RunnerOptions options;
+  options.out = dir.path() / "out";
+  options.threads = 1;
+  options.stop = &stop;
+  experiment::Plan plan = experiment::plan_experiment(variants, options);
+  const auto outcomes = experiment::execute_jobs(plan, options, [](std::size_t) { return true; });
+  for (const auto& outcome : outcomes) CHECK_FALSE(outcome.done);
+  CHECK_FALSE(experiment::assemble(std::move(plan), outcomes, 0.0).complete);
+}
