@@ -5,10 +5,11 @@
 // cost_rate and entry_cost, and never a reset_to_start patch. Its plan is over (cell, direction of arrival),
 // so a sharp turn on oil is dearer than on dry ground. It tracks the plan with the physics in mind: it aims a
 // few cells ahead, limits its speed so that it can brake to each coming turn's safe speed on the ground under
-// it (sqrt(v_turn^2 + 2 mu g d), v_turn = v max(0, cos theta)), and picks the command whose pull on the
-// velocity (traction acts along command - velocity) best matches the wanted change, so that it brakes by
-// commanding against its motion. It learns nothing. On the grid world (no momentum) it is the cheapest path
-// over patch costs.
+// it (sqrt(v_turn^2 + 2 mu g d); v_turn the speed at which the turn is made within one lattice step at
+// traction mu g, never below v cos theta), and takes the command whose velocity after one lattice step,
+// pulled towards the command at mu g at most, comes nearest the wanted one, so that it brakes by commanding
+// against its motion without overshooting. It learns nothing. On the grid world (no momentum) it is the
+// cheapest path over patch costs.
 #pragma once
 
 #include <memory>
