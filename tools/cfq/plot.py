@@ -35,6 +35,7 @@ import results  # noqa: E402
 plt = results.pyplot("plot.py")
 import matplotlib  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
+import numpy as np  # noqa: E402
 
 # Macro-state colours: cfq gives each macro-state a colour index that no neighbouring macro-state shares
 # (experiment/scenario_map.hpp); the index picks from this palette (tab20's distinct light and dark tones, then
@@ -123,42 +124,20 @@ def plot_curves(out, summary, written, figure="curves", pattern=None):
     save(fig, os.path.join(out, "figures", f"{figure}.png"), written)
 
 
-def cell_grid(rows, key, cols_count, rows_count, default=math.nan):
-    grid = [[default] * cols_count for _ in range(rows_count)]
-    for r in rows:
-        grid[rows_count - 1 - int(r["row"])][int(r["col"])] = float(r[key])
-    return grid
-
-
-def extent_of(rows):
-    xs = [float(r["x"]) for r in rows]
-    ys = [float(r["y"]) for r in rows]
-    cols_count = max(int(r["col"]) for r in rows) + 1
-    rows_count = max(int(r["row"]) for r in rows) + 1
-    dx = (max(xs) - min(xs)) / max(cols_count - 1, 1)
-    dy = (max(ys) - min(ys)) / max(rows_count - 1, 1)
-    return [min(xs) - dx / 2, max(xs) + dx / 2, min(ys) - dy / 2, max(ys) + dy / 2], cols_count, rows_count
-
-
-def draw_floor(ax, rows, extent, cols_count, rows_count):
+def draw_floor(ax, m):
     """Walls black, patches tinted, the goal green."""
-    layer = [[0.0] * cols_count for _ in range(rows_count)]
-    for r in rows:
-        i, j = rows_count - 1 - int(r["row"]), int(r["col"])
-        if r["free"] == "0":
-            layer[i][j] = 3.0
-        elif r["goal"] == "1":
-            layer[i][j] = 2.0
-        elif int(r["patch"]) >= 0:
-            layer[i][j] = 1.0
+    layer = np.zeros(m.cols * m.rows)
+    layer[m.patch >= 0] = 1.0
+    layer[m.goal == 1] = 2.0
+    layer[m.free == 0] = 3.0
     cmap = ListedColormap(["white", "#f3d9a4", "#8fd18f", "black"])
-    ax.imshow(layer, extent=extent, cmap=cmap, vmin=0, vmax=3, interpolation="nearest", origin="upper")
+    ax.imshow(m.image(layer), extent=m.extent, cmap=cmap, vmin=0, vmax=3, interpolation="nearest", origin="upper")
 
 
-def patch_label(rows):
+def patch_label(m):
     """The legend's entry for the ground patches, by name."""
-    names = sorted({r.get("patch_name") or f"patch {r['patch']}" for r in rows if int(r["patch"]) >= 0})
-    return "ground patch: " + ", ".join(names)
+    present = np.unique(m.patch[m.patch >= 0])
+    return "ground patch: " + ", ".join(sorted(m.patch_names[p] for p in present))
 
 
 def paper_figure(scenario, number):
@@ -196,14 +175,13 @@ def draw_flow(flow_dir, name, path, written, scenario=""):
     save(fig, path, written)
 
 
-def macro_image(rows, cols_count, rows_count, is_free):
+def macro_image(m, free):
     """An RGB image of the macro-states over the free cells, black elsewhere, in cfq's neighbour-distinct colours."""
-    image = [[(0.0, 0.0, 0.0)] * cols_count for _ in range(rows_count)]
-    for r in rows:
-        if not is_free(r) or int(r["colour"]) < 0:
-            continue
-        image[rows_count - 1 - int(r["row"])][int(r["col"])] = palette_colour(int(r["colour"]))
-    return image
+    image = np.zeros((m.cols * m.rows, 3))
+    shown = free & (m.colour >= 0)
+    for colour in np.unique(m.colour[shown]):
+        image[shown & (m.colour == colour)] = palette_colour(int(colour))
+    return m.image(image)
 
 
 def figure_size(extent, width=7.0):
@@ -211,12 +189,10 @@ def figure_size(extent, width=7.0):
     return (width, max(2.5, min(12.0, width * aspect + 0.8)))
 
 
-def plot_macro(out, name, rows, written, scenario=""):
-    extent, cols_count, rows_count = extent_of(rows)
-    fig, ax = plt.subplots(figsize=figure_size(extent, 6))
-    ax.imshow(macro_image(rows, cols_count, rows_count, lambda r: r["free"] == "1"), extent=extent,
-              interpolation="nearest", origin="upper")
-    count = len({r["macro_state"] for r in rows if r["macro_state"] != "-1"})
+def plot_macro(out, name, m, written, scenario=""):
+    fig, ax = plt.subplots(figsize=figure_size(m.extent, 6))
+    ax.imshow(macro_image(m, m.free == 1), extent=m.extent, interpolation="nearest", origin="upper")
+    count = len(np.unique(m.macro_state[m.macro_state >= 0]))
     ax.set_title(f"{name}: {count} macro-states" + paper_figure(scenario, 8))
     save(fig, os.path.join(out, "figures", f"macro-{name}.png"), written)
 
@@ -224,64 +200,48 @@ def plot_macro(out, name, rows, written, scenario=""):
 def plot_scenario_map(dir_, written):
     """cfq map: the scenario as cfq sees it, and its macro-states."""
     from matplotlib.patches import Patch
-    rows = results.read_rows(os.path.join(dir_, "cells.csv"))
-    extent, cols_count, rows_count = extent_of(rows)
+    m = results.MapColumns(os.path.join(dir_, "cells.csv"))
     name = os.path.basename(os.path.normpath(dir_))
     kinds = {"wall": (0.1, 0.1, 0.1), "unknown": (0.55, 0.55, 0.6), "cut_off": (0.93, 0.6, 0.6)}
     patch_colours = [(0.98, 0.85, 0.55), (0.6, 0.8, 0.95), (0.8, 0.7, 0.95), (0.95, 0.7, 0.8)]
-    image = [[(1.0, 1.0, 1.0)] * cols_count for _ in range(rows_count)]
-    patches = sorted({int(r["patch"]) for r in rows if int(r["patch"]) >= 0})
-    for r in rows:
-        i, j = rows_count - 1 - int(r["row"]), int(r["col"])
-        if r["kind"] in kinds:
-            colour = kinds[r["kind"]]
-        elif r["goal"] == "1":
-            colour = (0.2, 0.7, 0.3)
-        elif int(r["patch"]) >= 0:
-            colour = patch_colours[int(r["patch"]) % len(patch_colours)]
-        elif r["start"] == "0":
-            colour = (0.85, 0.85, 0.85)
-        else:
-            colour = (1.0, 1.0, 1.0)
-        image[i][j] = colour
-    fig, ax = plt.subplots(figsize=figure_size(extent))
-    ax.imshow(image, extent=extent, interpolation="nearest", origin="upper")
+    # The first rule that holds colours a cell: its kind, the goal, a patch, free but no start, free.
+    image = np.ones((m.cols * m.rows, 3))
+    image[m.start == 0] = (0.85, 0.85, 0.85)
+    patches = [int(p) for p in np.unique(m.patch[m.patch >= 0])]
+    for p in patches:
+        image[m.patch == p] = patch_colours[p % len(patch_colours)]
+    image[m.goal == 1] = (0.2, 0.7, 0.3)
+    for kind, colour in kinds.items():
+        image[m.kind == results.MapColumns.KINDS.index(kind)] = colour
+    fig, ax = plt.subplots(figsize=figure_size(m.extent))
+    ax.imshow(m.image(image), extent=m.extent, interpolation="nearest", origin="upper")
     legend = [Patch(facecolor=kinds["wall"], label="wall"), Patch(facecolor=kinds["unknown"], label="unknown space"),
               Patch(facecolor=kinds["cut_off"], label="cut off from the goal"),
               Patch(facecolor=(0.2, 0.7, 0.3), label="goal"),
               Patch(facecolor=(1, 1, 1), edgecolor="black", label="free, can start"),
               Patch(facecolor=(0.85, 0.85, 0.85), label="free, cannot start")]
-    names = {int(r["patch"]): r.get("patch_name") or f"patch {r['patch']}" for r in rows if int(r["patch"]) >= 0}
-    legend += [Patch(facecolor=patch_colours[p % len(patch_colours)], label=names[p]) for p in patches]
+    legend += [Patch(facecolor=patch_colours[p % len(patch_colours)], label=m.patch_names[p]) for p in patches]
     ax.legend(handles=legend, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
-    free = sum(1 for r in rows if r["kind"] == "free")
-    ax.set_title(f"{name}: {cols_count} x {rows_count} cells, {free} free")
+    free = m.kind == 0
+    ax.set_title(f"{name}: {m.cols} x {m.rows} cells, {int(free.sum())} free")
     save(fig, os.path.join(dir_, "scenario.png"), written)
-    fig, ax = plt.subplots(figsize=figure_size(extent))
-    ax.imshow(macro_image(rows, cols_count, rows_count, lambda r: r["kind"] == "free"), extent=extent,
-              interpolation="nearest", origin="upper")
-    count = len({r["macro_state"] for r in rows if r["macro_state"] != "-1" and r["kind"] == "free"})
+    fig, ax = plt.subplots(figsize=figure_size(m.extent))
+    ax.imshow(macro_image(m, free), extent=m.extent, interpolation="nearest", origin="upper")
+    count = len(np.unique(m.macro_state[(m.macro_state >= 0) & free]))
     ax.set_title(f"{name}: {count} macro-states, neighbours in distinct colours")
     save(fig, os.path.join(dir_, "macro-states.png"), written)
 
 
-def plot_policy(out, name, rows, written):
-    extent, cols_count, rows_count = extent_of(rows)
+def plot_policy(out, name, m, written):
+    extent = m.extent
     fig, ax = plt.subplots(figsize=(7, 7))
-    draw_floor(ax, rows, extent, cols_count, rows_count)
-    actions = max(int(r["greedy_action"]) for r in rows) + 1
-    directions = DIRECTIONS[8 if actions > 6 else (6 if actions > 4 else 4)]
-    stride = max(1, cols_count // 25)
-    xs, ys, us, vs = [], [], [], []
-    for r in rows:
-        a = int(r["greedy_action"])
-        if a < 0 or r["free"] == "0" or int(r["col"]) % stride or int(r["row"]) % stride:
-            continue
-        xs.append(float(r["x"]))
-        ys.append(float(r["y"]))
-        us.append(directions[a][0])
-        vs.append(directions[a][1])
-    ax.quiver(xs, ys, us, vs, color="#1f4e9c", scale=45, width=0.002)
+    draw_floor(ax, m)
+    actions = int(m.greedy_action.max()) + 1
+    directions = np.array(DIRECTIONS[8 if actions > 6 else (6 if actions > 4 else 4)], dtype=float)
+    stride = max(1, m.cols // 25)
+    shown = (m.greedy_action >= 0) & (m.free == 1) & (m.col % stride == 0) & (m.row % stride == 0)
+    arrows = directions[m.greedy_action[shown]] if shown.any() else np.zeros((0, 2))
+    ax.quiver(m.x[shown], m.y[shown], arrows[:, 0], arrows[:, 1], color="#1f4e9c", scale=45, width=0.002)
     trace = os.path.join(out, "traces", f"{name}.csv")
     truncated = 0
     if os.path.exists(trace):
@@ -299,8 +259,8 @@ def plot_policy(out, name, rows, written):
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
     legend = [Patch(facecolor="black", label="wall"), Patch(facecolor="#8fd18f", label="goal")]
-    if any(int(r["patch"]) >= 0 for r in rows):
-        legend.append(Patch(facecolor="#f3d9a4", label=patch_label(rows)))
+    if (m.patch >= 0).any():
+        legend.append(Patch(facecolor="#f3d9a4", label=patch_label(m)))
     legend += [Line2D([], [], color="#1f4e9c", marker=r"$\rightarrow$", linestyle="", label="greedy action"),
                Line2D([], [], color="#c0392b", marker="o", label="greedy episode from its start"),
                Line2D([], [], color="black", marker="x", linestyle="",
@@ -468,9 +428,9 @@ def draw_output(out, written):
         plot_flow(out, name, written, scenario)
         map_path = os.path.join(out, "maps", f"{name}.csv")
         if os.path.exists(map_path):
-            rows = results.read_rows(map_path)
-            plot_macro(out, name, rows, written, scenario)
-            plot_policy(out, name, rows, written)
+            m = results.MapColumns(map_path)
+            plot_macro(out, name, m, written, scenario)
+            plot_policy(out, name, m, written)
 
 
 if __name__ == "__main__":

@@ -72,6 +72,7 @@ def csv_rows(path):
 
 
 def read_rows(path):
+    """A small CSV file's rows as dicts (sweep.csv; a map file is read as MapColumns)."""
     return list(csv_rows(path))
 
 
@@ -101,46 +102,79 @@ def scenario_name(out):
     return os.path.basename(os.path.normpath(out))
 
 
+class MapColumns:
+    """A map file (maps/VARIANT.csv of cfq run, cells.csv of cfq map) read in one streaming pass into numpy
+    arrays over the lattice, cell = row * cols + col: a floor of a million cells takes tens of MB, where rows
+    held as dicts took GBs. Columns a file lacks take their default (an older map file has no kind or start)."""
+
+    KINDS = ("free", "wall", "unknown", "cut_off")
+    INTEGERS = {"free": 0, "goal": 0, "patch": -1, "macro_state": -1, "colour": -1, "greedy_action": -1}
+
+    def __init__(self, path):
+        import numpy as np
+        from array import array
+        where = {"col": array("i"), "row": array("i")}
+        xy = {"x": array("d"), "y": array("d")}
+        values = {key: array("i") for key in (*self.INTEGERS, "kind", "start")}
+        names = {}
+        for r in csv_rows(path):
+            for key in where:
+                where[key].append(int(r[key]))
+            for key in xy:
+                xy[key].append(float(r[key]))
+            for key, default in self.INTEGERS.items():
+                text = r.get(key)
+                values[key].append(int(text) if text not in (None, "") else default)
+            kind = r.get("kind") or ("free" if r.get("free") == "1" else "wall")
+            values["kind"].append(self.KINDS.index(kind) if kind in self.KINDS else 1)
+            values["start"].append(1 if r.get("start") == "1" else 0)
+            if values["patch"][-1] >= 0:
+                names[values["patch"][-1]] = r.get("patch_name") or f"patch {values['patch'][-1]}"
+        if not where["col"]:
+            raise InputError(f"{path}: an empty map file")
+        col = np.frombuffer(where["col"], dtype=np.int32)
+        row = np.frombuffer(where["row"], dtype=np.int32)
+        self.cols, self.rows = int(col.max()) + 1, int(row.max()) + 1
+        x, y = np.frombuffer(xy["x"]), np.frombuffer(xy["y"])
+        dx = (x.max() - x.min()) / max(self.cols - 1, 1)
+        dy = (y.max() - y.min()) / max(self.rows - 1, 1)
+        # [xmin, xmax, ymin, ymax] of the cells' squares, as matplotlib's imshow takes it.
+        self.extent = [float(x.min() - dx / 2), float(x.max() + dx / 2), float(y.min() - dy / 2),
+                       float(y.max() + dy / 2)]
+        n = self.cols * self.rows
+        index = row.astype(np.int64) * self.cols + col
+        self.col = np.arange(n) % self.cols
+        self.row = np.arange(n) // self.cols
+        self.x = np.zeros(n)
+        self.y = np.zeros(n)
+        self.x[index], self.y[index] = x, y
+        for key, default in (*self.INTEGERS.items(), ("kind", 1), ("start", 0)):
+            column = np.full(n, default, dtype=np.int64)
+            column[index] = np.frombuffer(values[key], dtype=np.int32)
+            setattr(self, key, column)
+        self.patch_names = [names.get(p, f"patch {p}") for p in range(max(names, default=-1) + 1)]
+
+    def image(self, layer):
+        """A per-cell array (n, ...) as an image with the top row first (imshow's origin upper)."""
+        return layer.reshape(self.rows, self.cols, *layer.shape[1:])[::-1]
+
+
 class Floor:
     """A variant's lattice as its map file (maps/VARIANT.csv) has it: the picture's description and cell layers
-    and the start cells, as numpy arrays. The file is read twice, streaming: its extent, then its cells."""
+    and the start cells, as numpy arrays."""
 
     def __init__(self, path, robot_radius):
         import numpy as np
-        cols = count = 0
-        xmin = ymin = float("inf")
-        xmax = ymax = float("-inf")
-        for r in csv_rows(path):
-            cols, count = max(cols, int(r["col"]) + 1), max(count, int(r["row"]) + 1)
-            x, y = float(r["x"]), float(r["y"])
-            xmin, xmax, ymin, ymax = min(xmin, x), max(xmax, x), min(ymin, y), max(ymax, y)
-        if cols == 0:
-            raise InputError(f"{path}: an empty map file")
-        dx = (xmax - xmin) / max(cols - 1, 1)
-        dy = (ymax - ymin) / max(count - 1, 1)
-        self.bounds = (xmin - dx / 2, ymin - dy / 2, xmax + dx / 2, ymax + dy / 2)
-        n = cols * count
-        wall = np.ones(n, dtype=np.uint8)
-        goal = np.zeros(n, dtype=bool)
-        patch = np.full(n, -1, dtype=np.int64)
-        start = np.zeros(n, dtype=bool)
-        names = {}
-        self.starts = []
-        for r in csv_rows(path):
-            i = int(r["row"]) * cols + int(r["col"])
-            kind = r.get("kind") or ("free" if r["free"] == "1" else "wall")
-            wall[i] = 0 if kind == "free" else (2 if kind == "cut_off" else 1)
-            goal[i] = r["goal"] == "1"
-            patch[i] = int(r["patch"])
-            if patch[i] >= 0:
-                names[int(patch[i])] = r.get("patch_name") or f"patch {patch[i]}"
-            if r.get("start") == "1":
-                self.starts.append((float(r["x"]), float(r["y"])))
-                start[i] = True
-        self.patch_names = [names.get(p, f"patch {p}") for p in range(max(names, default=-1) + 1)]
-        self.description = {"cols": cols, "rows": count, "patches": self.patch_names, "bounds": self.bounds,
+        m = MapColumns(path)
+        kind = m.kind
+        self.bounds = (m.extent[0], m.extent[2], m.extent[1], m.extent[3])
+        wall = np.where(kind == 0, 0, np.where(kind == 3, 2, 1)).astype(np.uint8)
+        start = m.start == 1
+        self.starts = [(float(x), float(y)) for x, y in zip(m.x[start], m.y[start])]
+        self.patch_names = m.patch_names
+        self.description = {"cols": m.cols, "rows": m.rows, "patches": self.patch_names, "bounds": self.bounds,
                             "robot_radius": robot_radius}
-        self.cells = {"wall": wall, "goal": goal, "patch": patch}
+        self.cells = {"wall": wall, "goal": m.goal == 1, "patch": m.patch.copy()}
         self.start = start  # the cells an episode may start in
 
 
