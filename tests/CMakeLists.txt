@@ -21,6 +21,9 @@ add_executable(cfq_tests
   experiment/execute_test.cpp
   experiment/persist_test.cpp
   experiment/load_test.cpp
+  experiment/spaces_test.cpp
+  experiment/sweep_table_test.cpp
+  experiment/best_q_record_test.cpp
   experiment/scenario_map_test.cpp
   experiment/run_record_test.cpp
   experiment/runner_test.cpp

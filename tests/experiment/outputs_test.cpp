@@ -6,8 +6,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "cfq/experiment/best_q_record.hpp"
-#include "cfq/experiment/sweep_table.hpp"
 #include "cfq/learning/learners.hpp"
 #include "support/layouts.hpp"
 #include "support/temp_dir.hpp"
@@ -70,37 +68,4 @@ TEST_CASE("outputs: the printed table aligns its columns and gives M only to lea
   CHECK(lines[2].find("100%") == lines[1].find("100%"));
   CHECK(lines[1].find(" 16 ") != std::string::npos);
   CHECK(lines[2].find(" 16 ") == std::string::npos);  // the planner is on the cells: "-"
-}
-
-TEST_CASE("sweep table: episodes until the mean steps fall to a factor of the optimum",
-          "[experiment][sweep]") {
-  auto v = variant("cfq-16,n_min=5", "cfq", {{100, 40}, {120, 60}});
-  CHECK_FALSE(experiment::episodes_to_reach(v, 1.5));  // no optimum
-  v.optimal_mean_steps = 40.0;
-  CHECK(experiment::episodes_to_reach(v, 1.5) == 20);  // the second block's mean 50 <= 60
-  CHECK_FALSE(experiment::episodes_to_reach(v, 1.1));  // 50 > 44: never
-  experiment::ExperimentResult result;
-  result.variants = {v};
-  CHECK_FALSE(experiment::has_sweep(result));
-  result.variants.front().scenario.sweep = {{"learning.flow.n_min", "5"}};
-  CHECK(experiment::has_sweep(result));
-}
-
-TEST_CASE("Best-Q record: written and read back, refused when edited or another run's",
-          "[experiment][best_q]") {
-  test::TempDir dir;
-  const auto file = dir.path() / "best-q-0.txt";
-  experiment::save_best_q_record(63.5, 42, 0, file);
-  CHECK(experiment::load_best_q_record(42, 0, file).mean_steps == 63.5);
-  CHECK_FALSE(experiment::load_best_q_record(42, 0, dir.path() / "absent.txt").mean_steps);
-  CHECK(experiment::load_best_q_record(42, 1, file).problem.size() > 0);             // another run's record
-  CHECK_THROWS_AS(experiment::load_best_q_record(43, 0, file), std::runtime_error);  // another configuration
-  std::ifstream in(file);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
-  text[text.find("63.5")] = '7';
-  dir.write("best-q-0.txt", text);
-  const experiment::LoadedBestQ edited = experiment::load_best_q_record(42, 0, file);
-  CHECK_FALSE(edited.mean_steps);
-  CHECK_FALSE(edited.problem.empty());
 }
