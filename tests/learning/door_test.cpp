@@ -86,37 +86,33 @@ Outcome greedy_from_every_start(const std::vector<std::string>& overrides, std::
   return outcome;
 }
 
+// After learning the greedy policy reaches the goal from every start; with the earlier readings it does not
+// (the flow carries the robot past the door: measured, half the starts), tried from every `stride`-th start.
+void expect_doors_passed(const std::vector<std::string>& backend, std::size_t starts_at_least,
+                         std::size_t stride) {
+  const Outcome now = greedy_from_every_start(backend);
+  INFO("reached " << now.reached << " of " << now.starts);
+  REQUIRE(now.starts > static_cast<int>(starts_at_least));
+  CHECK(now.reached == now.starts);
+  std::vector<std::string> earlier = backend;
+  earlier.insert(earlier.end(), earlier_readings.begin(), earlier_readings.end());
+  const Outcome before = greedy_from_every_start(earlier, stride);
+  INFO("earlier readings reached " << before.reached << " of " << before.starts);
+  CHECK(before.reached < before.starts * 9 / 10);
+}
+
 }  // namespace
 
 TEST_CASE("CFQ passes a 0.8 m door on the grid world: the greedy policy reaches the goal from every start",
           "[learning][cfq][door]") {
   // 0.2 m cells: the door is four cells wide, all of them in R_TF.
-  const std::vector<std::string> grid{"physics.backend=grid", "discretisation.cells=[31, 15]"};
-  const Outcome now = greedy_from_every_start(grid);
-  INFO("reached " << now.reached << " of " << now.starts);
-  REQUIRE(now.starts > 300);
-  CHECK(now.reached == now.starts);
-  // The earlier readings do not: the flow carries the robot past the door (measured: half the starts).
-  std::vector<std::string> earlier = grid;
-  earlier.insert(earlier.end(), earlier_readings.begin(), earlier_readings.end());
-  const Outcome before = greedy_from_every_start(earlier, 3);
-  INFO("earlier readings reached " << before.reached << " of " << before.starts);
-  CHECK(before.reached < before.starts * 9 / 10);
+  expect_doors_passed({"physics.backend=grid", "discretisation.cells=[31, 15]"}, 300, 3);
 }
 
 TEST_CASE("CFQ passes a 0.8 m door on the Box2D world: the greedy policy reaches the goal from every start",
           "[learning][cfq][door]") {
   // 0.1 m cells, the robot a disc of 0.15 m radius: the door leaves it 0.25 m on each side.
-  const std::vector<std::string> box2d{"physics.backend=box2d", "discretisation.cells=[62, 30]"};
-  const Outcome now = greedy_from_every_start(box2d);
-  INFO("reached " << now.reached << " of " << now.starts);
-  REQUIRE(now.starts > 1000);
-  CHECK(now.reached == now.starts);
-  std::vector<std::string> earlier = box2d;
-  earlier.insert(earlier.end(), earlier_readings.begin(), earlier_readings.end());
-  const Outcome before = greedy_from_every_start(earlier, 10);
-  INFO("earlier readings reached " << before.reached << " of " << before.starts);
-  CHECK(before.reached < before.starts * 9 / 10);
+  expect_doors_passed({"physics.backend=box2d", "discretisation.cells=[62, 30]"}, 1000, 10);
 }
 
 TEST_CASE(

@@ -40,6 +40,30 @@ void expect_corridor_updates(Agent& agent, QTable& q, const world::Layout& layou
   CHECK(q.sum() == Approx(0.5));
 }
 
+// CFQ on the corridor with the flow kept out (every N_TF 100: no state in R_TF), Table 1's arithmetic alone.
+struct CorridorCfq {
+  std::shared_ptr<const world::Layout> layout;
+  std::unique_ptr<CfqLearning> agent;
+};
+
+Schedule alpha_half();
+Schedule no_exploration();
+
+CorridorCfq corridor_cfq(int replay, std::vector<long long> timeouts,
+                         const std::vector<std::string>& overrides = {}) {
+  CorridorCfq c;
+  c.layout = test::layout_from(corridor, overrides);
+  auto flow = std::make_shared<CompulsoryFlow>(c.layout->lattice(), 17.0, scenario::PiTfRule::safe);
+  flow->fill(100.0);
+  CfqParameters parameters;
+  parameters.macro_timeout = std::move(timeouts);
+  parameters.release_moves = release_moves(c.layout->lattice(), c.layout->scenario().learning);
+  parameters.replay = replay;
+  c.agent = std::make_unique<CfqLearning>(make_macro_states(*c.layout), flow, parameters, alpha_half(),
+                                          no_exploration());
+  return c;
+}
+
 Schedule alpha_half() {
   return Schedule("alpha", 0.5, 1.0, false);
 }
@@ -56,17 +80,9 @@ TEST_CASE("Coarse Q-learning: exact arithmetic of the macro update", "[learning]
 }
 
 TEST_CASE("CFQ-Learning: exact arithmetic of Table 1 where the flow stays out", "[learning][cfq]") {
-  const auto layout = test::layout_from(corridor);
-  const auto macro = make_macro_states(*layout);
-  auto flow = std::make_shared<CompulsoryFlow>(layout->lattice(), 17.0, scenario::PiTfRule::safe);
-  flow->fill(100.0);  // no state in R_TF
-  CfqParameters parameters;
-  parameters.macro_timeout = {0, 0};
-  parameters.release_moves = release_moves(layout->lattice(), layout->scenario().learning);
-  parameters.replay = 0;  // Table 1 as written
-  CfqLearning agent(macro, flow, parameters, alpha_half(), no_exploration());
-  expect_corridor_updates(agent, agent.q(), *layout);
-  CHECK(agent.flow_decisions() == 0);
+  const CorridorCfq c = corridor_cfq(0, {0, 0});  // replay 0: Table 1 as written
+  expect_corridor_updates(*c.agent, c.agent->q(), *c.layout);
+  CHECK(c.agent->flow_decisions() == 0);
 }
 
 TEST_CASE("CFQ-Learning: R13 learns the episode's macro transitions again, backwards, after it ends",
@@ -76,18 +92,11 @@ TEST_CASE("CFQ-Learning: R13 learns the episode's macro transitions again, backw
   //   Q(m1, E) = 0.5 + 0.5 (-1 - 0.5) = -0.25 (the goal: no bootstrap);
   //   Q(m0, E) = 0 + 0.5 (-1.5 + 0.25 max{Q(m1, E), Q(m1, N), Q(m1, S)} - 0) = -0.75, the max over R11's
   //   forward choices now 0 (N and S, never tried), where the first pass bootstrapped from Q(m1, E) = 2.
-  const auto layout = test::layout_from(corridor);
-  const auto macro = make_macro_states(*layout);
-  auto flow = std::make_shared<CompulsoryFlow>(layout->lattice(), 17.0, scenario::PiTfRule::safe);
-  flow->fill(100.0);
-  CfqParameters parameters;
-  parameters.macro_timeout = {0, 0};
-  parameters.release_moves = release_moves(layout->lattice(), layout->scenario().learning);
-  parameters.replay = 1;
-  CfqLearning agent(macro, flow, parameters, alpha_half(), no_exploration());
+  const CorridorCfq c = corridor_cfq(1, {0, 0});
+  CfqLearning& agent = *c.agent;
   agent.q()(0, 0) = 1.0;
   agent.q()(1, 0) = 2.0;
-  const auto env = world::make_environment(layout);
+  const auto env = world::make_environment(c.layout);
   core::Random random(1);
   const EpisodeStats stats = agent.learn_episode(*env, random, 0);
   CHECK(stats.steps == 3);
@@ -104,17 +113,10 @@ TEST_CASE("CFQ-Learning: a macro action that outlasts its timeout is updated in 
   // The agent is pushed west into the border from cell 0 (Q(m0, W) = 1 is greedy): it never leaves m0, so
   // after two steps the timeout ends the macro action: Q(m0, W) = 1 + 0.5 (R + discount * max Q(m0) - 1) with
   // R = -1 + 0.5 (-1) = -1.5, discount 0.25 and max Q(m0) = 1.
-  const auto layout = test::layout_from(corridor, {"experiment.max_steps=2"});
-  const auto macro = make_macro_states(*layout);
-  auto flow = std::make_shared<CompulsoryFlow>(layout->lattice(), 17.0, scenario::PiTfRule::safe);
-  flow->fill(100.0);
-  CfqParameters parameters;
-  parameters.macro_timeout = {2, 2};
-  parameters.release_moves = release_moves(layout->lattice(), layout->scenario().learning);
-  parameters.replay = 0;
-  CfqLearning agent(macro, flow, parameters, alpha_half(), no_exploration());
+  const CorridorCfq c = corridor_cfq(0, {2, 2}, {"experiment.max_steps=2"});
+  CfqLearning& agent = *c.agent;
   agent.q()(0, 2) = 1.0;  // square4: E N W S, so W is 2
-  const auto env = world::make_environment(layout);
+  const auto env = world::make_environment(c.layout);
   core::Random random(1);
   const EpisodeStats stats = agent.learn_episode(*env, random, 0);
   CHECK(stats.steps == 2);
