@@ -8,34 +8,12 @@
 
 #include "cfq/learning/learners.hpp"
 #include "support/layouts.hpp"
+#include "support/results.hpp"
 #include "support/temp_dir.hpp"
 
 using namespace cfq;
 
-namespace {
-
-// A variant of `runs` runs, each of two blocks of 10 episodes with the given mean steps, reaching the goal in
-// every episode but the first block's.
-experiment::VariantResult variant(const std::string& name, const std::string& algorithm,
-                                  const std::vector<std::pair<double, double>>& runs) {
-  experiment::VariantResult v;
-  v.scenario = test::scenario_from(
-      "name: s\nworld: {bounds: [0, 0, 4, 4]}\ngoal: {rect: [0, 3, 1, 4]}\nvariant: " + name +
-      "\nlearning: {algorithm: " + algorithm + "}\n");
-  v.learner_traits = learning::learner(algorithm).traits;
-  v.macro_states = 16;
-  v.states = 1600;
-  for (const auto& [first, second] : runs) {
-    experiment::RunRecord r;
-    r.blocks.push_back({10, {10, first, first, -first, 0, 0, 0.5}});
-    r.blocks.push_back({20, {10, second, second, -second, 0, 0, 1.0}});
-    r.final_window = r.blocks.back().means;
-    v.runs.push_back(r);
-  }
-  return v;
-}
-
-}  // namespace
+using test::variant_result;
 
 TEST_CASE("outputs: a CSV field is quoted only when it must be", "[experiment][outputs]") {
   CHECK(experiment::csv_field("cfq-16") == "cfq-16");
@@ -48,7 +26,7 @@ TEST_CASE("outputs: means and standard errors over runs", "[experiment][outputs]
   CHECK(m.mean == 12.0);
   CHECK(m.error == Approx(2.0 / std::sqrt(3.0)));  // sample deviation 2 over sqrt(3 runs)
   CHECK(experiment::mean_and_error({5.0}).error == 0.0);
-  const auto v = variant("cfq-16", "cfq", {{100, 40}, {120, 60}});
+  const auto v = variant_result("cfq-16", "cfq", {{100, 40}, {120, 60}});
   CHECK(experiment::final_mean(v, &experiment::EpisodeMeans::steps).mean == 50.0);
   CHECK(experiment::final_mean(v, &experiment::EpisodeMeans::reached_goal).mean == 1.0);
 }
@@ -56,8 +34,8 @@ TEST_CASE("outputs: means and standard errors over runs", "[experiment][outputs]
 TEST_CASE("outputs: the printed table aligns its columns and gives M only to learners on M",
           "[experiment][outputs]") {
   experiment::ExperimentResult result;
-  result.variants = {variant("cfq-16", "cfq", {{100, 40}}),
-                     variant("planner-ground", "planner-ground", {{9, 9}})};
+  result.variants = {variant_result("cfq-16", "cfq", {{100, 40}}),
+                     variant_result("planner-ground", "planner-ground", {{9, 9}})};
   std::istringstream table(experiment::summary_table(result));
   std::vector<std::string> lines;
   for (std::string line; std::getline(table, line);) lines.push_back(line);

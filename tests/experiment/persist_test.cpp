@@ -31,6 +31,22 @@ experiment::RunRecord a_record() {
   return recorder.finish();
 }
 
+// The room planned into DIR/out, its cache in DIR/cache.
+struct Planned {
+  std::vector<scenario::Scenario> variants;
+  experiment::RunnerOptions options;
+  experiment::Plan plan;
+
+  explicit Planned(const test::TempDir& dir) {
+    std::string text = room;
+    text.replace(text.find("CACHE"), 5, (dir.path() / "cache").string());
+    variants = experiment::load_scenarios(dir.write("room.yaml", text));
+    options.out = dir.path() / "out";
+    options.threads = 1;
+    plan = experiment::plan_experiment(variants, options);
+  }
+};
+
 }  // namespace
 
 TEST_CASE("files are numbered with five digits, one folder per variant under runs", "[experiment][persist]") {
@@ -43,14 +59,10 @@ TEST_CASE("files are numbered with five digits, one folder per variant under run
 TEST_CASE("a persisted run is read back as it was, from the output and from the cache",
           "[experiment][persist]") {
   test::TempDir dir;
-  std::string text = room;
-  text.replace(text.find("CACHE"), 5, (dir.path() / "cache").string());
-  const auto variants = experiment::load_scenarios(dir.write("room.yaml", text));
-  experiment::RunnerOptions options;
-  options.out = dir.path() / "out";
-  options.threads = 1;
-  const experiment::Plan plan = experiment::plan_experiment(variants, options);
-  const experiment::VariantSpace& space = plan.spaces.front();
+  const Planned planned(dir);
+  const auto& variants = planned.variants;
+  const auto& options = planned.options;
+  const experiment::VariantSpace& space = planned.plan.spaces.front();
   REQUIRE_FALSE(space.cache_dir.empty());
 
   const experiment::RunRecord record = a_record();
@@ -74,14 +86,10 @@ TEST_CASE("a persisted run is read back as it was, from the output and from the 
 TEST_CASE("the first run's side outputs are checked against their manifest: an edit or a deletion is named",
           "[experiment][persist]") {
   test::TempDir dir;
-  std::string text = room;
-  text.replace(text.find("CACHE"), 5, (dir.path() / "cache").string());
-  const auto variants = experiment::load_scenarios(dir.write("room.yaml", text));
-  experiment::RunnerOptions options;
-  options.out = dir.path() / "out";
-  options.threads = 1;
-  const experiment::Plan plan = experiment::plan_experiment(variants, options);
-  const experiment::VariantSpace& space = plan.spaces.front();
+  const Planned planned(dir);
+  const auto& variants = planned.variants;
+  const auto& options = planned.options;
+  const experiment::VariantSpace& space = planned.plan.spaces.front();
   const auto agent = learning::make_agent({space.layout, space.macro_states, space.flow});
   experiment::persist_first_run(*agent, variants.front(), space, options.out);
   experiment::write_first_run_manifest(options.out, "room", space.runs_dir);
