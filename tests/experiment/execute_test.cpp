@@ -6,24 +6,19 @@
 
 #include "cfq/experiment/load.hpp"
 #include "cfq/experiment/run_record.hpp"
+#include "support/layouts.hpp"
 #include "support/temp_dir.hpp"
 
 using namespace cfq;
 
 namespace {
 
-const char* const room = R"(name: room
-world: {bounds: [0, 0, 4, 4]}
-goal: {rect: [3, 3, 4, 4]}
-physics: {backend: grid}
-discretisation: {cells: [8, 8]}
-macro_states: {uniform: [2, 2]}
-experiment: {runs: 4, episodes: 30, block: 10, final_window: 10, max_steps: 300}
-variants:
+// Two learners, 4 runs x 30 episodes.
+const std::string room = test::small_room + R"(variants:
   - {name: cfq, learning: {algorithm: cfq}}
   - {name: coarse-q, learning: {algorithm: coarse-q}}
 )";
-
+const std::vector<std::string> longer{"experiment.runs=4", "experiment.episodes=30"};
 std::vector<std::string> records(const experiment::ExperimentResult& result) {
   std::vector<std::string> texts;
   for (const auto& v : result.variants) {
@@ -38,7 +33,7 @@ std::vector<std::string> records(const experiment::ExperimentResult& result) {
 TEST_CASE("jobs split between two callers give the records of one caller on two threads, byte for byte",
           "[experiment][execute]") {
   test::TempDir dir;
-  const auto variants = experiment::load_scenarios(dir.write("room.yaml", room));
+  const auto variants = experiment::load_scenarios(dir.write("room.yaml", room), longer);
 
   experiment::RunnerOptions together;
   together.out = dir.path() / "together";
@@ -71,7 +66,7 @@ TEST_CASE("jobs split between two callers give the records of one caller on two 
 
 TEST_CASE("a stop before the jobs leaves them undone and the result incomplete", "[experiment][execute]") {
   test::TempDir dir;
-  const auto variants = experiment::load_scenarios(dir.write("room.yaml", room));
+  const auto variants = experiment::load_scenarios(dir.write("room.yaml", room), longer);
   const std::atomic<bool> stop{true};
   experiment::RunnerOptions options;
   options.out = dir.path() / "out";

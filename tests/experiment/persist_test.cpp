@@ -8,23 +8,14 @@
 #include "cfq/experiment/load.hpp"
 #include "cfq/experiment/run_record.hpp"
 #include "cfq/learning/make_agent.hpp"
+#include "support/layouts.hpp"
 #include "support/temp_dir.hpp"
 
 using namespace cfq;
 
 namespace {
 
-const char* const room = R"(name: room
-world: {bounds: [0, 0, 4, 4]}
-goal: {rect: [3, 3, 4, 4]}
-physics: {backend: grid}
-discretisation: {cells: [8, 8]}
-macro_states: {uniform: [2, 2]}
-experiment: {runs: 2, episodes: 20, block: 10, final_window: 10, max_steps: 300}
-learning: {algorithm: q}
-output: {cache: CACHE}
-)";
-
+const std::string room = test::small_room + "learning: {algorithm: q}\noutput: {cache: CACHE}\n";
 experiment::RunRecord a_record() {
   experiment::RunRecorder recorder(20, 10, 10);
   for (int e = 0; e < 20; ++e) recorder.add(100 - e, 10.0, -1.0 * (100 - e), e % 3, 0, e % 4 != 0);

@@ -12,6 +12,17 @@
 
 namespace cfq::test {
 
+// A 4 m x 4 m room on the grid world, 8 x 8 cells, four macro-states, the goal in a corner: small runs of
+// 20 episodes in blocks of 10. Tests add their variants, learner or outputs to it.
+inline const std::string small_room = R"(name: room
+world: {bounds: [0, 0, 4, 4]}
+goal: {rect: [3, 3, 4, 4]}
+physics: {backend: grid}
+discretisation: {cells: [8, 8]}
+macro_states: {uniform: [2, 2]}
+experiment: {runs: 2, episodes: 20, block: 10, final_window: 10, max_steps: 300}
+)";
+
 inline scenario::Scenario scenario_from(const std::string& yaml,
                                         const std::vector<std::string>& overrides = {}) {
   TempDir dir;
