@@ -236,23 +236,6 @@ int GroundPlanner::action_at(const world::Observation& observation) const {
   return best < 0 ? path.front().action : best;
 }
 
-EpisodeStats GroundPlanner::greedy_episode(world::Environment& environment, core::Random& random) {
-  return follow_policy(environment, random, [this](const world::Observation& o) { return action_at(o); });
-}
-
-EpisodeStats GroundPlanner::learn_episode(world::Environment& environment, core::Random& random, long long) {
-  return greedy_episode(environment, random);
-}
-
-void GroundPlanner::save_tables(const std::filesystem::path& dir) const {
-  save_policy_table(
-      *layout_,
-      [this](int cell) {
-        return !layout_->is_goal_cell(cell) && std::isfinite(value_[index(cell, num_actions_)]);
-      },
-      [this](const world::Observation& o) { return action_at(o); }, dir / "q.txt");
-}
-
 Learner ground_planner_learner() {
   return {"planner-ground",
           "the cheapest way over the map and the ground's friction and patch costs, tracked with braking "

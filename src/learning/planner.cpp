@@ -86,20 +86,6 @@ int Planner::action_at(const world::Observation& observation) const {
   return best < 0 ? 0 : best;
 }
 
-EpisodeStats Planner::greedy_episode(world::Environment& environment, core::Random& random) {
-  return follow_policy(environment, random, [this](const world::Observation& o) { return action_at(o); });
-}
-
-EpisodeStats Planner::learn_episode(world::Environment& environment, core::Random& random, long long) {
-  return greedy_episode(environment, random);
-}
-
-void Planner::save_tables(const std::filesystem::path& dir) const {
-  save_policy_table(
-      *layout_, [this](int cell) { return distance_[cell] > 0.0; },
-      [this](const world::Observation& o) { return action_at(o); }, dir / "q.txt");
-}
-
 Learner planner_learner() {
   return {"planner",
           "the shortest way on the map, followed with look-ahead (learns nothing)",

@@ -12,24 +12,26 @@
 // cheapest path over patch costs.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
 #include "cfq/learning/agent.hpp"
+#include "cfq/learning/fixed_policy.hpp"
 #include "cfq/learning/learner.hpp"
 
 namespace cfq::learning {
 
-class GroundPlanner final : public Agent {
+class GroundPlanner final : public FixedPolicyAgent<GroundPlanner> {
  public:
   explicit GroundPlanner(std::shared_ptr<const world::Layout> layout, int lookahead = 3);
 
-  EpisodeStats learn_episode(world::Environment& environment, core::Random& random,
-                             long long episode) override;
-  EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) override;
   [[nodiscard]] std::string_view name() const override { return "planner-ground"; }
-  void save_tables(const std::filesystem::path& dir) const override;
-  void load_tables(const std::filesystem::path&) override {}
+  [[nodiscard]] const world::Layout& layout() const { return *layout_; }
+  // A cell it has a way from at rest (the goal's cells excepted).
+  [[nodiscard]] bool planned(int cell) const {
+    return !layout_->is_goal_cell(cell) && std::isfinite(value_[index(cell, num_actions_)]);
+  }
 
   // The planned cost to the goal from a cell entered by `arrival` (an action; num_actions = at rest),
   // infinite where none.

@@ -9,21 +9,19 @@
 #include <vector>
 
 #include "cfq/learning/agent.hpp"
+#include "cfq/learning/fixed_policy.hpp"
 #include "cfq/learning/learner.hpp"
 
 namespace cfq::learning {
 
-class Planner final : public Agent {
+class Planner final : public FixedPolicyAgent<Planner> {
  public:
   // `lookahead`: how many cells ahead of the robot's cell along the path it aims.
   explicit Planner(std::shared_ptr<const world::Layout> layout, int lookahead = 3);
 
-  EpisodeStats learn_episode(world::Environment& environment, core::Random& random,
-                             long long episode) override;
-  EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) override;
   [[nodiscard]] std::string_view name() const override { return "planner"; }
-  void save_tables(const std::filesystem::path& dir) const override;
-  void load_tables(const std::filesystem::path&) override {}
+  [[nodiscard]] const world::Layout& layout() const { return *layout_; }
+  [[nodiscard]] bool planned(int cell) const { return distance_[cell] > 0.0; }
 
   // The path length (m) from each cell to the goal, -1 where none.
   [[nodiscard]] const std::vector<double>& distance() const { return distance_; }
