@@ -52,7 +52,6 @@ TEST_CASE("a persisted run is read back as it was, from the output and from the 
   test::TempDir dir;
   const Planned planned(dir);
   const auto& variants = planned.variants;
-  const auto& options = planned.options;
   const experiment::VariantSpace& space = planned.plan.spaces.front();
   REQUIRE_FALSE(space.cache_dir.empty());
 
