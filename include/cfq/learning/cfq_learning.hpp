@@ -31,9 +31,9 @@ struct CfqParameters {
       scenario::RepeatEntry::allow;  // R12: avoid, no choice repeated at an entry
   std::vector<long long>
       macro_timeout;  // R4: per macro-state, S steps before a macro action ends in place; 0 = never
-  int replay =
-      scenario::CfqConfig{}
-          .replay;  // R13: the episodes whose macro transitions are learnt again, backwards, after each
+  // R13: the episodes whose macro transitions are learnt again, backwards, after each (0: Table 1 as
+  // written).
+  int replay = scenario::CfqConfig{}.replay;
   // On-line CFQ (Section 5): the flow is learnt by Eq. 5 from the agent's own transitions.
   bool online = false;
   double flow_gamma = 1.0;
