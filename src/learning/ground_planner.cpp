@@ -202,7 +202,7 @@ int GroundPlanner::action_at(const world::Observation& observation) const {
   const int arrival = arrival_of(observation.velocity);
   const std::vector<PathStep> path = path_from(observation, arrival);
   // In a goal cell (its centre in the goal) but not yet in the goal, as on the goal's very edge: on to the
-  // middle of the goal cells.
+  // middle of the goal cells (inside the goal when it is convex, as a rectangle is).
   if (path.front().action < 0) return action_towards(goal_middle_ - observation.position);
   // Without momentum (the grid world) the plan is the policy.
   if (!momentum_) return path.front().action;
