@@ -42,13 +42,11 @@ std::vector<long long> automatic_macro_timeouts(const discretisation::Lattice& l
 CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states,
                          std::shared_ptr<const CompulsoryFlow> flow, std::shared_ptr<CompulsoryFlow> own_flow,
                          CfqParameters parameters, Schedule alpha, Schedule epsilon)
-    : macro_states_(std::move(macro_states)),
+    : TabularAgent(macro_states->count(), flow->num_actions(), alpha, epsilon),
+      macro_states_(std::move(macro_states)),
       flow_(std::move(flow)),
       own_flow_(std::move(own_flow)),
-      parameters_(std::move(parameters)),
-      q_(QTable::Zero(macro_states_->count(), flow_->num_actions())),
-      alpha_(alpha),
-      epsilon_(epsilon) {
+      parameters_(std::move(parameters)) {
   if (static_cast<int>(macro_states_->table().size()) != flow_->num_states()) {
     throw std::invalid_argument("the flow and the macro-states are over different lattices");
   }
@@ -240,14 +238,14 @@ std::string_view CfqLearning::decision_mode() const {
 }
 
 void CfqLearning::save_tables(const std::filesystem::path& dir) const {
-  save_table(q_, "q", dir / "q.txt");
+  TabularAgent::save_tables(dir);
   flow_->save(dir / "flow.txt");
   // On-line CFQ's straight runs are learnt too; an off-line flow's come from the map.
   if (own_flow_ && !own_flow_->runs().empty()) own_flow_->runs().save(dir / "runs.txt");
 }
 
 void CfqLearning::load_tables(const std::filesystem::path& dir) {
-  q_ = load_table("q", q_.rows(), q_.cols(), dir / "q.txt");
+  TabularAgent::load_tables(dir);
   if (!own_flow_) return;
   own_flow_->load_values(dir / "flow.txt");
   if (std::filesystem::exists(dir / "runs.txt")) {

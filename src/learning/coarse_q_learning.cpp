@@ -8,10 +8,8 @@ namespace cfq::learning {
 
 CoarseQLearning::CoarseQLearning(std::shared_ptr<const discretisation::MacroStates> macro_states,
                                  int num_actions, Schedule alpha, Schedule epsilon)
-    : macro_states_(std::move(macro_states)),
-      q_(QTable::Zero(macro_states_->count(), num_actions)),
-      alpha_(alpha),
-      epsilon_(epsilon) {
+    : TabularAgent(macro_states->count(), num_actions, alpha, epsilon),
+      macro_states_(std::move(macro_states)) {
   if (macro_states_->count() < 1 || num_actions < 1)
     throw std::invalid_argument("coarse Q-learning needs states and actions");
 }

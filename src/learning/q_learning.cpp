@@ -9,7 +9,7 @@
 namespace cfq::learning {
 
 QLearning::QLearning(int num_states, int num_actions, Schedule alpha, Schedule epsilon)
-    : q_(QTable::Zero(num_states, num_actions)), alpha_(alpha), epsilon_(epsilon) {
+    : TabularAgent(num_states, num_actions, alpha, epsilon) {
   if (num_states < 1 || num_actions < 1)
     throw std::invalid_argument("Q-learning needs at least one state and action");
 }

@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "cfq/discretisation/macro_states.hpp"
-#include "cfq/learning/agent.hpp"
 #include "cfq/learning/compulsory_flow.hpp"
 #include "cfq/learning/learner.hpp"
 #include "cfq/learning/macro_action.hpp"
 #include "cfq/learning/schedule.hpp"
+#include "cfq/learning/tabular_agent.hpp"
 
 namespace cfq::learning {
 
@@ -50,7 +50,7 @@ struct CfqParameters {
 [[nodiscard]] std::vector<long long> automatic_macro_timeouts(
     const discretisation::Lattice& lattice, const discretisation::MacroStates& macro_states);
 
-class CfqLearning final : public Agent {
+class CfqLearning final : public TabularAgent {
  public:
   // Off-line: the flow is given (computed once per environment, shared by every run).
   CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states,
@@ -71,8 +71,6 @@ class CfqLearning final : public Agent {
   void load_tables(const std::filesystem::path& dir) override;
   [[nodiscard]] std::string_view decision_mode() const override;
 
-  [[nodiscard]] const QTable& q() const { return q_; }
-  [[nodiscard]] QTable& q() { return q_; }
   [[nodiscard]] const CompulsoryFlow& flow() const { return *flow_; }
   // Decisions taken by pi_TF rather than by the macro action, since construction (how often the flow had
   // control).
@@ -103,9 +101,6 @@ class CfqLearning final : public Agent {
   std::shared_ptr<CompulsoryFlow> own_flow_;  // on-line: the same flow as flow_, which this agent updates
   std::vector<std::uint32_t> flow_visits_;
   CfqParameters parameters_;
-  QTable q_;
-  Schedule alpha_;
-  Schedule epsilon_;
   long long flow_decisions_ = 0;
   long long flow_outside_rtf_ = 0;
   Mode mode_ = Mode::choose;        // who chose the last action (decision_mode)

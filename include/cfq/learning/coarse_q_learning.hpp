@@ -7,14 +7,14 @@
 #include <memory>
 
 #include "cfq/discretisation/macro_states.hpp"
-#include "cfq/learning/agent.hpp"
 #include "cfq/learning/learner.hpp"
 #include "cfq/learning/macro_action.hpp"
 #include "cfq/learning/schedule.hpp"
+#include "cfq/learning/tabular_agent.hpp"
 
 namespace cfq::learning {
 
-class CoarseQLearning final : public Agent {
+class CoarseQLearning final : public TabularAgent {
  public:
   CoarseQLearning(std::shared_ptr<const discretisation::MacroStates> macro_states, int num_actions,
                   Schedule alpha, Schedule epsilon);
@@ -22,23 +22,13 @@ class CoarseQLearning final : public Agent {
   EpisodeStats learn_episode(world::Environment& environment, core::Random& random,
                              long long episode) override;
   EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) override;
-  void save_tables(const std::filesystem::path& dir) const override { save_table(q_, "q", dir / "q.txt"); }
-  void load_tables(const std::filesystem::path& dir) override {
-    q_ = load_table("q", q_.rows(), q_.cols(), dir / "q.txt");
-  }
   [[nodiscard]] std::string_view name() const override { return "coarse-q"; }
-
-  [[nodiscard]] const QTable& q() const { return q_; }
-  [[nodiscard]] QTable& q() { return q_; }
 
  private:
   template <class Env>
   EpisodeStats run(Env& environment, core::Random& random, double alpha, double epsilon, bool learn);
 
   std::shared_ptr<const discretisation::MacroStates> macro_states_;
-  QTable q_;
-  Schedule alpha_;
-  Schedule epsilon_;
 };
 
 // learning.algorithm: coarse-q — Q-learning on M with macro actions, no compulsory flow.

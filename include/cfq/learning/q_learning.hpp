@@ -4,24 +4,20 @@
 // truncation (a time limit is not the end of the task).
 #pragma once
 
-#include "cfq/learning/agent.hpp"
 #include "cfq/learning/learner.hpp"
 #include "cfq/learning/q_table.hpp"
 #include "cfq/learning/schedule.hpp"
+#include "cfq/learning/tabular_agent.hpp"
 
 namespace cfq::learning {
 
-class QLearning final : public Agent {
+class QLearning final : public TabularAgent {
  public:
   QLearning(int num_states, int num_actions, Schedule alpha, Schedule epsilon);
 
   EpisodeStats learn_episode(world::Environment& environment, core::Random& random,
                              long long episode) override;
   EpisodeStats greedy_episode(world::Environment& environment, core::Random& random) override;
-  void save_tables(const std::filesystem::path& dir) const override { save_table(q_, "q", dir / "q.txt"); }
-  void load_tables(const std::filesystem::path& dir) override {
-    q_ = load_table("q", q_.rows(), q_.cols(), dir / "q.txt");
-  }
   [[nodiscard]] std::string_view name() const override { return "q"; }
 
   // Eq. 4 for one step.
@@ -30,16 +26,9 @@ class QLearning final : public Agent {
     q_(state, action) += alpha * (step.reward + bootstrap - q_(state, action));
   }
 
-  [[nodiscard]] const QTable& q() const { return q_; }
-  [[nodiscard]] QTable& q() { return q_; }
-
  private:
   template <class Env>
   EpisodeStats run(Env& environment, core::Random& random, double alpha, double epsilon, bool learn);
-
-  QTable q_;
-  Schedule alpha_;
-  Schedule epsilon_;
 };
 
 // learning.algorithm: q — Q-learning on S, the baseline of Section 5.
