@@ -11,7 +11,6 @@
 
 #include "cfq/discretisation/macro_states.hpp"
 #include "cfq/experiment/spaces.hpp"
-#include "cfq/learning/make_agent.hpp"
 #include "cfq/world/layout.hpp"
 
 namespace cfq::python {
@@ -23,10 +22,7 @@ using experiment::Space;
 // The spaces of a scenario object given from Python (it may have been changed since it was loaded, so the
 // front door's spaces are not its own): built once per environment.
 inline Space space_of(const scenario::Scenario& s) {
-  Space space;
-  space.layout = std::make_shared<const world::Layout>(s);
-  space.macro_states = learning::make_macro_states(*space.layout);
-  return space;
+  return experiment::build_space(s);
 }
 
 template <typename T>

@@ -32,18 +32,18 @@ int resolved_threads(const std::vector<scenario::Scenario>& variants, const Runn
 
 // The variant's space: its layout and macro-states, as the front door built them, else built here (for every
 // variant before anything is written).
-VariantSpace prepare_space(const scenario::Scenario& variant, const RunnerOptions& options) {
-  VariantSpace space;
-  space.learner = &learning::learner(variant.learning.algorithm);
-  if (const Space* built = options.spaces ? options.spaces->find(variant) : nullptr) {
-    space.layout = built->layout;
-    space.macro_states = built->macro_states;
-    return space;
-  }
-  space.layout = std::make_shared<const world::Layout>(
-      variant, options.backends != nullptr ? *options.backends : world::builtin_backends());
-  space.macro_states = learning::make_macro_states(*space.layout);
-  return space;
+VariantSpace prepare_space(const scenario::Scenario& variant, const learning::Learner& learner,
+                           const RunnerOptions& options) {
+  const Space* built = options.spaces ? options.spaces->find(variant) : nullptr;
+  const Space space =
+      built != nullptr
+          ? *built
+          : build_space(variant, options.backends != nullptr ? *options.backends : world::builtin_backends());
+  VariantSpace prepared;
+  prepared.learner = &learner;
+  prepared.layout = space.layout;
+  prepared.macro_states = space.macro_states;
+  return prepared;
 }
 
 // Section 2.2's C1-C3 for the macro-states of a variant that learns on them: one warning per violated
@@ -233,13 +233,14 @@ Plan plan_experiment(const std::vector<scenario::Scenario>& variants, const Runn
   };
   // Every variant's space first, and its constraints, before anything is computed or written.
   for (const scenario::Scenario& variant : variants) {
-    if (learning::learner(variant.learning.algorithm).traits.external && !options.external_agent) {
+    const learning::Learner& learner = learning::learner(variant.learning.algorithm);
+    if (learner.traits.external && !options.external_agent) {
       throw std::invalid_argument(
           "variant " + variant.variant +
           ": learning.algorithm python names a Python agent; run it with cfq.run(..., "
           "agent=YourAgent) from Python (docs/python.md)");  // refused before any space is built
     }
-    plan.spaces.push_back(prepare_space(variant, options));
+    plan.spaces.push_back(prepare_space(variant, learner, options));
     check_macro_constraints(variant, plan.spaces.back(), options.strict, warn);
   }
   // A final window longer than the run is the whole run: said once, not left for the user to find.

@@ -3,6 +3,7 @@
 #include <unordered_set>
 
 #include "cfq/core/random.hpp"
+#include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/emit.hpp"
 
 namespace cfq::experiment {
@@ -16,6 +17,13 @@ std::uint64_t key_of(const scenario::Scenario& scenario) {
 }
 
 }  // namespace
+
+Space build_space(const scenario::Scenario& scenario, const world::BackendRegistry& backends) {
+  Space space;
+  space.layout = std::make_shared<const world::Layout>(scenario, backends);
+  space.macro_states = learning::make_macro_states(*space.layout);
+  return space;
+}
 
 void Spaces::keep(const scenario::Scenario& scenario, Space space) {
   spaces_.insert_or_assign(key_of(scenario), std::move(space));

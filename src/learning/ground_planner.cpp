@@ -123,12 +123,7 @@ int GroundPlanner::best_action(int cell, int arrival) const {
 int GroundPlanner::arrival_of(const world::Vec2& velocity) const {
   const double speed = layout_->scenario().robot.speed;
   if (!momentum_ || velocity.norm() < 0.2 * speed) return num_actions_;
-  int best = 0;
-  const auto& lattice = layout_->lattice();
-  for (int a = 1; a < num_actions_; ++a) {
-    if (lattice.action_direction(a).dot(velocity) > lattice.action_direction(best).dot(velocity)) best = a;
-  }
-  return best;
+  return action_towards(velocity);
 }
 
 std::vector<GroundPlanner::PathStep> GroundPlanner::path_from(const world::Observation& observation,

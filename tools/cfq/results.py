@@ -174,7 +174,7 @@ class Floor:
         self.patch_names = m.patch_names
         self.description = {"cols": m.cols, "rows": m.rows, "patches": self.patch_names, "bounds": self.bounds,
                             "robot_radius": robot_radius}
-        self.cells = {"wall": wall, "goal": m.goal == 1, "patch": m.patch.copy()}
+        self.cells = {"wall": wall, "goal": m.goal == 1, "patch": m.patch}
         self.start = start  # the cells an episode may start in
 
 

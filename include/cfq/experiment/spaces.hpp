@@ -9,6 +9,7 @@
 
 #include "cfq/discretisation/macro_states.hpp"
 #include "cfq/scenario/config.hpp"
+#include "cfq/world/backends.hpp"
 #include "cfq/world/layout.hpp"
 
 namespace cfq::experiment {
@@ -19,6 +20,11 @@ struct Space {
   std::shared_ptr<const world::Layout> layout;
   std::shared_ptr<const discretisation::MacroStates> macro_states;
 };
+
+// The space of a scenario built as it is, without the front door's located checks: for a scenario the runner
+// was given without one, or a scenario object from Python.
+[[nodiscard]] Space build_space(const scenario::Scenario& scenario,
+                                const world::BackendRegistry& backends = world::builtin_backends());
 
 // Spaces by scenario: a space is found only for a scenario equal in every key to the one it was built for
 // (runs and output included), so that a scenario changed after loading gets a space of its own.
