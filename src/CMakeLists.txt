@@ -50,6 +50,7 @@ add_library(cfq
   experiment/sweep_table.cpp
   learning/best_q.cpp
   learning/cfq_learning.cpp
+  learning/macro_model.cpp
   learning/coarse_q_learning.cpp
   learning/compulsory_flow.cpp
   learning/flow_learning.cpp

@@ -34,6 +34,7 @@ add_executable(cfq_tests
   learning/compulsory_flow_test.cpp
   learning/door_test.cpp
   learning/macro_learners_test.cpp
+  learning/macro_model_test.cpp
   learning/planner_test.cpp
   learning/ground_planner_test.cpp
   learning/learners_test.cpp

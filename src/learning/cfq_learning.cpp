@@ -46,7 +46,8 @@ CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macr
       macro_states_(std::move(macro_states)),
       flow_(std::move(flow)),
       own_flow_(std::move(own_flow)),
-      parameters_(std::move(parameters)) {
+      parameters_(std::move(parameters)),
+      model_(parameters_.model ? macro_states_->count() : 0, flow_->num_actions()) {
   if (static_cast<int>(macro_states_->table().size()) != flow_->num_states()) {
     throw std::invalid_argument("the flow and the macro-states are over different lattices");
   }
@@ -171,7 +172,7 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
     }
     if (step.terminated) {
       if (learn) learn_macro(macro, -1, alpha);
-      if (learn) replay_lessons(alpha);
+      if (learn) learn_from_episode(alpha);
       return stats;
     }
     const int m_next = macro_states_->of(s_next);
@@ -194,7 +195,7 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
     }
     if (step.truncated) {
       if (learn && macro.steps > 0) learn_macro(macro, m, alpha);
-      if (learn) replay_lessons(alpha);
+      if (learn) learn_from_episode(alpha);
       return stats;
     }
     s = s_next;
@@ -204,16 +205,24 @@ EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alp
 void CfqLearning::learn_macro(const MacroAction& macro, int next_macro_state, double alpha,
                               ActionSet next_choices) {
   update_macro(q_, macro, next_macro_state, alpha, next_choices);
-  if (parameters_.replay == 0) return;
+  if (!parameters_.model && parameters_.replay == 0) return;
   if (lessons_.empty()) lessons_.emplace_back();
   lessons_.back().push_back({macro, next_macro_state, next_choices});
 }
 
-void CfqLearning::replay_lessons(double alpha) {
+void CfqLearning::learn_from_episode(double alpha) {
+  if (lessons_.empty()) return;
+  if (parameters_.model) {
+    // R14: the model's means replace Table 1's step-size estimates of every pair seen.
+    for (const MacroTransition& t : lessons_.back()) model_.add(t);
+    lessons_.back().clear();
+    model_.plan(q_);
+    return;
+  }
+  if (parameters_.replay == 0) return;
   // R13 (Lin 1992's experience replay): backwards, so that one pass carries the goal's reward along the
   // whole path; the newest episode first. A macro transition depends on where it began, not on the policy
   // that chose it, so Table 1's off-policy update holds for old ones as for new.
-  if (parameters_.replay == 0 || lessons_.empty()) return;
   for (auto lesson = lessons_.rbegin(); lesson != lessons_.rend(); ++lesson) {
     for (auto t = lesson->rbegin(); t != lesson->rend(); ++t) {
       update_macro(q_, t->macro, t->next_macro_state, alpha, t->next_choices);
@@ -287,6 +296,7 @@ CfqParameters parameters_of(const AgentContext& context) {
   parameters.entry_choice = learning.cfq.entry_choice;
   parameters.repeat_entry = learning.cfq.repeat_entry;
   parameters.replay = learning.cfq.replay;
+  parameters.model = macro_planning(layout) == scenario::MacroPlanning::model;
   parameters.release_moves = release_moves(layout.lattice(), learning);
   return parameters;
 }

@@ -372,6 +372,7 @@ void learning(Writer& w, const LearningConfig& l) {
   w.entry("entry_choice", name_of(entry_choice_names, l.cfq.entry_choice));
   w.entry("repeat_entry", name_of(repeat_entry_names, l.cfq.repeat_entry));
   w.entry("replay", static_cast<long long>(l.cfq.replay));
+  w.entry("planning", name_of(macro_planning_names, l.cfq.planning));
   w.end_map();
   w.end_map();
 }

@@ -391,6 +391,7 @@ LearningConfig read_learning(const Node* node) {
     l.cfq.entry_choice = c.choice("entry_choice", l.cfq.entry_choice, entry_choice_names);
     l.cfq.repeat_entry = c.choice("repeat_entry", l.cfq.repeat_entry, repeat_entry_names);
     l.cfq.replay = static_cast<int>(c.integer("replay", l.cfq.replay, Range{0, 100}));
+    l.cfq.planning = c.choice("planning", l.cfq.planning, macro_planning_names);
     c.finish();
   }
   reader.finish();

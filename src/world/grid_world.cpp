@@ -102,6 +102,7 @@ const Backend& grid_backend() {
        .robot_extent = false,
        .has_velocity = false,
        .wall_bodies = false,
+       .continuous_pose = false,
        .exact_optimum = true},
       make_world<GridWorld>};
   return backend;

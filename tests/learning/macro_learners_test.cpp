@@ -50,7 +50,7 @@ Schedule alpha_half();
 Schedule no_exploration();
 
 CorridorCfq corridor_cfq(int replay, std::vector<long long> timeouts,
-                         const std::vector<std::string>& overrides = {}) {
+                         const std::vector<std::string>& overrides = {}, bool model = false) {
   CorridorCfq c;
   c.layout = test::layout_from(corridor, overrides);
   auto flow = std::make_shared<CompulsoryFlow>(c.layout->lattice(), 17.0, scenario::PiTfRule::safe);
@@ -59,6 +59,7 @@ CorridorCfq corridor_cfq(int replay, std::vector<long long> timeouts,
   parameters.macro_timeout = std::move(timeouts);
   parameters.release_moves = release_moves(c.layout->lattice(), c.layout->scenario().learning);
   parameters.replay = replay;
+  parameters.model = model;
   c.agent = std::make_unique<CfqLearning>(make_macro_states(*c.layout), flow, parameters, alpha_half(),
                                           no_exploration());
   return c;
@@ -107,6 +108,49 @@ TEST_CASE("CFQ-Learning: R13 learns the episode's macro transitions again, backw
   const QTable before = agent.q();
   agent.greedy_episode(*env, random);
   CHECK(agent.q() == before);
+}
+
+TEST_CASE("CFQ-Learning: R14 sets the values of the pairs seen to the macro model's after the episode",
+          "[learning][cfq][model]") {
+  // The corridor episode of Table 1's test, the untried actions at -10 so that the max bootstraps from
+  // Q(m1, E). The model has (m1, E): R -1, the goal; (m0, E): R -1.5, m1 with discount 0.25. Its values:
+  // Q(m1, E) = -1 and Q(m0, E) = -1.5 + 0.25 (-1) = -1.75, whatever Table 1's updates left during the episode.
+  const CorridorCfq c = corridor_cfq(1, {0, 0}, {}, true);
+  CfqLearning& agent = *c.agent;
+  agent.q().setConstant(-10.0);
+  agent.q()(0, 0) = 1.0;
+  agent.q()(1, 0) = 2.0;
+  const auto env = world::make_environment(c.layout);
+  core::Random random(1);
+  const EpisodeStats stats = agent.learn_episode(*env, random, 0);
+  CHECK(stats.steps == 3);
+  CHECK(agent.q()(1, 0) == Approx(-1.0).epsilon(1e-12));
+  CHECK(agent.q()(0, 0) == Approx(-1.75).epsilon(1e-12));
+  CHECK(agent.q()(0, 1) == -10.0);
+  // The same episode again adds the same samples: the means, and so the values, stay.
+  agent.learn_episode(*env, random, 1);
+  CHECK(agent.q()(1, 0) == Approx(-1.0).epsilon(1e-12));
+  CHECK(agent.q()(0, 0) == Approx(-1.75).epsilon(1e-12));
+}
+
+TEST_CASE("learning.cfq.planning: auto is the model where the pose is continuous, replay on the grid",
+          "[learning][cfq][model]") {
+  CHECK(macro_planning(*test::layout_from(corridor)) == scenario::MacroPlanning::replay);
+  CHECK(macro_planning(*test::layout_from(corridor, {"physics.backend=box2d"})) ==
+        scenario::MacroPlanning::model);
+  CHECK(macro_planning(*test::layout_from(corridor, {"learning.cfq.planning=model"})) ==
+        scenario::MacroPlanning::model);
+  CHECK(macro_planning(*test::layout_from(corridor, {"physics.backend=box2d", "learning.cfq.planning=replay"})) ==
+        scenario::MacroPlanning::replay);
+  // The automatic target follows: one macro-state per 3 episodes with the model, per 24 with replay.
+  std::string derived = corridor;
+  const std::string uniform = "macro_states: {uniform: [2, 1]}";
+  derived.replace(derived.find(uniform), uniform.size(), "macro_states: {auto: {}}\nexperiment: {episodes: 300}");
+  const auto target_of = [&](const std::vector<std::string>& overrides) {
+    return macro_states_config(*test::layout_from(derived, overrides)).auto_target;
+  };
+  CHECK(target_of({}) == 12);
+  CHECK(target_of({"physics.backend=box2d"}) == 100);
 }
 
 TEST_CASE("CFQ-Learning: a macro action that outlasts its timeout is updated in place", "[learning][cfq]") {

@@ -215,6 +215,7 @@ std::vector<Mutation> mutations(const Fixture& f) {
       {"learning.cfq.entry_choice", {}, "learning.cfq.entry_choice=any"},
       {"learning.cfq.repeat_entry", {}, "learning.cfq.repeat_entry=avoid"},
       {"learning.cfq.replay", {}, "learning.cfq.replay=3"},
+      {"learning.cfq.planning", {}, "learning.cfq.planning=model"},
       {"experiment.episodes", {}, "experiment.episodes=11"},
       {"experiment.block", {}, "experiment.block=5"},
       {"experiment.max_steps", {}, "experiment.max_steps=100"},

@@ -39,6 +39,7 @@ const world::Backend mirror{"mirror",
                              .robot_extent = false,
                              .has_velocity = false,
                              .wall_bodies = false,
+                             .continuous_pose = false,
                              .exact_optimum = false},
                             world::make_world<MirrorWorld>};
 

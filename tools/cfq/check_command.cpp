@@ -127,7 +127,7 @@ std::string s_text(const VariantCheck& check) {
 
 std::string m_text(const VariantCheck& check) {
   const std::string note =
-      discretisation::target_note(check.layout->scenario().macro_states, check.macro_states->count());
+      discretisation::target_note(learning::macro_states_config(*check.layout), check.macro_states->count());
   return "|M| = " + std::to_string(check.macro_states->count()) + (note.empty() ? "" : " (" + note + ")") +
          "\n" + discretisation::to_text(check.report.m);
 }

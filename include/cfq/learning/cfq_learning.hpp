@@ -13,6 +13,7 @@
 #include "cfq/learning/compulsory_flow.hpp"
 #include "cfq/learning/learner.hpp"
 #include "cfq/learning/macro_action.hpp"
+#include "cfq/learning/macro_model.hpp"
 #include "cfq/learning/schedule.hpp"
 #include "cfq/learning/tabular_agent.hpp"
 
@@ -34,6 +35,9 @@ struct CfqParameters {
   // R13: the episodes whose macro transitions are learnt again, backwards, after each (0: Table 1 as
   // written).
   int replay = scenario::CfqConfig{}.replay;
+  // R14: after each episode Q is value-iterated on the model of every macro transition so far (replaces
+  // R13's replay).
+  bool model = false;
   // On-line CFQ (Section 5): the flow is learnt by Eq. 5 from the agent's own transitions.
   bool online = false;
   double flow_gamma = 1.0;
@@ -108,16 +112,14 @@ class CfqLearning final : public TabularAgent {
   std::vector<ActionSet> forward_;  // per direction of motion, the actions within 90 degrees of it (R11)
   // R12, this episode's choices per entry (cell and direction of motion): the macro actions chosen there.
   std::unordered_map<std::uint64_t, ActionSet> chosen_at_entry_;
-  // R13: the macro transitions of the latest episodes (the newest last), each as Table 1's step 5 saw it.
-  struct MacroTransition {
-    MacroAction macro;
-    int next_macro_state;
-    ActionSet next_choices;
-  };
+  // R13: the macro transitions of the latest episodes (the newest last), each as Table 1's step 5 saw it;
+  // R14: this episode's, until the model takes them.
   std::deque<std::vector<MacroTransition>> lessons_;
+  MacroModel model_;  // R14
   void learn_macro(const MacroAction& macro, int next_macro_state, double alpha,
                    ActionSet next_choices = ~ActionSet{0});
-  void replay_lessons(double alpha);
+  // After a learning episode: R14's model takes its transitions and plans, or R13 replays.
+  void learn_from_episode(double alpha);
 };
 
 // learning.algorithm: cfq — off-line CFQ-Learning, the flow given before it starts (learning.flow.source);

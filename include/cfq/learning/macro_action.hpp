@@ -26,6 +26,14 @@ struct MacroAction {
   }
 };
 
+// One macro transition as Table 1's step 5 saw it: the macro action, the macro-state it ended in (< 0: the
+// goal) and the actions R11 left open there. R13 replays them; R14's model counts them.
+struct MacroTransition {
+  MacroAction macro;
+  int next_macro_state = -1;
+  ActionSet next_choices = ~ActionSet{0};
+};
+
 // Table 1, step 5: Q(m, a^macro) += alpha [R^macro + gamma^(t - t^macro) max_a Q(m', a) - Q(m, a^macro)],
 // with no bootstrap when the goal ended the episode (m' < 0); the max over the actions `next_choices` the
 // agent may choose in m' (all of them unless a rule narrows them, CFQ's R11).

@@ -8,7 +8,15 @@
 
 namespace cfq::learning {
 
-// The macro-states of the scenario.
+// learning.cfq.planning resolved for the layout's backend: auto is model where the robot's pose is continuous
+// within a cell (BackendTraits::continuous_pose), replay where it is not (R14, docs/algorithms.md).
+[[nodiscard]] scenario::MacroPlanning macro_planning(const world::Layout& layout);
+
+// The scenario's macro_states, with an automatic target (`target: auto`) set for the run's length and the
+// resolved planning (scenario::automatic_macro_target); what make_macro_states builds and C1-C3's notes cite.
+[[nodiscard]] scenario::MacroStatesConfig macro_states_config(const world::Layout& layout);
+
+// The macro-states of the scenario (macro_states_config).
 [[nodiscard]] std::shared_ptr<const discretisation::MacroStates> make_macro_states(
     const world::Layout& layout);
 

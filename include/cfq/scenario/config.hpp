@@ -202,15 +202,18 @@ struct MacroStatesConfig {
 };
 
 // macro_states.auto.target: auto. More macro-states represent a floor's paths better, but each needs visits
-// of its own: one macro-state per 24 episodes of the run, between 8 and 128. Measured (docs/maps.md): on 30
-// grid floors at 3,000 episodes 24 macro-states ended at 1.34 x the optimum (geometric mean), 128 at 1.19 x;
-// at 300 episodes 24 gave 2.86 x and 8-12 2.1 x, and on the Box2D arena 46 macro-states took 2.1 x the steps
-// of 9.
+// of its own: one macro-state per episodes_per_macro_state episodes of the run, between 8 and 128. Measured
+// (docs/maps.md): on 30 grid floors at 3,000 episodes 24 macro-states ended at 1.34 x the optimum (geometric
+// mean), 128 at 1.19 x; at 300 episodes 24 gave 2.86 x and 8-12 2.1 x, and on the Box2D arena 46 macro-states
+// took 2.1 x the steps of 9. R14's model (learning.cfq.planning) learns from every transition seen, not only
+// the latest, and wants far fewer episodes per macro-state: on the Box2D floors at 300 episodes target 12 gave
+// 1.49 x planner-ground, 48 1.21 x and 96 1.17 x (docs/algorithms.md, R14).
 inline constexpr int min_automatic_macro_target = 8;
 inline constexpr int max_automatic_macro_target = 128;
-inline constexpr long long episodes_per_macro_state = 24;
-[[nodiscard]] constexpr int automatic_macro_target(long long episodes) {
-  const long long target = episodes / episodes_per_macro_state;
+inline constexpr long long episodes_per_macro_state = 24;          // with R13's replay (the grid world)
+inline constexpr long long episodes_per_modelled_macro_state = 3;  // with R14's model (Box2D)
+[[nodiscard]] constexpr int automatic_macro_target(long long episodes, bool model = false) {
+  const long long target = episodes / (model ? episodes_per_modelled_macro_state : episodes_per_macro_state);
   return static_cast<int>(target < min_automatic_macro_target   ? min_automatic_macro_target
                           : target > max_automatic_macro_target ? max_automatic_macro_target
                                                                 : target);
@@ -274,6 +277,13 @@ inline constexpr std::array<std::string_view, 2> entry_choice_names{"forward", "
 enum class RepeatEntry { avoid, allow };
 inline constexpr std::array<std::string_view, 2> repeat_entry_names{"avoid", "allow"};
 
+// What a CFQ agent does with an episode's macro transitions once it ends (docs/algorithms.md): replay, R13's
+// backward replay of the latest `replay` episodes; model, R14's value iteration on the empirical macro model of
+// every transition so far; auto, model where the robot's pose is continuous within a cell (the backend's
+// trait continuous_pose: Box2D) and replay where it is not (the grid world).
+enum class MacroPlanning { automatic, model, replay };
+inline constexpr std::array<std::string_view, 3> macro_planning_names{"auto", "model", "replay"};
+
 struct CfqConfig {
   PiTfRule pi_tf = PiTfRule::aimed;
   bool check_entry = true;       // the action chosen on entering a macro-state passes the flow's test too
@@ -292,6 +302,7 @@ struct CfqConfig {
   // R13 (an addition to the paper, docs/algorithms.md): after each episode its macro transitions, and those
   // of the episodes before it up to this many in all, are learnt again backwards; 0 = Table 1 as written.
   int replay = 1;
+  MacroPlanning planning = MacroPlanning::automatic;
 };
 
 struct LearningConfig {
