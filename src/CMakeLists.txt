@@ -51,6 +51,7 @@ add_library(cfq
   learning/best_q.cpp
   learning/cfq_learning.cpp
   learning/macro_model.cpp
+  learning/escape_routes.cpp
   learning/coarse_q_learning.cpp
   learning/compulsory_flow.cpp
   learning/flow_learning.cpp

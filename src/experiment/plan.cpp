@@ -53,7 +53,7 @@ void check_macro_constraints(const scenario::Scenario& variant, const VariantSpa
                              Warn warn) {
   if (!space.learner->traits.tables_on_macro_states) return;
   if (const std::string note = discretisation::target_note(learning::macro_states_config(*space.layout),
-                                                                  space.macro_states->count());
+                                                           space.macro_states->count());
       !note.empty())
     warn("variant " + variant.variant + ": " + note);
   const discretisation::LevelReport m = discretisation::check_macro_level(

@@ -43,6 +43,11 @@ GroundPlanner::GroundPlanner(std::shared_ptr<const world::Layout> layout, int lo
     }
   }
   plan();
+  std::vector<char> routed(lattice.num_cells(), 0);
+  for (int cell = 0; cell < lattice.num_cells(); ++cell) {
+    routed[cell] = layout_->is_goal_cell(cell) || std::isfinite(value_[index(cell, num_actions_)]) ? 1 : 0;
+  }
+  escape_.emplace(*layout_, routed);
 }
 
 double GroundPlanner::friction(int cell) const {
@@ -198,7 +203,12 @@ int GroundPlanner::action_at(const world::Observation& observation) const {
   const std::vector<PathStep> path = path_from(observation, arrival);
   // In a goal cell (its centre in the goal) but not yet in the goal, as on the goal's very edge: on to the
   // middle of the goal cells (inside the goal when it is convex, as a rectangle is).
-  if (path.front().action < 0) return action_towards(goal_middle_ - observation.position);
+  if (path.front().action < 0) {
+    // No route from here (a slot without the routing margin): out along the escape, if there is one.
+    if (!layout_->is_goal_cell(observation.cell) && escape_->action(observation.cell) >= 0)
+      return escape_->action(observation.cell);
+    return action_towards(goal_middle_ - observation.position);
+  }
   // Without momentum (the grid world) the plan is the policy.
   if (!momentum_) return path.front().action;
   const int target = path[std::min<std::size_t>(lookahead_, path.size() - 1)].cell;

@@ -38,7 +38,8 @@ int MacroModel::plan(QTable& q) const {
     for (std::size_t index = 0; index < pairs_.size(); ++index) {
       const Pair& pair = pairs_[index];
       if (pair.count == 0) continue;
-      double& entry = q(static_cast<Eigen::Index>(index / actions_), static_cast<Eigen::Index>(index % actions_));
+      double& entry =
+          q(static_cast<Eigen::Index>(index / actions_), static_cast<Eigen::Index>(index % actions_));
       const double updated = value(pair, q);
       change = std::max(change, std::abs(updated - entry));
       entry = updated;

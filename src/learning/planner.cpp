@@ -1,5 +1,6 @@
 #include "cfq/learning/planner.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <queue>
 
@@ -20,35 +21,51 @@ std::vector<char> routable_cells(const world::Layout& layout) {
   return usable;
 }
 
-Planner::Planner(std::shared_ptr<const world::Layout> layout, int lookahead)
-    : layout_(std::move(layout)), lookahead_(lookahead) {
-  const auto& lattice = layout_->lattice();
-  const auto& free_space = layout_->free_space();
-  const int n = lattice.num_cells();
-  const std::vector<char> usable = routable_cells(*layout_);
-  // Dijkstra from the goal cells over usable cells; moves are symmetric, so this is the distance to the goal.
-  distance_.assign(n, -1.0);
+namespace {
+
+// Dijkstra from the goal cells over routable cells; moves are symmetric, so this is the distance to the goal
+// (m), -1 where none.
+std::vector<double> distances_to_goal(const world::Layout& layout) {
+  const auto& lattice = layout.lattice();
+  const auto& free_space = layout.free_space();
+  const std::vector<char> usable = routable_cells(layout);
+  std::vector<double> distance(lattice.num_cells(), -1.0);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  for (const int g : layout_->goal_cells()) {
-    distance_[g] = 0.0;
+  for (const int g : layout.goal_cells()) {
+    distance[g] = 0.0;
     queue.emplace(0.0, g);
   }
   while (!queue.empty()) {
     const auto [d, cell] = queue.top();
     queue.pop();
-    if (d > distance_[cell]) continue;
+    if (d > distance[cell]) continue;
     for (int a = 0; a < lattice.num_actions(); ++a) {
       const int next = free_space.move_target(cell, a);
       if (next < 0 || !usable[next]) continue;
       const double candidate = d + (lattice.centre(next) - lattice.centre(cell)).norm();
-      if (distance_[next] < 0.0 || candidate < distance_[next]) {
-        distance_[next] = candidate;
+      if (distance[next] < 0.0 || candidate < distance[next]) {
+        distance[next] = candidate;
         queue.emplace(candidate, next);
       }
     }
   }
+  return distance;
 }
+
+std::vector<char> routed_cells(const std::vector<double>& distance) {
+  std::vector<char> routed(distance.size(), 0);
+  for (std::size_t cell = 0; cell < distance.size(); ++cell) routed[cell] = distance[cell] >= 0.0 ? 1 : 0;
+  return routed;
+}
+
+}  // namespace
+
+Planner::Planner(std::shared_ptr<const world::Layout> layout, int lookahead)
+    : layout_(std::move(layout)),
+      lookahead_(lookahead),
+      distance_(distances_to_goal(*layout_)),
+      escape_(*layout_, routed_cells(distance_)) {}
 
 int Planner::next_cell(int cell) const {
   const auto& free_space = layout_->free_space();
@@ -71,7 +88,7 @@ int Planner::action_at(const world::Observation& observation) const {
     if (next < 0 || distance_[next] >= distance_[target]) break;
     target = next;
   }
-  if (target < 0) return 0;
+  if (target < 0) return std::max(escape_.action(cell), 0);  // no route: out along the escape, if any
   // The action best aligned with the target among those whose move from the current cell lands on a planned
   // cell (a blocked move would repeat for ever on the grid world, and heads into a wall on Box2D).
   const world::Vec2 heading = lattice.centre(target) - observation.position;

@@ -114,7 +114,8 @@ TEST_CASE("CFQ-Learning: R14 sets the values of the pairs seen to the macro mode
           "[learning][cfq][model]") {
   // The corridor episode of Table 1's test, the untried actions at -10 so that the max bootstraps from
   // Q(m1, E). The model has (m1, E): R -1, the goal; (m0, E): R -1.5, m1 with discount 0.25. Its values:
-  // Q(m1, E) = -1 and Q(m0, E) = -1.5 + 0.25 (-1) = -1.75, whatever Table 1's updates left during the episode.
+  // Q(m1, E) = -1 and Q(m0, E) = -1.5 + 0.25 (-1) = -1.75, whatever Table 1's updates left during the
+  // episode.
   const CorridorCfq c = corridor_cfq(1, {0, 0}, {}, true);
   CfqLearning& agent = *c.agent;
   agent.q().setConstant(-10.0);
@@ -140,12 +141,14 @@ TEST_CASE("learning.cfq.planning: auto is the model where the pose is continuous
         scenario::MacroPlanning::model);
   CHECK(macro_planning(*test::layout_from(corridor, {"learning.cfq.planning=model"})) ==
         scenario::MacroPlanning::model);
-  CHECK(macro_planning(*test::layout_from(corridor, {"physics.backend=box2d", "learning.cfq.planning=replay"})) ==
+  CHECK(macro_planning(
+            *test::layout_from(corridor, {"physics.backend=box2d", "learning.cfq.planning=replay"})) ==
         scenario::MacroPlanning::replay);
   // The automatic target follows: one macro-state per 3 episodes with the model, per 24 with replay.
   std::string derived = corridor;
   const std::string uniform = "macro_states: {uniform: [2, 1]}";
-  derived.replace(derived.find(uniform), uniform.size(), "macro_states: {auto: {}}\nexperiment: {episodes: 300}");
+  derived.replace(derived.find(uniform), uniform.size(),
+                  "macro_states: {auto: {}}\nexperiment: {episodes: 300}");
   const auto target_of = [&](const std::vector<std::string>& overrides) {
     return macro_states_config(*test::layout_from(derived, overrides)).auto_target;
   };

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "cfq/learning/ground_planner.hpp"
 #include "cfq/learning/planner.hpp"
 #include "cfq/learning/value_iteration.hpp"
 #include "support/layouts.hpp"
@@ -45,4 +46,43 @@ TEST_CASE("the planner reaches the goal on Box2D over normal ground", "[learning
     CHECK(stats.reached_goal);
     CHECK(stats.collisions <= 2);
   }
+}
+
+namespace {
+
+// A 0.36 m slot for a 0.3 m disc: the slot's cells have room for the disc (0.18 m each side) but not the
+// planners' routing margin (the radius plus half a 0.2 m cell, 0.25 m), so no route starts in it. The slot
+// opens north into a room that holds the goal.
+const char* const slot_room = R"(name: slot
+world:
+  bounds: [0, 0, 4, 3]
+  walls:
+    - {rect: [0, 0, 0.12, 2]}
+    - {rect: [0.48, 0, 0.8, 2]}
+goal: {rect: [3.4, 2.4, 3.8, 2.8]}
+start: {points: [[0.3, 0.5]]}
+physics: {backend: box2d}
+discretisation: {cells: [20, 15]}
+experiment: {max_steps: 600}
+)";
+
+}  // namespace
+
+TEST_CASE("both planners leave a slot without the routing margin along its escape", "[learning][planner]") {
+  const auto layout = test::layout_from(slot_room);
+  const int start = layout->lattice().cell_of(Vec2(0.3, 0.5));
+  learning::Planner planner(layout);
+  REQUIRE(planner.distance()[start] < 0.0);  // the margin leaves the start without a route
+  learning::GroundPlanner ground(layout);
+  REQUIRE_FALSE(ground.planned(start));
+  const auto env = world::make_environment(layout);
+  core::Random random(6);
+  const auto plain = planner.greedy_episode(*env, random);
+  const auto aware = ground.greedy_episode(*env, random);
+  // About 1.5 m up the slot and 3.3 m across the room at 1 m/s, with the turn: well inside the 600 decisions
+  // (before the escape both pushed east into the slot's wall until the cap).
+  CHECK(plain.reached_goal);
+  CHECK(aware.reached_goal);
+  CHECK(plain.time < 15.0);
+  CHECK(aware.time < 15.0);
 }

@@ -14,9 +14,11 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "cfq/learning/agent.hpp"
+#include "cfq/learning/escape_routes.hpp"
 #include "cfq/learning/fixed_policy.hpp"
 #include "cfq/learning/learner.hpp"
 
@@ -62,8 +64,9 @@ class GroundPlanner final : public FixedPolicyAgent<GroundPlanner> {
   int num_actions_;
   bool momentum_;  // Box2D: velocity carries over; the grid world: it does not
   std::vector<char> usable_;
-  std::vector<double> turn_sine_;  // sin(theta / 2) between arrival and action, (A + 1) x A
-  std::vector<double> value_;      // cost to go per (cell, arrival)
+  std::vector<double> turn_sine_;       // sin(theta / 2) between arrival and action, (A + 1) x A
+  std::vector<double> value_;           // cost to go per (cell, arrival)
+  std::optional<EscapeRoutes> escape_;  // built once value_ is planned
 };
 
 // learning.algorithm: planner-ground — the cheapest way over the map and the ground's friction and costs.

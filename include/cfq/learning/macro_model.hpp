@@ -1,10 +1,12 @@
 // Reading R14 (learning.cfq.planning: model; docs/algorithms.md): the empirical model of the macro
 // transitions seen so far, and value iteration of Q(m, a) on it. For each (m, a^macro) it keeps how often it
-// ended, the sum of its R^macro and, per outcome (the macro-state m' it ended in and the actions R11 left open
-// there), the sum of its discounts gamma^(t - t^macro); Table 1's step-5 target averaged over all of them is
+// ended, the sum of its R^macro and, per outcome (the macro-state m' it ended in and the actions R11 left
+// open there), the sum of its discounts gamma^(t - t^macro); Table 1's step-5 target averaged over all of
+// them is
 //   Q(m, a) = (sum R^macro + sum_outcomes (sum gamma^tau) max_{a' in choices} Q(m', a')) / n(m, a),
-// a certainty-equivalent Table 1 (Dyna with a full model, Sutton 1990). A macro transition depends on where the
-// macro action began and on the flow, not on the policy that chose it, so every one seen stays a sample of it.
+// a certainty-equivalent Table 1 (Dyna with a full model, Sutton 1990). A macro transition depends on where
+// the macro action began and on the flow, not on the policy that chose it, so every one seen stays a sample
+// of it.
 #pragma once
 
 #include <cstddef>

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cfq/learning/agent.hpp"
+#include "cfq/learning/escape_routes.hpp"
 #include "cfq/learning/fixed_policy.hpp"
 #include "cfq/learning/learner.hpp"
 
@@ -33,6 +34,7 @@ class Planner final : public FixedPolicyAgent<Planner> {
   std::shared_ptr<const world::Layout> layout_;
   int lookahead_;
   std::vector<double> distance_;
+  EscapeRoutes escape_;
 };
 
 // The cells a planner may route through: free, and on Box2D with room for the disc plus half a cell (the

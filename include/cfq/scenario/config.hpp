@@ -206,8 +206,8 @@ struct MacroStatesConfig {
 // (docs/maps.md): on 30 grid floors at 3,000 episodes 24 macro-states ended at 1.34 x the optimum (geometric
 // mean), 128 at 1.19 x; at 300 episodes 24 gave 2.86 x and 8-12 2.1 x, and on the Box2D arena 46 macro-states
 // took 2.1 x the steps of 9. R14's model (learning.cfq.planning) learns from every transition seen, not only
-// the latest, and wants far fewer episodes per macro-state: on the Box2D floors at 300 episodes target 12 gave
-// 1.49 x planner-ground, 48 1.21 x and 96 1.17 x (docs/algorithms.md, R14).
+// the latest, and wants far fewer episodes per macro-state: on the Box2D floors at 300 episodes target 12
+// gave 1.49 x planner-ground, 48 1.21 x and 96 1.17 x (docs/algorithms.md, R14).
 inline constexpr int min_automatic_macro_target = 8;
 inline constexpr int max_automatic_macro_target = 128;
 inline constexpr long long episodes_per_macro_state = 24;          // with R13's replay (the grid world)
@@ -278,8 +278,8 @@ enum class RepeatEntry { avoid, allow };
 inline constexpr std::array<std::string_view, 2> repeat_entry_names{"avoid", "allow"};
 
 // What a CFQ agent does with an episode's macro transitions once it ends (docs/algorithms.md): replay, R13's
-// backward replay of the latest `replay` episodes; model, R14's value iteration on the empirical macro model of
-// every transition so far; auto, model where the robot's pose is continuous within a cell (the backend's
+// backward replay of the latest `replay` episodes; model, R14's value iteration on the empirical macro model
+// of every transition so far; auto, model where the robot's pose is continuous within a cell (the backend's
 // trait continuous_pose: Box2D) and replay where it is not (the grid world).
 enum class MacroPlanning { automatic, model, replay };
 inline constexpr std::array<std::string_view, 3> macro_planning_names{"auto", "model", "replay"};

@@ -26,7 +26,8 @@ struct BackendTraits {
   // Walls become physics bodies, one per merged rectangle of a map: their number is limited (max_wall_boxes).
   bool wall_bodies = true;
   // The robot's pose is continuous within a cell: a macro transition's cost and outcome vary with where in
-  // its cell the macro action began, and learning.cfq.planning: auto learns from the macro model's means (R14).
+  // its cell the macro action began, and learning.cfq.planning: auto learns from the macro model's means
+  // (R14).
   bool continuous_pose = true;
   // Value iteration over the lattice's moves is the exact optimum of the task (experiment.reference.optimal).
   bool exact_optimum = false;
