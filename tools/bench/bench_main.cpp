@@ -30,16 +30,20 @@ scenario::Scenario house(const std::vector<std::string>& overrides) {
       .front();
 }
 
-std::shared_ptr<const world::Layout> grid_house(const std::string& algorithm) {
-  return std::make_shared<const world::Layout>(
-      house({"physics.backend=grid", "learning.algorithm=" + algorithm, "experiment.max_steps=20000"}));
+std::shared_ptr<const world::Layout> grid_house(const std::string& algorithm,
+                                                const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> overrides = {"physics.backend=grid", "learning.algorithm=" + algorithm,
+                                        "experiment.max_steps=20000"};
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  return std::make_shared<const world::Layout>(house(overrides));
 }
 
 // A learner on the grid house: decisions per second over whole learning episodes (the paper's schedules),
 // starting from a table already trained for `warm` episodes so that the episodes measured have the length
 // they have mid-run.
-void grid_learner(benchmark::State& state, const std::string& algorithm) {
-  const auto layout = grid_house(algorithm);
+void grid_learner(benchmark::State& state, const std::string& algorithm,
+                  const std::vector<std::string>& extra = {}) {
+  const auto layout = grid_house(algorithm, extra);
   const auto macro = learning::make_macro_states(*layout);
   core::Random flow_random(1);
   std::shared_ptr<const learning::CompulsoryFlow> flow;
@@ -69,6 +73,10 @@ void BM_GridCoarseQ(benchmark::State& state) {
 }
 void BM_GridCfq(benchmark::State& state) {
   grid_learner(state, "cfq");
+}
+// CFQ with R14's macro model (Box2D's default) on the same house: the value iteration after each episode.
+void BM_GridCfqModel(benchmark::State& state) {
+  grid_learner(state, "cfq", {"learning.cfq.planning=model"});
 }
 
 // The practical limit: tabular Q-learning written by hand over the same map and lattice (the free-space move
@@ -256,6 +264,7 @@ BENCHMARK(BM_MinimalQLoop)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_GridQLearning)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_GridCoarseQ)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_GridCfq)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_GridCfqModel)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_Box2DDecision)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_Box2DBareStep)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_AutoPartition)->Args({302, 154})->Args({820, 420})->Unit(benchmark::kMillisecond)->MinTime(2.0);
