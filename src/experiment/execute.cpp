@@ -71,6 +71,21 @@ void execute_best_q(const Plan& plan, const Job& job, ProgressReport& progress, 
   progress.episode(config.episodes + config.eval_episodes);
 }
 
+// experiment.evaluation's greedy episodes after learning (epsilon 0, learning nothing), drawn from an engine
+// of their own so that the learning episodes are the same with or without them.
+EpisodeMeans evaluate(learning::Agent& agent, world::Environment& environment,
+                      const scenario::Scenario& variant, int run) {
+  const int count = variant.experiment.evaluation;
+  core::Random random(core::derive_seed(run_seed(variant, run), "evaluation", 0));
+  RunRecorder recorder(count, count, count);
+  for (int e = 0; e < count; ++e) {
+    const learning::EpisodeStats stats = agent.greedy_episode(environment, random);
+    recorder.add(stats.steps, stats.time, stats.total_reward, stats.collisions, stats.restarts,
+                 stats.reached_goal);
+  }
+  return recorder.finish().final_window;
+}
+
 // One learning run; persisted (with, for run 0, what the figures show of it) before it returns. Not done when
 // stopped.
 void execute_run(const Plan& plan, const Job& job, const RunnerOptions& options, ProgressReport& progress,
@@ -95,6 +110,10 @@ void execute_run(const Plan& plan, const Job& job, const RunnerOptions& options,
     progress.episode();
   }
   outcome.record = recorder.finish();
+  if (variant.experiment.evaluation > 0) {
+    if (options.stop != nullptr && options.stop->load()) return;
+    outcome.record.evaluation = evaluate(*agent, *environment, variant, job.run);
+  }
   if (job.run == 0) persist_first_run(*agent, variant, space, options.out);
   if (variant.output.episodes) persist_episodes(outcome.episodes, variant, space, job.run);
   persist_run(outcome.record, space, job.run);  // after its episodes: a record on disk has them

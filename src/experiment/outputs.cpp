@@ -201,6 +201,11 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
                      {"tables_on_macro_states", v.learner_traits.tables_on_macro_states},
                      {"curve", curve_json(v)},
                      {"final", means_json(v.runs, &RunRecord::final_window)}};
+    // The learnt policy itself: experiment.evaluation greedy episodes per run after learning.
+    if (e.evaluation > 0) {
+      j["evaluation"] = means_json(v.runs, &RunRecord::evaluation);
+      j["evaluation"]["episodes"] = e.evaluation;
+    }
     nlohmann::json reference = nlohmann::json::object();
     if (v.optimal_mean_steps) reference["optimal_mean_steps"] = *v.optimal_mean_steps;
     if (!v.best_q_runs.empty()) {
@@ -234,8 +239,10 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
 
 std::string summary_table(const ExperimentResult& result) {
   // One row per variant; columns as wide as their widest entry, so that long names keep the table aligned.
-  std::vector<std::array<std::string, 8>> rows{
-      {"variant", "algorithm", "|S|", "|M|", "final steps", "goal", "collisions", "reference"}};
+  std::vector<std::array<std::string, 9>> rows{{"variant", "algorithm", "|S|", "|M|", "final steps", "goal",
+                                                "collisions", "reference", "greedy steps (goal)"}};
+  // The last column only when some variant ran experiment.evaluation's greedy episodes.
+  bool evaluated = false;
   for (const VariantResult& v : result.variants) {
     const MeanError steps = over_runs(v.runs, [](const RunRecord& r) { return r.final_window.steps; });
     const MeanError reached =
@@ -253,17 +260,29 @@ std::string summary_table(const ExperimentResult& result) {
     std::snprintf(collisions_text, sizeof collisions_text, "%.2f +- %.2f", collisions.mean, collisions.error);
     // Learners on S (Q-learning, the planners) do not use the macro-states.
     const bool on_cells = !v.learner_traits.tables_on_macro_states;
+    std::string greedy = "-";
+    if (v.scenario.experiment.evaluation > 0) {
+      evaluated = true;
+      const MeanError g = over_runs(v.runs, [](const RunRecord& r) { return r.evaluation.steps; });
+      const MeanError g_reached =
+          over_runs(v.runs, [](const RunRecord& r) { return r.evaluation.reached_goal; });
+      char greedy_text[64];
+      std::snprintf(greedy_text, sizeof greedy_text, "%.1f +- %.1f (%.0f%%)", g.mean, g.error,
+                    100.0 * g_reached.mean);
+      greedy = greedy_text;
+    }
     rows.push_back({v.scenario.variant, algorithm_of(v.scenario), std::to_string(v.states),
                     on_cells ? "-" : std::to_string(v.macro_states), steps_text, reached_text,
-                    collisions_text, reference});
+                    collisions_text, reference, greedy});
   }
-  std::array<std::size_t, 8> width{};
+  const std::size_t columns = evaluated ? 9 : 8;
+  std::array<std::size_t, 9> width{};
   for (const auto& row : rows) {
-    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+    for (std::size_t c = 0; c < columns; ++c) width[c] = std::max(width[c], row[c].size());
   }
   std::ostringstream out;
   for (const auto& row : rows) {
-    for (std::size_t c = 0; c < row.size(); ++c) {
+    for (std::size_t c = 0; c < columns; ++c) {
       // Names to the left, numbers to the right.
       const std::string pad(width[c] - row[c].size(), ' ');
       out << (c == 0 ? "" : "  ") << (c < 2 ? row[c] + pad : pad + row[c]);

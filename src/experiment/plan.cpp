@@ -193,7 +193,7 @@ void plan_best_q(Plan& plan, int v, const RunnerOptions& options, PlanRole role,
 
 RecordShape record_shape_of(const scenario::Scenario& variant) {
   const scenario::ExperimentConfig& e = variant.experiment;
-  return record_shape(e.episodes, e.block, e.final_window, e.max_steps);
+  return record_shape(e.episodes, e.block, e.final_window, e.max_steps, e.evaluation);
 }
 
 namespace {

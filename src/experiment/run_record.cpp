@@ -83,8 +83,9 @@ std::uint64_t record_checksum(std::uint64_t fingerprint, int run, long long deci
   return core::fnv1a_continue(core::fnv1a(counts), body);
 }
 
-RecordShape record_shape(long long episodes, int block, int final_window, long long max_steps) {
-  return {episodes, std::max(block, 1), final_window, max_steps};
+RecordShape record_shape(long long episodes, int block, int final_window, long long max_steps,
+                         int evaluation) {
+  return {episodes, std::max(block, 1), final_window, max_steps, evaluation};
 }
 
 std::string shape_problem(const RunRecord& record, const RecordShape& shape) {
@@ -108,6 +109,14 @@ std::string shape_problem(const RunRecord& record, const RecordShape& shape) {
   if (std::string problem = means_problem(record.final_window, final_episodes, shape.max_steps);
       !problem.empty())
     return "final window: " + problem;
+  if (record.evaluation.episodes != shape.evaluation)
+    return "it holds " + std::to_string(record.evaluation.episodes) + " evaluation episodes where " +
+           std::to_string(shape.evaluation) + " belong";
+  if (shape.evaluation > 0) {
+    if (std::string problem = means_problem(record.evaluation, shape.evaluation, shape.max_steps);
+        !problem.empty())
+      return "evaluation: " + problem;
+  }
   // The means are of whole steps: they add up to the decisions up to rounding of 17 significant digits.
   if (std::abs(steps - static_cast<double>(record.decisions)) > 0.5 + 1e-12 * steps)
     return "its decisions do not add up to its blocks' steps";
@@ -125,6 +134,11 @@ std::string record_text(const RunRecord& record, std::uint64_t fingerprint, int 
   body << "final ";
   write_means(body, record.final_window);
   body << '\n';
+  if (record.evaluation.episodes > 0) {
+    body << "evaluation ";
+    write_means(body, record.evaluation);
+    body << '\n';
+  }
   const std::string text = body.str();
   std::ostringstream out;
   out << "cfq-run 5 " << fingerprint << ' ' << run << ' ' << record.decisions << ' ' << record.blocks.size()
@@ -202,6 +216,12 @@ LoadedRecord parse_record(std::uint64_t fingerprint, int run, const RecordShape&
   if (!(in >> word) || word != "final" || !read_means(in, record.final_window)) {
     loaded.problem = "it is truncated";
     return loaded;
+  }
+  if (in >> word) {
+    if (word != "evaluation" || !read_means(in, record.evaluation)) {
+      loaded.problem = "it is truncated";
+      return loaded;
+    }
   }
   loaded.problem = shape_problem(record, shape);
   if (loaded.problem.empty()) loaded.record = std::move(record);

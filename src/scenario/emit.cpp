@@ -385,6 +385,7 @@ void experiment(Writer& w, const ExperimentConfig& e) {
   w.entry("block", e.block);
   w.entry("max_steps", e.max_steps);
   w.entry("final_window", e.final_window);
+  w.entry("evaluation", e.evaluation);
   w.entry("threads", e.threads);
   w.key("reference");
   w.begin_map();

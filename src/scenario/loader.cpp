@@ -408,6 +408,7 @@ ExperimentConfig read_experiment(const Node* node) {
   e.block = static_cast<int>(reader.integer("block", e.block, Range{1, 1e6}));
   e.max_steps = reader.integer("max_steps", e.max_steps, count);
   e.final_window = static_cast<int>(reader.integer("final_window", e.final_window, Range{1, 1e9}));
+  e.evaluation = static_cast<int>(reader.integer("evaluation", e.evaluation, Range{0, 1e9}));
   e.threads = static_cast<int>(reader.integer("threads", e.threads, Range{0, max_threads}));
   if (const Node* reference = reader.optional("reference")) {
     MapReader r(*reference, "experiment.reference");

@@ -77,3 +77,46 @@ TEST_CASE("a stop before the jobs leaves them undone and the result incomplete",
   for (const auto& outcome : outcomes) CHECK_FALSE(outcome.done);
   CHECK_FALSE(experiment::assemble(std::move(plan), outcomes, 0.0).complete);
 }
+
+TEST_CASE(
+    "experiment.evaluation adds greedy episodes after learning and leaves the learning record as it was",
+    "[experiment][execute]") {
+  test::TempDir dir;
+  const std::string file = dir.write("room.yaml", room);
+  const auto run_with = [&](const std::vector<std::string>& extra, const std::string& out) {
+    std::vector<std::string> overrides = longer;
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
+    experiment::RunnerOptions options;
+    options.out = dir.path() / out;
+    options.threads = 2;
+    experiment::Plan plan = experiment::plan_experiment(experiment::load_scenarios(file, overrides), options);
+    const auto outcomes = experiment::execute_jobs(plan, options, [](std::size_t) { return true; });
+    return experiment::assemble(std::move(plan), outcomes, 0.0);
+  };
+  const experiment::ExperimentResult plain = run_with({}, "plain");
+  const experiment::ExperimentResult evaluated = run_with({"experiment.evaluation=25"}, "evaluated");
+  REQUIRE(evaluated.complete);
+  for (std::size_t v = 0; v < plain.variants.size(); ++v) {
+    for (std::size_t r = 0; r < plain.variants[v].runs.size(); ++r) {
+      const experiment::RunRecord& a = plain.variants[v].runs[r];
+      const experiment::RunRecord& b = evaluated.variants[v].runs[r];
+      CHECK(a.evaluation.episodes == 0);
+      // Its own engine: the learning episodes are the same, byte for byte.
+      CHECK(a.decisions == b.decisions);
+      CHECK(a.final_window.steps == b.final_window.steps);
+      CHECK(a.blocks.back().means.steps == b.blocks.back().means.steps);
+      REQUIRE(b.evaluation.episodes == 25);
+      // The 8 x 8 room from uniform starts: a greedy episode is at least one step and at most the cap of 300.
+      CHECK(b.evaluation.steps >= 1.0);
+      CHECK(b.evaluation.steps <= 300.0);
+      CHECK(b.evaluation.reached_goal >= 0.0);
+      CHECK(b.evaluation.reached_goal <= 1.0);
+    }
+  }
+  // Greedy episodes of CFQ on a room this small reach the goal after 30 episodes, and explore no more than
+  // the learning episodes did: on average no slower than the final window.
+  for (const auto& run : evaluated.variants.front().runs) {
+    CHECK(run.evaluation.reached_goal == 1.0);
+    CHECK(run.evaluation.steps <= run.final_window.steps + 2.0);
+  }
+}

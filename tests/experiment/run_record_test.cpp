@@ -40,6 +40,26 @@ TEST_CASE("a run record reads back as it was written", "[experiment][run_record]
   CHECK(loaded.record->final_window.episodes == 30);
 }
 
+TEST_CASE(
+    "a run record keeps its greedy evaluation, and one without the evaluation its shape asks for is unusable",
+    "[experiment][run_record]") {
+  RunRecord record = recorded();
+  RunRecorder greedy(7, 7, 7);
+  for (int e = 0; e < 7; ++e) greedy.add(12, 1.2, -12.0, 0, 0, e != 3);
+  record.evaluation = greedy.finish().final_window;
+  const RecordShape evaluated = record_shape(120, 25, 30, 1000, 7);
+  const LoadedRecord loaded = parse_record(fingerprint, 0, evaluated, record_text(record, fingerprint, 0));
+  REQUIRE(loaded.problem.empty());
+  REQUIRE(loaded.record);
+  CHECK(loaded.record->evaluation.episodes == 7);
+  CHECK(loaded.record->evaluation.steps == 12.0);
+  CHECK(loaded.record->evaluation.reached_goal == Approx(6.0 / 7.0).epsilon(1e-15));
+  // The same record where the experiment has no evaluation, and a record without one where it has.
+  CHECK_THAT(reparse(record).problem, Catch::Contains("holds 7 evaluation episodes where 0 belong"));
+  CHECK_THAT(parse_record(fingerprint, 0, evaluated, record_text(recorded(), fingerprint, 0)).problem,
+             Catch::Contains("holds 0 evaluation episodes where 7 belong"));
+}
+
 // Each record below has a checksum that holds (record_text computes it): only its content says it is wrong.
 TEST_CASE("a record with a consistent checksum but not of the experiment is unusable",
           "[experiment][run_record]") {

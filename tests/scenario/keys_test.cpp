@@ -220,6 +220,7 @@ std::vector<Mutation> mutations(const Fixture& f) {
       {"experiment.block", {}, "experiment.block=5"},
       {"experiment.max_steps", {}, "experiment.max_steps=100"},
       {"experiment.final_window", {}, "experiment.final_window=5"},
+      {"experiment.evaluation", {}, "experiment.evaluation=7"},
       {"experiment.reference", {}, "experiment.reference={optimal: false}"},
       {"experiment.reference.optimal", {}, "experiment.reference.optimal=false"},
       {"experiment.reference.best_q", {}, "experiment.reference.best_q=false"},

@@ -45,7 +45,8 @@ struct EpisodeRow {
 struct RunRecord {
   std::vector<BlockMeans> blocks;
   EpisodeMeans final_window;
-  long long decisions = 0;
+  EpisodeMeans evaluation;  // experiment.evaluation's greedy episodes after learning (episodes 0: none)
+  long long decisions = 0;  // of the learning episodes
 };
 
 // Accumulates episodes into blocks and the final window.
@@ -95,8 +96,10 @@ struct RecordShape {
   int block = 1;
   int final_window = 0;
   long long max_steps = 0;  // the step cap of one episode
+  int evaluation = 0;       // greedy episodes after learning
 };
-[[nodiscard]] RecordShape record_shape(long long episodes, int block, int final_window, long long max_steps);
+[[nodiscard]] RecordShape record_shape(long long episodes, int block, int final_window, long long max_steps,
+                                       int evaluation = 0);
 
 // The problem with `record` for an experiment of `shape`, empty when there is none: the block count and
 // each block's episodes, the final window's episodes, every mean finite and in its range (steps within the
@@ -109,7 +112,8 @@ struct RecordShape {
                                             std::size_t blocks, std::string_view body);
 
 // Records are text: a header `cfq-run 5 FINGERPRINT RUN DECISIONS BLOCKS CHECKSUM` (FNV-1a of every field
-// after the version and the body), then one line per block and the final window. A record of another run
+// after the version and the body), then one line per block, the final window and, with experiment.evaluation,
+// the line `evaluation MEANS` of the greedy episodes. A record of another run
 // index (files swapped or copied) or not of the shape is unusable. Throws std::runtime_error when the
 // fingerprint differs (the record belongs to another configuration: refused, never overwritten silently).
 [[nodiscard]] LoadedRecord load_record(std::uint64_t fingerprint, int run, const RecordShape& shape,

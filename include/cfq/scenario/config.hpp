@@ -334,6 +334,9 @@ struct ExperimentConfig {
   int block = 50;
   long long max_steps = 20'000;
   int final_window = 500;
+  // Greedy episodes per run after learning (epsilon 0, learning nothing, an engine of their own): the learnt
+  // policy itself, beside the final window of learning episodes; 0 = none.
+  int evaluation = 0;
   int threads = 0;  // 0 = all cores
   ReferenceConfig reference;
 };
