@@ -13,9 +13,9 @@ learning:
   alpha: {initial: 0.3, decay: 0.9999}
   epsilon: {initial: 0.2, decay: 0.99975}
   flow: {n_min: 17, source: exact}
-  # Table 1 as written, on either world: no experience replay and no macro model (R13 and R14 are cfq's
-  # additions, docs/algorithms.md).
-  cfq: {planning: replay, replay: 0}
+  # Table 1 as written, on either world: no experience replay, no macro model and no entry memory (R13, R14
+  # and R12, docs/algorithms.md).
+  cfq: {planning: replay, replay: 0, repeat_entry: allow}
 experiment:
   runs: 200
   episodes: 10000

@@ -294,9 +294,14 @@ CfqParameters parameters_of(const AgentContext& context) {
   parameters.flow_exit = learning.cfq.flow_exit;
   parameters.entry_direction = learning.cfq.entry_direction;
   parameters.entry_choice = learning.cfq.entry_choice;
-  parameters.repeat_entry = learning.cfq.repeat_entry;
   parameters.replay = learning.cfq.replay;
   parameters.model = macro_planning(layout) == scenario::MacroPlanning::model;
+  // R12 auto: the model's values return to its means after each episode, so a loop that Table 1's updates
+  // broke during one episode is there again in the next; with the model the agent avoids repeating a choice.
+  parameters.repeat_entry = learning.cfq.repeat_entry != scenario::RepeatEntry::automatic
+                                ? learning.cfq.repeat_entry
+                                : parameters.model ? scenario::RepeatEntry::avoid
+                                                   : scenario::RepeatEntry::allow;
   parameters.release_moves = release_moves(layout.lattice(), learning);
   return parameters;
 }

@@ -152,6 +152,21 @@ TEST_CASE("learning.cfq.planning: auto is the model where the pose is continuous
   const auto target_of = [&](const std::vector<std::string>& overrides) {
     return macro_states_config(*test::layout_from(derived, overrides)).auto_target;
   };
+  // R12's auto follows the planning: avoid with the model, allow with replay.
+  const auto resolved = [](const std::vector<std::string>& overrides) {
+    const auto layout = test::layout_from(corridor, overrides);
+    core::Random random(1);
+    const auto flow = std::make_shared<const CompulsoryFlow>(make_flow(layout, random));
+    const auto agent = make_agent({layout, make_macro_states(*layout), flow});
+    return dynamic_cast<const CfqLearning&>(*agent).parameters();
+  };
+  CHECK_FALSE(resolved({}).model);
+  CHECK(resolved({}).repeat_entry == scenario::RepeatEntry::allow);
+  CHECK(resolved({"physics.backend=box2d"}).model);
+  CHECK(resolved({"physics.backend=box2d"}).repeat_entry == scenario::RepeatEntry::avoid);
+  CHECK(resolved({"physics.backend=box2d", "learning.cfq.repeat_entry=allow"}).repeat_entry ==
+        scenario::RepeatEntry::allow);
+  CHECK(resolved({"learning.cfq.planning=model"}).repeat_entry == scenario::RepeatEntry::avoid);
   CHECK(target_of({}) == 12);
   CHECK(target_of({"physics.backend=box2d"}) == 100);
 }

@@ -29,7 +29,7 @@ struct CfqParameters {
   scenario::EntryDirection entry_direction = scenario::EntryDirection::motion;  // R3: what pi_TF keeps
   scenario::EntryChoice entry_choice = scenario::EntryChoice::forward;  // R11: no turning back on a border
   scenario::RepeatEntry repeat_entry =
-      scenario::RepeatEntry::allow;  // R12: avoid, no choice repeated at an entry
+      scenario::RepeatEntry::allow;  // R12: avoid, no choice repeated at an entry (resolved: never auto)
   std::vector<long long>
       macro_timeout;  // R4: per macro-state, S steps before a macro action ends in place; 0 = never
   // R13: the episodes whose macro transitions are learnt again, backwards, after each (0: Table 1 as
@@ -76,6 +76,8 @@ class CfqLearning final : public TabularAgent {
   [[nodiscard]] std::string_view decision_mode() const override;
 
   [[nodiscard]] const CompulsoryFlow& flow() const { return *flow_; }
+  // The readings as resolved for this agent's world (learning.cfq's auto values decided).
+  [[nodiscard]] const CfqParameters& parameters() const { return parameters_; }
   // Decisions taken by pi_TF rather than by the macro action, since construction (how often the flow had
   // control).
   [[nodiscard]] long long flow_decisions() const { return flow_decisions_; }

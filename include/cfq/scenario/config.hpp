@@ -273,9 +273,10 @@ enum class EntryChoice { forward, any };
 inline constexpr std::array<std::string_view, 2> entry_choice_names{"forward", "any"};
 // Whether a choice made on entering a macro-state may be repeated in the same episode at the same cell and
 // with the same motion (R12): avoid, the choice made there before is left out while another remains (on
-// deterministic ground the repeat would run the same loop again); allow, Table 1 as written.
-enum class RepeatEntry { avoid, allow };
-inline constexpr std::array<std::string_view, 2> repeat_entry_names{"avoid", "allow"};
+// deterministic ground the repeat would run the same loop again); allow, Table 1 as written; auto, avoid where
+// R14's macro model learns (learning.cfq.planning), allow where R13's replay does.
+enum class RepeatEntry { avoid, allow, automatic };
+inline constexpr std::array<std::string_view, 3> repeat_entry_names{"avoid", "allow", "auto"};
 
 // What a CFQ agent does with an episode's macro transitions once it ends (docs/algorithms.md): replay, R13's
 // backward replay of the latest `replay` episodes; model, R14's value iteration on the empirical macro model
@@ -298,7 +299,7 @@ struct CfqConfig {
   FlowExit flow_exit = FlowExit::release;
   EntryDirection entry_direction = EntryDirection::motion;
   EntryChoice entry_choice = EntryChoice::forward;
-  RepeatEntry repeat_entry = RepeatEntry::allow;
+  RepeatEntry repeat_entry = RepeatEntry::automatic;
   // R13 (an addition to the paper, docs/algorithms.md): after each episode its macro transitions, and those
   // of the episodes before it up to this many in all, are learnt again backwards; 0 = Table 1 as written.
   int replay = 1;
