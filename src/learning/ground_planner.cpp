@@ -201,12 +201,12 @@ int GroundPlanner::action_at(const world::Observation& observation) const {
   const auto& lattice = layout_->lattice();
   const int arrival = arrival_of(observation.velocity);
   const std::vector<PathStep> path = path_from(observation, arrival);
-  // In a goal cell (its centre in the goal) but not yet in the goal, as on the goal's very edge: on to the
-  // middle of the goal cells (inside the goal when it is convex, as a rectangle is).
   if (path.front().action < 0) {
     // No route from here (a slot without the routing margin): out along the escape, if there is one.
     if (!layout_->is_goal_cell(observation.cell) && escape_->action(observation.cell) >= 0)
       return escape_->action(observation.cell);
+    // In a goal cell (its centre in the goal) but not yet in the goal, as on the goal's very edge: on to the
+    // middle of the goal cells (inside the goal when it is convex, as a rectangle is).
     return action_towards(goal_middle_ - observation.position);
   }
   // Without momentum (the grid world) the plan is the policy.
