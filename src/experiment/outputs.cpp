@@ -107,6 +107,10 @@ MeanError final_mean(const VariantResult& variant, double EpisodeMeans::*member)
   return over_runs(variant.runs, [member](const RunRecord& r) { return r.final_window.*member; });
 }
 
+MeanError evaluation_mean(const VariantResult& variant, double EpisodeMeans::*member) {
+  return over_runs(variant.runs, [member](const RunRecord& r) { return r.evaluation.*member; });
+}
+
 void write_cell_map(const world::Layout& layout, const discretisation::MacroStates& macro_states,
                     const learning::QTable& q, bool on_cells, const std::filesystem::path& file) {
   const auto& lattice = layout.lattice();
@@ -263,9 +267,8 @@ std::string summary_table(const ExperimentResult& result) {
     std::string greedy = "-";
     if (v.scenario.experiment.evaluation > 0) {
       evaluated = true;
-      const MeanError g = over_runs(v.runs, [](const RunRecord& r) { return r.evaluation.steps; });
-      const MeanError g_reached =
-          over_runs(v.runs, [](const RunRecord& r) { return r.evaluation.reached_goal; });
+      const MeanError g = evaluation_mean(v, &EpisodeMeans::steps);
+      const MeanError g_reached = evaluation_mean(v, &EpisodeMeans::reached_goal);
       char greedy_text[64];
       std::snprintf(greedy_text, sizeof greedy_text, "%.1f +- %.1f (%.0f%%)", g.mean, g.error,
                     100.0 * g_reached.mean);

@@ -51,3 +51,31 @@ TEST_CASE("comparison: one row per ground and variant, names with commas quoted"
   CHECK(md[4].find("| oil | q,n_min=5 | q | 30.0 +- 1.0 |") == 0);
   CHECK(md[4].find("| 50% |") != std::string::npos);
 }
+
+TEST_CASE("comparison: the greedy evaluation's columns when a variant ran one", "[experiment][comparison]") {
+  experiment::ExperimentResult ground;
+  experiment::VariantResult evaluated = variant("cfq", 10.0);
+  evaluated.scenario.experiment.evaluation = 4;
+  evaluated.runs[0].evaluation = {4, 60.0, 6.0, -6.0, 0, 0, 1.0};
+  evaluated.runs[1].evaluation = {4, 80.0, 8.0, -8.0, 0, 0, 0.5};
+  ground.variants = {evaluated, variant("q", 20.0)};
+  test::TempDir dir;
+  experiment::write_comparison({{"normal", dir.path(), ground}}, dir.path());
+  const auto csv = lines_of(dir.path() / "compare.csv");
+  REQUIRE(csv.size() == 3);
+  CHECK(csv[0].substr(csv[0].find("greedy_time_s")) ==
+        "greedy_time_s,greedy_time_s_stderr,greedy_reached_goal");
+  // Greedy time 7 +- 1 over the two runs, 75 % reaching the goal; the variant without one leaves them empty.
+  CHECK(csv[1].substr(csv[1].size() - 9) == ",7,1,0.75");
+  CHECK(csv[2].substr(csv[2].size() - 3) == ",,,");
+  const auto md = lines_of(dir.path() / "compare.md");
+  REQUIRE(md.size() == 4);
+  const std::string greedy_cells = " 7.0 +- 1.0 | 75% |";
+  CHECK(md[2].substr(md[2].size() - greedy_cells.size()) == greedy_cells);
+  CHECK(md[3].substr(md[3].size() - 8) == " - | - |");
+  // Without any evaluation the columns are not there.
+  experiment::ExperimentResult plain;
+  plain.variants = {variant("q", 20.0)};
+  experiment::write_comparison({{"normal", dir.path(), plain}}, dir.path());
+  CHECK(lines_of(dir.path() / "compare.csv")[0].find("greedy") == std::string::npos);
+}

@@ -28,6 +28,8 @@ struct MeanError {
 [[nodiscard]] MeanError mean_and_error(const std::vector<double>& values);
 // The same over a variant's runs, of one quantity of its final window.
 [[nodiscard]] MeanError final_mean(const VariantResult& variant, double EpisodeMeans::*member);
+// The same of its greedy evaluation after learning (experiment.evaluation; zeros without one).
+[[nodiscard]] MeanError evaluation_mean(const VariantResult& variant, double EpisodeMeans::*member);
 
 // Greedy episodes of each variant's first run written to traces/VARIANT.csv.
 inline constexpr int sample_trajectories = 5;
