@@ -35,6 +35,7 @@ add_executable(cfq_tests
   learning/door_test.cpp
   learning/macro_learners_test.cpp
   learning/macro_model_test.cpp
+  learning/escape_routes_test.cpp
   learning/planner_test.cpp
   learning/ground_planner_test.cpp
   learning/learners_test.cpp
