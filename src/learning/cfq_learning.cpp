@@ -300,8 +300,8 @@ CfqParameters parameters_of(const AgentContext& context) {
   // broke during one episode is there again in the next; with the model the agent avoids repeating a choice.
   parameters.repeat_entry = learning.cfq.repeat_entry != scenario::RepeatEntry::automatic
                                 ? learning.cfq.repeat_entry
-                                : parameters.model ? scenario::RepeatEntry::avoid
-                                                   : scenario::RepeatEntry::allow;
+                            : parameters.model ? scenario::RepeatEntry::avoid
+                                               : scenario::RepeatEntry::allow;
   parameters.release_moves = release_moves(layout.lattice(), learning);
   return parameters;
 }

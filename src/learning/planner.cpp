@@ -21,20 +21,16 @@ std::vector<char> routable_cells(const world::Layout& layout) {
   return usable;
 }
 
-namespace {
-
-// Dijkstra from the goal cells over routable cells; moves are symmetric, so this is the distance to the goal
-// (m), -1 where none.
-std::vector<double> distances_to_goal(const world::Layout& layout) {
+std::vector<double> path_lengths(const world::Layout& layout, const std::vector<int>& sources,
+                                 const std::vector<char>& usable) {
   const auto& lattice = layout.lattice();
   const auto& free_space = layout.free_space();
-  const std::vector<char> usable = routable_cells(layout);
   std::vector<double> distance(lattice.num_cells(), -1.0);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  for (const int g : layout.goal_cells()) {
-    distance[g] = 0.0;
-    queue.emplace(0.0, g);
+  for (const int source : sources) {
+    distance[source] = 0.0;
+    queue.emplace(0.0, source);
   }
   while (!queue.empty()) {
     const auto [d, cell] = queue.top();
@@ -51,6 +47,13 @@ std::vector<double> distances_to_goal(const world::Layout& layout) {
     }
   }
   return distance;
+}
+
+namespace {
+
+// The distance to the goal (m) over routable cells, -1 where none.
+std::vector<double> distances_to_goal(const world::Layout& layout) {
+  return path_lengths(layout, layout.goal_cells(), routable_cells(layout));
 }
 
 std::vector<char> routed_cells(const std::vector<double>& distance) {

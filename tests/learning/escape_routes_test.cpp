@@ -10,18 +10,7 @@ using cfq::scenario::Vec2;
 
 TEST_CASE("the escape leads up a slot to the routed cells and is -1 where a route exists or none leaves",
           "[learning][planner]") {
-  // A 0.36 m slot along x = 0.3 from y = 0 to 2 opening north into a room; 0.2 m cells, a 0.3 m disc.
-  const auto layout = test::layout_from(R"(name: slot
-world:
-  bounds: [0, 0, 4, 3]
-  walls:
-    - {rect: [0, 0, 0.12, 2]}
-    - {rect: [0.48, 0, 0.8, 2]}
-goal: {rect: [3.4, 2.4, 3.8, 2.8]}
-start: {points: [[0.3, 0.5]]}
-physics: {backend: box2d}
-discretisation: {cells: [20, 15]}
-)");
+  const auto layout = test::layout_from(test::slot_room);
   const auto& lattice = layout->lattice();
   // Routed: every free cell from y = 2.5 up (the room above the slot), as a planner's margin would leave
   // them.

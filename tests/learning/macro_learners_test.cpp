@@ -65,6 +65,16 @@ CorridorCfq corridor_cfq(int replay, std::vector<long long> timeouts,
   return c;
 }
 
+// One learning episode of the corridor from Q(m0, E) = 1 and Q(m1, E) = 2, every other value `others`: the
+// agent heads east and reaches the goal in 3 steps.
+EpisodeStats east_episode(const CorridorCfq& c, world::Environment& env, core::Random& random,
+                          double others = 0.0) {
+  c.agent->q().setConstant(others);
+  c.agent->q()(0, 0) = 1.0;
+  c.agent->q()(1, 0) = 2.0;
+  return c.agent->learn_episode(env, random, 0);
+}
+
 Schedule alpha_half() {
   return Schedule("alpha", 0.5, 1.0, false);
 }
@@ -95,12 +105,9 @@ TEST_CASE("CFQ-Learning: R13 learns the episode's macro transitions again, backw
   //   forward choices now 0 (N and S, never tried), where the first pass bootstrapped from Q(m1, E) = 2.
   const CorridorCfq c = corridor_cfq(1, {0, 0});
   CfqLearning& agent = *c.agent;
-  agent.q()(0, 0) = 1.0;
-  agent.q()(1, 0) = 2.0;
   const auto env = world::make_environment(c.layout);
   core::Random random(1);
-  const EpisodeStats stats = agent.learn_episode(*env, random, 0);
-  CHECK(stats.steps == 3);
+  CHECK(east_episode(c, *env, random).steps == 3);
   CHECK(agent.q()(1, 0) == Approx(-0.25).epsilon(1e-15));
   CHECK(agent.q()(0, 0) == Approx(-0.75).epsilon(1e-15));
   CHECK(agent.q().sum() == Approx(-1.0));
@@ -118,13 +125,9 @@ TEST_CASE("CFQ-Learning: R14 sets the values of the pairs seen to the macro mode
   // episode.
   const CorridorCfq c = corridor_cfq(1, {0, 0}, {}, true);
   CfqLearning& agent = *c.agent;
-  agent.q().setConstant(-10.0);
-  agent.q()(0, 0) = 1.0;
-  agent.q()(1, 0) = 2.0;
   const auto env = world::make_environment(c.layout);
   core::Random random(1);
-  const EpisodeStats stats = agent.learn_episode(*env, random, 0);
-  CHECK(stats.steps == 3);
+  CHECK(east_episode(c, *env, random, -10.0).steps == 3);
   CHECK(agent.q()(1, 0) == Approx(-1.0).epsilon(1e-12));
   CHECK(agent.q()(0, 0) == Approx(-1.75).epsilon(1e-12));
   CHECK(agent.q()(0, 1) == -10.0);

@@ -48,28 +48,8 @@ TEST_CASE("the planner reaches the goal on Box2D over normal ground", "[learning
   }
 }
 
-namespace {
-
-// A 0.36 m slot for a 0.3 m disc: the slot's cells have room for the disc (0.18 m each side) but not the
-// planners' routing margin (the radius plus half a 0.2 m cell, 0.25 m), so no route starts in it. The slot
-// opens north into a room that holds the goal.
-const char* const slot_room = R"(name: slot
-world:
-  bounds: [0, 0, 4, 3]
-  walls:
-    - {rect: [0, 0, 0.12, 2]}
-    - {rect: [0.48, 0, 0.8, 2]}
-goal: {rect: [3.4, 2.4, 3.8, 2.8]}
-start: {points: [[0.3, 0.5]]}
-physics: {backend: box2d}
-discretisation: {cells: [20, 15]}
-experiment: {max_steps: 600}
-)";
-
-}  // namespace
-
 TEST_CASE("both planners leave a slot without the routing margin along its escape", "[learning][planner]") {
-  const auto layout = test::layout_from(slot_room);
+  const auto layout = test::layout_from(test::slot_room, {"experiment.max_steps=600"});
   const int start = layout->lattice().cell_of(Vec2(0.3, 0.5));
   learning::Planner planner(layout);
   REQUIRE(planner.distance()[start] < 0.0);  // the margin leaves the start without a route

@@ -12,6 +12,21 @@
 
 namespace cfq::test {
 
+// A 0.36 m slot for a 0.3 m disc on Box2D, along x = 0.3 from y = 0 to 2: the slot's cells have room for the
+// disc (0.18 m each side) but not the planners' routing margin (the radius plus half a 0.2 m cell, 0.25 m),
+// so no route starts in it. The slot opens north into a room that holds the goal; the start is in the slot.
+inline const std::string slot_room = R"(name: slot
+world:
+  bounds: [0, 0, 4, 3]
+  walls:
+    - {rect: [0, 0, 0.12, 2]}
+    - {rect: [0.48, 0, 0.8, 2]}
+goal: {rect: [3.4, 2.4, 3.8, 2.8]}
+start: {points: [[0.3, 0.5]]}
+physics: {backend: box2d}
+discretisation: {cells: [20, 15]}
+)";
+
 // A 4 m x 4 m room on the grid world, 8 x 8 cells, four macro-states, the goal in a corner: small runs of
 // 20 episodes in blocks of 10. Tests add their variants, learner or outputs to it.
 inline const std::string small_room = R"(name: room

@@ -273,8 +273,8 @@ enum class EntryChoice { forward, any };
 inline constexpr std::array<std::string_view, 2> entry_choice_names{"forward", "any"};
 // Whether a choice made on entering a macro-state may be repeated in the same episode at the same cell and
 // with the same motion (R12): avoid, the choice made there before is left out while another remains (on
-// deterministic ground the repeat would run the same loop again); allow, Table 1 as written; auto, avoid where
-// R14's macro model learns (learning.cfq.planning), allow where R13's replay does.
+// deterministic ground the repeat would run the same loop again); allow, Table 1 as written; auto, avoid
+// where R14's macro model learns (learning.cfq.planning), allow where R13's replay does.
 enum class RepeatEntry { avoid, allow, automatic };
 inline constexpr std::array<std::string_view, 3> repeat_entry_names{"avoid", "allow", "auto"};
 
