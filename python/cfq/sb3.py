@@ -4,7 +4,10 @@ Imported only when Stable-Baselines3 is (`import cfq.sb3`; `import cfq` never im
 stepped in C++ in one call, as cfq.make_vec_env does, with SB3's own conventions: SAME_STEP autoreset (the step
 that ends an episode returns the next episode's first observation, the last one in
 infos[i]["terminal_observation"]), `dones` = terminated or truncated, infos[i]["TimeLimit.truncated"] on a
-truncation, seeds from VecEnv.seed() used at the next reset (docs/python.md)."""
+truncation, seeds from VecEnv.seed() used at the next reset. infos[i] holds cfq's keys of the step (cell,
+macro_state, patch, tau, discount, time, collided, contacts, restarted: at an ended episode the ended step's),
+reset_infos[i] those of environment i's latest reset, as SB3's DummyVecEnv over cfq.make_env gives them
+(docs/python.md)."""
 
 import numpy as np
 from stable_baselines3.common.vec_env import VecEnv
@@ -12,19 +15,28 @@ from stable_baselines3.common.vec_env import VecEnv
 from .env import load_scenario
 from .vector import CfqVectorEnv
 
+# cfq's info keys, as CfqEnv's step and reset give them.
+INFO_KEYS = ("cell", "macro_state", "patch", "tau", "discount", "collided", "contacts", "restarted", "time")
+
+
+def per_environment(info, keys=INFO_KEYS):
+    """A dict of arrays (a vector environment's info) as one dict of Python values per environment."""
+    columns = [info[k].tolist() for k in keys]
+    return [dict(zip(keys, values)) for values in zip(*columns)]
+
 
 class CfqSb3VecEnv(VecEnv):
-    def __init__(self, scenario, num_envs, observation="position", threads=None):
+    def __init__(self, scenario, num_envs, observation="position", threads=None, render_mode=None):
         self._vector = CfqVectorEnv(scenario, num_envs, observation=observation, threads=threads, copy=True,
-                                    autoreset="same_step")
+                                    autoreset="same_step", render_mode=render_mode)
         self._actions = None
         super().__init__(self._vector.num_envs, self._vector.single_observation_space,
                          self._vector.single_action_space)
 
     def reset(self):
         seeds = list(self._seeds)
-        obs, _ = self._vector.reset(seed=seeds if any(s is not None for s in seeds) else None)
-        self.reset_infos = [{} for _ in range(self.num_envs)]
+        obs, info = self._vector.reset(seed=seeds if any(s is not None for s in seeds) else None)
+        self.reset_infos = per_environment(info)
         self._reset_seeds()
         self._reset_options()
         return obs
@@ -38,20 +50,31 @@ class CfqSb3VecEnv(VecEnv):
         obs, rewards, terminated, truncated, info = self._vector.step(self._actions)
         self._actions = None
         dones = terminated | truncated
-        infos = [{} for _ in range(self.num_envs)]
-        final = info["final_obs"]
-        for i in np.flatnonzero(dones):
-            infos[i]["terminal_observation"] = final[i]
-            infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
+        infos = per_environment(info)
+        ended = np.flatnonzero(dones)
+        if len(ended):
+            # The entries of ended episodes hold the new episode's first info (SAME_STEP): it becomes reset_infos,
+            # the ended step's own info (final_info) the step's, as DummyVecEnv gives them.
+            final = per_environment(info["final_info"])
+            for i in ended:
+                self.reset_infos[i] = infos[i]
+                infos[i] = final[i]
+                infos[i]["terminal_observation"] = info["final_obs"][i]
+                infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
         return obs, rewards.astype(np.float32), dones, infos
 
     def close(self):
         self._vector.close()
 
+    def get_images(self):
+        """A frame per environment with render_mode="rgb_array" (what SB3's render() tiles), else Nones."""
+        frames = self._vector.render()
+        return list(frames) if frames is not None else [None] * self.num_envs
+
     # The environments live in C++, one object for all of them: attributes are the vector's, the same for
     # every index; there are no per-environment Python objects to call methods on or wrap.
     def get_attr(self, attr_name, indices=None):
-        value = None if attr_name == "render_mode" else getattr(self._vector, attr_name)
+        value = getattr(self._vector, attr_name)
         return [value] * len(self._get_indices(indices))
 
     def set_attr(self, attr_name, value, indices=None):
@@ -66,11 +89,10 @@ class CfqSb3VecEnv(VecEnv):
     def env_is_wrapped(self, wrapper_class, indices=None):
         return [False] * len(self._get_indices(indices))
 
-    def get_images(self):
-        return [None] * self.num_envs
 
-
-def make_vec_env(path, num_envs, variant=None, overrides=None, observation="position", threads=None):
-    """num_envs environments of scenario file `path` as a Stable-Baselines3 VecEnv."""
+def make_vec_env(path, num_envs, variant=None, overrides=None, observation="position", threads=None,
+                 render_mode=None):
+    """num_envs environments of scenario file `path` as a Stable-Baselines3 VecEnv; render_mode="rgb_array"
+    gives get_images() and SB3's render() their frames."""
     return CfqSb3VecEnv(load_scenario(path, variant, overrides), num_envs, observation=observation,
-                        threads=threads)
+                        threads=threads, render_mode=render_mode)

@@ -204,6 +204,14 @@ class VectorWorld {
   [[nodiscard]] py::ssize_t count() const { return environments_.count(); }
   [[nodiscard]] const Space& space() const { return space_; }
 
+  // Where every robot is after the last reset or step, whatever the observation: (positions n x 2, headings),
+  // what render() draws.
+  [[nodiscard]] py::tuple poses() {
+    const auto turn = take_turn(turn_);
+    return py::make_tuple(array_of(batch_.position, {count(), py::ssize_t{2}}),
+                          array_of(batch_.heading, {count()}));
+  }
+
  private:
   template <typename T, typename U>
   static void fill(py::handle array, const std::vector<U>& values) {
@@ -238,6 +246,18 @@ class VectorWorld {
       write_observations(py::reinterpret_borrow<py::array>(info["final_obs"]), batch_.final_position,
                          batch_.final_velocity, batch_.final_heading, batch_.final_cell);
       fill<bool>(info["_final_obs"], batch_.reset);
+      const auto final_info = py::reinterpret_borrow<py::dict>(info["final_info"]);
+      for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(batch_.final_cell[i]);
+      fill<std::int64_t>(final_info["cell"], batch_.final_cell);
+      fill<std::int64_t>(final_info["macro_state"], macro);
+      fill<std::int64_t>(final_info["patch"], batch_.final_patch);
+      fill<double>(final_info["tau"], batch_.final_tau);
+      fill<double>(final_info["time"], batch_.final_time);
+      fill<double>(final_info["discount"], batch_.final_discount);
+      fill<bool>(final_info["collided"], batch_.final_collided);
+      fill<std::int64_t>(final_info["contacts"], batch_.final_contacts);
+      fill<bool>(final_info["restarted"], batch_.final_restarted);
+      fill<bool>(info["_final_info"], batch_.reset);
     }
   }
 
@@ -268,7 +288,33 @@ class VectorWorld {
                                        batch_.final_cell);
       d["_final_obs"] = after_step ? bools_of(batch_.reset)
                                    : bools_of(std::vector<std::uint8_t>(static_cast<std::size_t>(n), 0));
+      py::array_t<bool> ended = after_step
+                                    ? bools_of(batch_.reset)
+                                    : bools_of(std::vector<std::uint8_t>(static_cast<std::size_t>(n), 0));
+      d["final_info"] = final_infos(ended);
+      d["_final_info"] = ended;
     }
+    return d;
+  }
+
+  // SAME_STEP: the info of the step that ended each episode, where "_final_info" is set (Gymnasium's
+  // "final_info", a dict of arrays whose "_key" masks are `ended`, the one array "_final_info" also is).
+  [[nodiscard]] py::dict final_infos(const py::array_t<bool>& ended) const {
+    std::vector<int> macro(static_cast<std::size_t>(count()));
+    for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(batch_.final_cell[i]);
+    py::dict d;
+    d["cell"] = int64s_of(batch_.final_cell);
+    d["macro_state"] = int64s_of(macro);
+    d["patch"] = int64s_of(batch_.final_patch);
+    d["tau"] = array_of(batch_.final_tau, {count()});
+    d["time"] = array_of(batch_.final_time, {count()});
+    d["discount"] = array_of(batch_.final_discount, {count()});
+    d["collided"] = bools_of(batch_.final_collided);
+    d["contacts"] = int64s_of(batch_.final_contacts);
+    d["restarted"] = bools_of(batch_.final_restarted);
+    std::vector<std::string> keys;
+    for (const auto& item : d) keys.push_back(py::str(item.first));
+    for (const std::string& key : keys) d[py::str("_" + key)] = ended;
     return d;
   }
 
@@ -375,6 +421,7 @@ void bind_worlds(py::module_& m) {
       .def("reset", &VectorWorld::reset, py::arg("seed") = py::none())
       .def("reset_each", &VectorWorld::reset_each, py::arg("seeds"))
       .def("step", &VectorWorld::step)
+      .def("poses", &VectorWorld::poses)
       .def_property_readonly("num_envs", &VectorWorld::count)
       .def("describe", [](const VectorWorld& w) { return describe(w.space()); })
       .def("cells", [](const VectorWorld& w) { return cell_layers(w.space()); });

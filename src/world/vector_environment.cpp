@@ -23,14 +23,20 @@ void put_observation(StepBatch& out, int i, const Observation& o) {
   out.time[i] = o.time;
 }
 
-void put_reset(StepBatch& out, int i, const Observation& o) {
-  put_observation(out, i, o);
-  out.reward[i] = 0.0;
+// A new episode's first info: no time spent, nothing touched.
+void put_first_info(StepBatch& out, int i, const Observation& first) {
+  put_observation(out, i, first);
   out.discount[i] = 1.0;
   out.tau[i] = 0.0;
-  out.terminated[i] = out.truncated[i] = out.collided[i] = out.restarted[i] = 0;
+  out.collided[i] = out.restarted[i] = 0;
   out.contacts[i] = 0;
   out.reset[i] = 1;
+}
+
+void put_reset(StepBatch& out, int i, const Observation& o) {
+  put_first_info(out, i, o);
+  out.reward[i] = 0.0;
+  out.terminated[i] = out.truncated[i] = 0;
 }
 
 void put_step(StepBatch& out, int i, const StepResult& r) {
@@ -46,7 +52,8 @@ void put_step(StepBatch& out, int i, const StepResult& r) {
   out.reset[i] = 0;
 }
 
-// SAME_STEP: the ended episode's last observation is kept, the new episode's first takes its place.
+// SAME_STEP: the ended step's observation and info are kept, the new episode's first take their place; the
+// step's reward and flags stay (Gymnasium's SAME_STEP).
 void put_same_step_reset(StepBatch& out, int i, const Observation& first) {
   out.final_position[2 * i] = out.position[2 * i];
   out.final_position[2 * i + 1] = out.position[2 * i + 1];
@@ -54,8 +61,14 @@ void put_same_step_reset(StepBatch& out, int i, const Observation& first) {
   out.final_velocity[2 * i + 1] = out.velocity[2 * i + 1];
   out.final_heading[i] = out.heading[i];
   out.final_cell[i] = out.cell[i];
-  put_observation(out, i, first);
-  out.reset[i] = 1;
+  out.final_patch[i] = out.patch[i];
+  out.final_discount[i] = out.discount[i];
+  out.final_tau[i] = out.tau[i];
+  out.final_time[i] = out.time[i];
+  out.final_collided[i] = out.collided[i];
+  out.final_contacts[i] = out.contacts[i];
+  out.final_restarted[i] = out.restarted[i];
+  put_first_info(out, i, first);
 }
 
 }  // namespace
@@ -63,9 +76,15 @@ void put_same_step_reset(StepBatch& out, int i, const Observation& first) {
 void StepBatch::resize(int count) {
   const auto n = static_cast<std::size_t>(count);
   for (auto* v : {&position, &velocity, &final_position, &final_velocity}) v->resize(2 * n);
-  for (auto* v : {&cell, &patch, &contacts, &final_cell}) v->resize(n);
-  for (auto* v : {&reward, &discount, &tau, &time, &heading, &final_heading}) v->resize(n);
-  for (auto* v : {&terminated, &truncated, &collided, &restarted, &reset}) v->resize(n);
+  for (auto* v : {&cell, &patch, &contacts, &final_cell, &final_patch, &final_contacts}) v->resize(n);
+  for (auto* v : {&reward, &discount, &tau, &time, &heading, &final_heading, &final_discount, &final_tau,
+                  &final_time}) {
+    v->resize(n);
+  }
+  for (auto* v :
+       {&terminated, &truncated, &collided, &restarted, &reset, &final_collided, &final_restarted}) {
+    v->resize(n);
+  }
 }
 
 VectorEnvironment::VectorEnvironment(std::shared_ptr<const Layout> layout, int count, int threads,

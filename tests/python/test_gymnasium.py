@@ -61,10 +61,24 @@ assert env.spec.id == "cfq/House-v0" and env.spec.max_episode_steps == 20000, en
 assert env.description["backend"] == "grid"
 obs, info = env.reset(seed=3)
 assert np.array_equal(obs, cfq.make_env({house!r}, overrides={{"physics.backend": "grid"}}).reset(seed=3)[0])
+short = gymnasium.make("cfq/House-v0", overrides={{"physics.backend": "grid", "experiment.max_steps": 7}})
+assert short.spec.max_episode_steps == 7, short.spec  # the effective cap, overrides applied
+short.reset(seed=1)
+assert [short.step(0)[3] for _ in range(7)] == [False] * 6 + [True]
 any_file = gymnasium.make("cfq/Scenario-v0", path={base!r})
 assert any_file.spec.id == "cfq/Scenario-v0" and any_file.description["name"] == "house"
+assert any_file.spec.max_episode_steps == cfq.load_scenario({base!r}).max_steps
+try:
+    gymnasium.make("cfq/Scenario-v0")
+    raise AssertionError("cfq/Scenario-v0 without a path passed")
+except ValueError as e:
+    assert "path=" in str(e), e
 vec = gymnasium.make_vec("cfq/PaperGrid-v0", num_envs=2)
-assert vec.num_envs == 2 and vec.envs[0].spec.id == "cfq/PaperGrid-v0"
+assert isinstance(vec, cfq.CfqVectorEnv) and vec.num_envs == 2  # the C++ vector environment
+capped = gymnasium.make_vec("cfq/PaperGrid-v0", num_envs=2, max_episode_steps=5)
+assert capped.scenario.max_steps == 5
+sync = gymnasium.make_vec("cfq/PaperGrid-v0", num_envs=2, vectorization_mode="sync")
+assert sync.num_envs == 2 and sync.envs[0].spec.id == "cfq/PaperGrid-v0"
 import importlib; importlib.reload(cfq)  # a second registration leaves the ids as they are
 print("registered ok")
 """

@@ -30,7 +30,8 @@ assert venv.seed(10) == [10, 11, 12, 13]
 obs = venv.reset()
 assert obs.shape == (N, 4) and obs.dtype == np.float32
 for i, env in enumerate(singles):
-    assert np.array_equal(obs[i], env.reset(seed=10 + i)[0])
+    first, first_info = env.reset(seed=10 + i)
+    assert np.array_equal(obs[i], first) and venv.reset_infos[i] == first_info
 rng = np.random.default_rng(1)
 ended = truncations = 0
 for _ in range(120):
@@ -38,12 +39,15 @@ for _ in range(120):
     obs, rewards, dones, infos = venv.step(actions)
     assert rewards.dtype == np.float32 and dones.dtype == bool and len(infos) == N
     for i, env in enumerate(singles):
-        expected, r, term, trunc, _ = env.step(int(actions[i]))
+        expected, r, term, trunc, step_info = env.step(int(actions[i]))
         assert np.float32(r) == rewards[i] and dones[i] == (term or trunc)
+        # cfq's keys as DummyVecEnv over make_env gives them: the step's (at an end, the ended step's)
+        assert {{k: infos[i][k] for k in step_info}} == step_info, (infos[i], step_info)
         if dones[i]:  # SAME_STEP: the last observation in the info, the next episode's first returned
             assert np.array_equal(infos[i]["terminal_observation"], expected)
             assert infos[i]["TimeLimit.truncated"] == (trunc and not term)
-            expected, _ = env.reset()
+            expected, first_info = env.reset()
+            assert venv.reset_infos[i] == first_info
             ended += 1
             truncations += infos[i]["TimeLimit.truncated"]
         else:
@@ -51,6 +55,12 @@ for _ in range(120):
         assert np.array_equal(obs[i], expected), (i, obs[i], expected)
 assert ended >= N and truncations >= 1, (ended, truncations)
 venv.close()
+assert venv.get_images() == [None] * N
+drawn = cfq.sb3.make_vec_env({path!r}, 2, overrides=overrides, render_mode="rgb_array")
+assert drawn.render_mode == "rgb_array" and drawn.get_attr("render_mode") == ["rgb_array"] * 2
+drawn.reset()
+frames = drawn.get_images()
+assert len(frames) == 2 and frames[0].ndim == 3 and frames[0].dtype == np.uint8
 print("sb3 ok", ended)
 """
 

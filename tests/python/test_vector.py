@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import cfq
-from conftest import HOUSE
+from conftest import HOUSE, RESET_NEEDED
 
 N = 4
 
@@ -143,14 +143,52 @@ def test_same_step_autoreset_keeps_the_final_observation():
         actions = rng.integers(0, 8, size=N)
         obs, reward, terminated, truncated, info = vec.step(actions)
         for i, env in enumerate(singles):
-            expected, r, term, trunc, _ = env.step(int(actions[i]))
+            expected, r, term, trunc, step_info = env.step(int(actions[i]))
             assert reward[i] == r and terminated[i] == term and truncated[i] == trunc
-            assert info["_final_obs"][i] == (term or trunc)
+            assert info["_final_obs"][i] == (term or trunc) == info["_final_info"][i]
             if term or trunc:
                 assert info["final_obs"][i] == expected
-                expected, _ = env.reset()
+                # Gymnasium's SAME_STEP: the ended step's info in final_info, the new episode's first beside
+                # the new observation.
+                assert {k: info["final_info"][k][i] for k in step_info} == step_info
+                assert info["final_info"]["_tau"][i] and info["final_info"]["tau"][i] > 0
+                expected, step_info = env.reset()
                 ended += 1
             assert obs[i] == expected
+            assert {k: info[k][i] for k in step_info} == step_info
     assert ended >= N
     with pytest.raises(ValueError, match="autoreset"):
         cfq.make_vec_env(HOUSE, 2, autoreset="later")
+
+
+@pytest.mark.parametrize("autoreset", ["next_step", "same_step"])
+def test_render_gives_each_environments_frame_as_a_single_environment_draws_it(autoreset):
+    overrides = {"physics.backend": "box2d", "experiment.max_steps": 6}  # an autoreset within the steps
+    vec = cfq.make_vec_env(HOUSE, 2, overrides=overrides, render_mode="rgb_array", autoreset=autoreset)
+    singles = [cfq.make_env(HOUSE, overrides=overrides, render_mode="rgb_array") for _ in range(2)]
+    with pytest.raises(RESET_NEEDED):
+        vec.render()
+    vec.reset(seed=3)
+    for i, env in enumerate(singles):
+        env.reset(seed=3 + i)
+    ended = [False, False]
+    for step in range(9):
+        vec.step(np.array([step % 8, 2]))
+        for i, env in enumerate(singles):
+            if ended[i] and autoreset == "next_step":
+                env.reset()
+                ended[i] = False
+                continue
+            *_, term, trunc, _ = env.step([step % 8, 2][i])
+            if term or trunc:
+                if autoreset == "same_step":
+                    env.reset()
+                else:
+                    ended[i] = True
+        frames = vec.render()
+        assert isinstance(frames, tuple) and len(frames) == 2
+        for i, env in enumerate(singles):
+            assert np.array_equal(frames[i], env.render()), (step, i)
+    assert cfq.make_vec_env(HOUSE, 2).render() is None  # no render_mode: nothing drawn, as Gymnasium's
+    with pytest.raises(ValueError, match="render_mode"):
+        cfq.make_vec_env(HOUSE, 2, render_mode="human")

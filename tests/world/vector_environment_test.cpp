@@ -67,6 +67,12 @@ TEST_CASE("vector environment: NEXT_STEP resets on the step after the end, SAME_
       CHECK(batch.reset[0] == 1);  // already the next episode's first observation
       CHECK(batch.time[0] == 0.0);
       CHECK(batch.final_cell[0] != batch.cell[0]);  // the ended episode's last cell kept beside it
+      CHECK(batch.final_time[0] == 3.0);            // and its info: the step's time, tau and discount
+      CHECK(batch.final_tau[0] == 1.0);
+      CHECK(batch.final_discount[0] < 1.0);
+      CHECK(batch.tau[0] == 0.0);  // the info beside the new observation is the new episode's first
+      CHECK(batch.discount[0] == 1.0);
+      CHECK(batch.reward[0] < 0.0);  // the reward and the flag stay the ended step's
       continue;
     }
     CHECK(batch.reset[0] == 0);

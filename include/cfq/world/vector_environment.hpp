@@ -8,7 +8,8 @@
 // starts a new episode and returns the new episode's first observation with reward 0 and neither flag set.
 // SAME_STEP (Stable-Baselines3's VecEnv convention) is selectable: the step that ends an episode resets that
 // environment at once and returns the new episode's first observation with the ended episode's reward and
-// flags, the final observation kept beside it (StepBatch::final_*).
+// flags (as Gymnasium's SAME_STEP does), the new episode's first info (tau 0, discount 1, no contact) in the
+// info fields, and the ended step's observation and info kept beside them (StepBatch::final_*).
 #pragma once
 
 #include <cstdint>
@@ -38,11 +39,19 @@ struct StepBatch {
   std::vector<int> contacts;
   std::vector<std::uint8_t> restarted;
   std::vector<std::uint8_t> reset;  // this entry is the first observation of a new episode (autoreset)
-  // Autoreset::same_step: where `reset` is set after a step, the observation that ended the episode.
+  // Autoreset::same_step: where `reset` is set after a step, the observation and info that ended the episode
+  // (Gymnasium's "final_obs" and "final_info").
   std::vector<double> final_position;  // 2 per environment
   std::vector<double> final_velocity;  // 2 per environment
   std::vector<double> final_heading;
   std::vector<int> final_cell;
+  std::vector<int> final_patch;
+  std::vector<double> final_discount;
+  std::vector<double> final_tau;
+  std::vector<double> final_time;
+  std::vector<std::uint8_t> final_collided;
+  std::vector<int> final_contacts;
+  std::vector<std::uint8_t> final_restarted;
 
   void resize(int count);
 };

@@ -3,7 +3,7 @@ gymnasium's Env and spaces when gymnasium is importable (Debian 12 has no gymnas
 
 import numpy as np
 
-from . import envs, error, spaces, vector  # noqa: F401
+from . import envs, error, spaces, vector, wrappers  # noqa: F401
 from .envs.registration import make, make_vec, register, spec  # noqa: F401
 
 
