@@ -221,6 +221,32 @@ else()
   set_tests_properties(python.pytest PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
 
+# The real Gymnasium and Stable-Baselines3 (issue 31): their sources in CFQ_EXT_DIR (../shared/ext beside the
+# clone), unpacked into the build tree at test time and put on PYTHONPATH; skipped with a message where that
+# folder or the module is absent, so that a machine without them passes. SB3 needs Debian's python3-torch,
+# python3-cloudpickle and python3-pandas, which tools/setup.sh installs only where the folder is there.
+set(CFQ_EXT_DIR "${PROJECT_SOURCE_DIR}/../shared/ext" CACHE PATH "Gymnasium's and SB3's source archives (tests only)")
+file(GLOB CFQ_EXT_GYMNASIUM "${CFQ_EXT_DIR}/gymnasium-*.tar.gz")
+file(GLOB CFQ_EXT_SB3 "${CFQ_EXT_DIR}/stable-baselines3-*.tar.gz")
+set(CFQ_EXT_BUILD ${PROJECT_BINARY_DIR}/ext)
+if(CFQ_PYTHON_BUILT AND CFQ_EXT_GYMNASIUM AND CFQ_EXT_SB3)
+  add_test(NAME python.real_libraries_unpack
+           COMMAND bash -c "rm -rf '${CFQ_EXT_BUILD}' && mkdir -p '${CFQ_EXT_BUILD}' && tar -xzf '${CFQ_EXT_GYMNASIUM}' -C '${CFQ_EXT_BUILD}' && tar -xzf '${CFQ_EXT_SB3}' -C '${CFQ_EXT_BUILD}'")
+  set_tests_properties(python.real_libraries_unpack PROPERTIES FIXTURES_SETUP real_libraries)
+  add_test(NAME python.real_libraries
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/test_real_gymnasium.py
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/test_real_sb3.py)
+  set_tests_properties(python.real_libraries PROPERTIES
+                       FIXTURES_REQUIRED real_libraries
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CFQ_EXT_BUILD}/gymnasium-src:${CFQ_EXT_BUILD}/sb3-src;CFQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};CFQ_BINARY_DIR=${PROJECT_BINARY_DIR}"
+                       TIMEOUT 600 FAIL_REGULAR_EXPRESSION "[0-9]+ (failed|errors?)")
+else()
+  add_test(NAME python.real_libraries COMMAND ${CMAKE_COMMAND} -E echo
+           "skipped: no Gymnasium and Stable-Baselines3 sources in ${CFQ_EXT_DIR} (or no Python module): the stand-ins in tests/python/stub test the API")
+  set_tests_properties(python.real_libraries PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+endif()
+
 # The transfer sequence's check (tools/transfer.py, docs/transfer.md): a later task finds the flow an earlier one
 # writes, and a flow no task writes is named with exit code 2. From the source root, as the script is run.
 if(Python_EXECUTABLE)

@@ -3,11 +3,13 @@
 Imported only when Stable-Baselines3 is (`import cfq.sb3`; `import cfq` never imports it). The environments are
 stepped in C++ in one call, as cfq.make_vec_env does, with SB3's own conventions: SAME_STEP autoreset (the step
 that ends an episode returns the next episode's first observation, the last one in
-infos[i]["terminal_observation"]), `dones` = terminated or truncated, infos[i]["TimeLimit.truncated"] on a
-truncation, seeds from VecEnv.seed() used at the next reset. infos[i] holds cfq's keys of the step (cell,
+infos[i]["terminal_observation"]), `dones` = terminated or truncated, infos[i]["TimeLimit.truncated"] at every
+step (true on a truncation), seeds from VecEnv.seed() used at the next reset. infos[i] holds cfq's keys of the step (cell,
 macro_state, patch, tau, discount, time, collided, contacts, restarted: at an ended episode the ended step's),
 reset_infos[i] those of environment i's latest reset, as SB3's DummyVecEnv over cfq.make_env gives them
 (docs/python.md)."""
+
+import contextlib
 
 import numpy as np
 from stable_baselines3.common.vec_env import VecEnv
@@ -51,16 +53,18 @@ class CfqSb3VecEnv(VecEnv):
         self._actions = None
         dones = terminated | truncated
         infos = per_environment(info)
+        for entry, cut in zip(infos, (truncated & ~terminated).tolist()):
+            entry["TimeLimit.truncated"] = cut  # on every step, as DummyVecEnv sets it
         ended = np.flatnonzero(dones)
         if len(ended):
             # The entries of ended episodes hold the new episode's first info (SAME_STEP): it becomes reset_infos,
             # the ended step's own info (final_info) the step's, as DummyVecEnv gives them.
             final = per_environment(info["final_info"])
             for i in ended:
+                final[i]["TimeLimit.truncated"] = infos[i].pop("TimeLimit.truncated")
                 self.reset_infos[i] = infos[i]
                 infos[i] = final[i]
                 infos[i]["terminal_observation"] = info["final_obs"][i]
-                infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
         return obs, rewards.astype(np.float32), dones, infos
 
     def close(self):
@@ -96,3 +100,22 @@ def make_vec_env(path, num_envs, variant=None, overrides=None, observation="posi
     gives get_images() and SB3's render() their frames."""
     return CfqSb3VecEnv(load_scenario(path, variant, overrides), num_envs, observation=observation,
                         threads=threads, render_mode=render_mode)
+
+
+@contextlib.contextmanager
+def trusted_torch_load():
+    """`with cfq.sb3.trusted_torch_load(): PPO.load(path)`: SB3 2.9 reads a saved model's .pth files with
+    torch.load(weights_only=True), whose unpickler in Debian's torch 1.13 cannot read an optimiser's state
+    ("Unsupported operand 71", a float). Inside this block torch.load runs with weights_only=False, which
+    unpickles arbitrary objects: use it for files you trust (your own saves) only. Newer torch is left as it is."""
+    import torch
+
+    if int(torch.__version__.split(".")[0]) >= 2:
+        yield
+        return
+    original = torch.load
+    torch.load = lambda *args, **kwargs: original(*args, **{**kwargs, "weights_only": False})
+    try:
+        yield
+    finally:
+        torch.load = original
