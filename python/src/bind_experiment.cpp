@@ -71,6 +71,23 @@ py::dict final_stats(const experiment::VariantResult& v) {
   put("collisions", &experiment::EpisodeMeans::collisions);
   put("restarts", &experiment::EpisodeMeans::restarts);
   put("reached_goal", &experiment::EpisodeMeans::reached_goal);
+  // experiment.evaluation's greedy episodes after learning, as summary.json's "evaluation" (none without
+  // them).
+  if (v.scenario.experiment.evaluation > 0) {
+    py::dict e;
+    const auto put_evaluation = [&](const char* key, double experiment::EpisodeMeans::*member) {
+      const experiment::MeanError m = experiment::evaluation_mean(v, member);
+      e[key] = m.mean;
+      e[(std::string(key) + "_stderr").c_str()] = m.error;
+    };
+    put_evaluation("steps", &experiment::EpisodeMeans::steps);
+    put_evaluation("time_s", &experiment::EpisodeMeans::time);
+    put_evaluation("return", &experiment::EpisodeMeans::reward);
+    put_evaluation("reached_goal", &experiment::EpisodeMeans::reached_goal);
+    put_evaluation("collisions", &experiment::EpisodeMeans::collisions);
+    e["episodes"] = v.scenario.experiment.evaluation;
+    d["evaluation"] = e;
+  }
   if (v.optimal_mean_steps) d["optimal_steps"] = *v.optimal_mean_steps;
   if (!v.best_q_runs.empty()) d["best_q_steps"] = experiment::mean_and_error(v.best_q_runs).mean;
   d["states"] = v.states;

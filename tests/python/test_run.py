@@ -86,3 +86,15 @@ def test_run_chooses_variants_by_name():
     assert sorted(result["summary"]) == ["cfq-16", "q-100x100"]
     with pytest.raises(ValueError, match=r"no variant 'nope' \(there are: q-100x100, coarse-q-16, cfq-16"):
         cfq.run(house, runs=1, episodes=3, overrides=GRID, variants="nope")
+
+
+def test_run_summary_holds_the_greedy_evaluation_of_summary_json(tmp_path):
+    result = cfq.run(SCENARIO, runs=2, episodes=40, threads=1, out=tmp_path, variants="cfq-16",
+                     overrides=["physics.backend=grid", "experiment.evaluation=5", "output.plots=false"])
+    written = {v["name"]: v for v in json.loads((tmp_path / "summary.json").read_text())["variants"]}
+    ours, theirs = result["summary"]["cfq-16"]["evaluation"], written["cfq-16"]["evaluation"]
+    assert ours["episodes"] == theirs["episodes"] == 5
+    assert ours["steps"] == pytest.approx(theirs["mean_steps"]) and 0 < ours["steps"] < 20000
+    assert ours["reached_goal"] == pytest.approx(theirs["reached_goal"])
+    assert "evaluation" not in cfq.run(SCENARIO, runs=1, episodes=2, variants="cfq-16",
+                                       overrides=["physics.backend=grid"])["summary"]["cfq-16"]

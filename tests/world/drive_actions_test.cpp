@@ -89,3 +89,27 @@ TEST_CASE(
   CHECK(a.steer(-2.0, straight_within) == 0);  // right in place
   CHECK(a.steer(2.0, straight_within, 3.0 * std::numbers::pi / 4.0) == 4);  // CFQ's 135 degrees (D1)
 }
+
+TEST_CASE("drive actions: a forward turn's rate in proportion to the error, full from 90 degrees (D6)",
+          "[world][differential]") {
+  // Five turn rates: 0-3 in place (-1, -0.5, 0.5, 1), 4 v/-1, 5 v/-0.5, 6 straight, 7 v/0.5, 8 v/1.
+  const world::DriveActions a = burger(", commands: {turn_rates: [-1, -0.5, 0, 0.5, 1]}");
+  REQUIRE(a.size() == 9);
+  const double half_sector = std::numbers::pi / 8.0;
+  const double cfq_rotate = 3.0 * std::numbers::pi / 4.0;
+  CHECK(a.steer(std::numbers::pi / 4.0, half_sector, cfq_rotate) == 7);   // 45 degrees: half the rate
+  CHECK(a.steer(-std::numbers::pi / 4.0, half_sector, cfq_rotate) == 5);  // the same to the right
+  CHECK(a.steer(std::numbers::pi / 2.0, half_sector, cfq_rotate) == 8);   // 90 degrees: the full rate
+  CHECK(a.steer(-std::numbers::pi / 2.0, half_sector, cfq_rotate) == 4);
+  CHECK(a.steer(3.0 * std::numbers::pi / 8.0, half_sector, cfq_rotate) ==
+        8);                                           // 0.75 of the way: a tie, faster
+  CHECK(a.steer(0.1, half_sector, cfq_rotate) == 6);  // within half a sector: straight
+  CHECK(a.steer(2.5, half_sector, cfq_rotate) == 3);  // beyond 135 degrees: in place, full
+  // With the preset's three turn rates the forward turn is the full one whatever the error, as before.
+  const world::DriveActions three = burger();
+  CHECK(three.steer(std::numbers::pi / 4.0, half_sector, cfq_rotate) == 4);
+  CHECK(three.steer(-std::numbers::pi / 4.0, half_sector, cfq_rotate) == 2);
+  // A slower forward speed is never chosen over the top one for the same turn.
+  const world::DriveActions speeds = burger(", commands: {speeds: [0, 0.5, 1], turn_rates: [-1, 0, 1]}");
+  CHECK(speeds.speed(speeds.steer(std::numbers::pi / 4.0, half_sector, cfq_rotate)) == Approx(0.22));
+}

@@ -61,10 +61,13 @@ def measure_sizes(repeats, seconds):
             rates.setdefault(f"make_vec_env({n})", []).append(vector_rate(n, seconds))
         rates.setdefault("make_vec_env(8, copy=False)", []).append(vector_rate(8, seconds, copy=False))
     base = statistics.median(rates["runner, random actions"])
-    print("one thread; ratios to the runner with random actions")
+    print(f"one thread, {repeats} interleaved repetitions; ratios to the runner with random actions: of the medians,"
+          " and the median and range of each repetition's own ratio (its measurement over the runner's beside it)")
     for name, values in rates.items():
         median = statistics.median(values)
-        print(f"  {name:32s} {median:12,.0f} decisions/s  {median / base:5.2f} x")
+        paired = [v / r for v, r in zip(values, rates["runner, random actions"])]
+        print(f"  {name:32s} {median:12,.0f} decisions/s  {median / base:5.2f} x   per repetition "
+              f"{statistics.median(paired):.2f} ({min(paired):.2f}-{max(paired):.2f})")
 
 
 def measure_threads(repeats, seconds, loads):
