@@ -53,9 +53,28 @@ std::string DriveActions::name(int action) const {
 int DriveActions::steer(double heading_error, double straight_within, double rotate_beyond) const {
   const double side = heading_error < 0.0 ? -1.0 : 1.0;
   const double error = std::abs(heading_error);
-  const Vec2 wish = error > rotate_beyond     ? Vec2(0.0, side)
-                    : error > straight_within ? Vec2(1.0, side)
-                                              : Vec2(1.0, 0.0);
+  if (error > rotate_beyond) return nearest(Vec2(0.0, side));
+  if (error <= straight_within) return nearest(Vec2(1.0, 0.0));
+  // Forward turning at the top forward speed: the turn rate in proportion to the error, full from 90 degrees
+  // on, of the commands turning that way the nearest to it (ties: the faster turn). A TurtleBot's motors take
+  // 0.9 s to stop a full turn, which turns it on by 73 degrees, more than the 45 it set out to turn; with the
+  // default commands (a full turn each way) the choice is the full turn whatever the error.
+  const double wish = std::min(1.0, error / (std::numbers::pi / 2.0));
+  double top = 0.0;
+  for (const Vec2& f : fractions_) top = std::max(top, f.x());
+  int best = -1;
+  for (int a = 0; a < size(); ++a) {
+    const double share = fractions_[a].y() * side;
+    if (top <= 0.0 || fractions_[a].x() != top || share <= 0.0) continue;
+    const double best_share = best < 0 ? 0.0 : fractions_[best].y() * side;
+    const double gap = std::abs(share - wish);
+    const double best_gap = std::abs(best_share - wish);
+    if (best < 0 || gap < best_gap - 1e-12 || (gap <= best_gap + 1e-12 && share > best_share)) best = a;
+  }
+  return best >= 0 ? best : nearest(Vec2(1.0, side));
+}
+
+int DriveActions::nearest(const Vec2& wish) const {
   int best = 0;
   for (int a = 1; a < size(); ++a) {
     if ((fractions_[a] - wish).squaredNorm() < (fractions_[best] - wish).squaredNorm()) best = a;

@@ -3,6 +3,8 @@
 # of scenarios/floors/box2d (CFQ, the planner and planner-ground, 300 episodes, 100 greedy episodes per run
 # after learning) with RUNS runs (default 16) into OUT/NAME, then prints the table: time to the goal, success
 # (reached with no contact), contacts, SCT, the greedy episodes, both planners, CFQ over planner-ground.
+# PLANNERS=DIR reads both planners from an earlier study's DIR/NAME instead (run this one with --variant cfq):
+# CFQ with its own commands against the planners with theirs, each at its best (docs/algorithms.md, D6).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cfq=${CFQ:-$root/build/cfq}  # CFQ=path: a frozen binary, so that a rebuild during the study changes nothing
@@ -22,9 +24,9 @@ for file in "$root"/scenarios/floors/box2d/*.yaml; do
   "$cfq" run "$file" --runs "$runs" --force --no-plots --quiet --out "$out/$name" \
     --set experiment.evaluation=100 "$@" > /dev/null
 done
-/usr/bin/python3 - "$out" <<'PY'
+/usr/bin/python3 - "$out" "${PLANNERS:-}" <<'PY'
 import json, math, os, sys
-out = sys.argv[1]
+out, planners = sys.argv[1], sys.argv[2] or sys.argv[1]
 def share(x):
     return "100%" if x >= 1 else f"{math.floor(1000 * x) / 10:.1f}%"
 print("| floor | M | CFQ time (s) | success | contacts | SCT | greedy | planner | planner-ground | CFQ / planner-ground |")
@@ -35,7 +37,8 @@ for name in sorted(os.listdir(out)):
     if not os.path.exists(path):
         continue
     v = {x["name"]: x for x in json.load(open(path))["variants"]}
-    c, p, g = v["cfq"], v["planner"]["final"], v["planner-ground"]["final"]
+    w = {x["name"]: x for x in json.load(open(os.path.join(planners, name, "summary.json")))["variants"]}
+    c, p, g = v["cfq"], w["planner"]["final"], w["planner-ground"]["final"]
     f, e = c["final"], c.get("evaluation", {})
     ratio = f["mean_time_s"] / g["mean_time_s"]
     logs.append(math.log(ratio))

@@ -41,13 +41,18 @@ class DriveActions {
   // A differential drive's command towards a direction `heading_error` (rad, in [-pi, pi]) from where it
   // faces, as a rotate-then-follow controller takes it (Nav2's RotationShim, angular_dist_threshold pi / 4):
   // beyond rotate_beyond, the fastest turn in place towards it; beyond straight_within, forward turning
-  // towards it; else straight ahead. Of the commands, the nearest to that wish in (v / top speed, omega / top
-  // turn rate).
+  // towards it at the top forward speed, the turn rate in proportion to the error (full from 90 degrees; of
+  // the rates the commands have that way, the nearest, ties to the faster: docs/algorithms.md, D6); else
+  // straight ahead. Turns in place and straight on: the nearest command in (v / top speed, omega / top turn
+  // rate).
   [[nodiscard]] int steer(double heading_error, double straight_within,
                           double rotate_beyond = rotate_threshold) const;
   static constexpr double rotate_threshold = 0.7853981633974483;  // pi / 4
 
  private:
+  // Of the commands, the nearest to `wish` in (v / top speed, omega / top turn rate).
+  [[nodiscard]] int nearest(const Vec2& wish) const;
+
   bool differential_;
   std::vector<Vec2> vectors_;
   std::vector<double> speeds_;
