@@ -239,7 +239,7 @@ if(CFQ_PYTHON_BUILT AND CFQ_EXT_GYMNASIUM AND CFQ_EXT_SB3)
                    ${CMAKE_CURRENT_SOURCE_DIR}/python/test_real_sb3.py)
   set_tests_properties(python.real_libraries PROPERTIES
                        FIXTURES_REQUIRED real_libraries
-                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CFQ_EXT_BUILD}/gymnasium-src:${CFQ_EXT_BUILD}/sb3-src;CFQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};CFQ_BINARY_DIR=${PROJECT_BINARY_DIR}"
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CFQ_EXT_BUILD}/gymnasium-src:${CFQ_EXT_BUILD}/sb3-src;SB3_LOGDIR=${CMAKE_CURRENT_BINARY_DIR}/sb3-logs;CFQ_SOURCE_DIR=${PROJECT_SOURCE_DIR};CFQ_BINARY_DIR=${PROJECT_BINARY_DIR}"
                        TIMEOUT 600 FAIL_REGULAR_EXPRESSION "[0-9]+ (failed|errors?)")
 else()
   add_test(NAME python.real_libraries COMMAND ${CMAKE_COMMAND} -E echo

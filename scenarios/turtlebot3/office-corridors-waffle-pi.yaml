@@ -3,8 +3,3 @@
 include: ../floors/box2d/office-corridors.yaml
 robot: {preset: turtlebot3_waffle_pi}
 output: {dir: results/turtlebot3/office-corridors-waffle-pi}
-# CFQ with five turn rates (full and half each way; docs/algorithms.md, D6), the planners with the preset's three.
-variants:
-  - {name: cfq, learning: {algorithm: cfq}, robot: {commands: {turn_rates: [-1, -0.5, 0, 0.5, 1]}}}
-  - {name: planner, learning: {algorithm: planner}}
-  - {name: planner-ground, learning: {algorithm: planner-ground}}
