@@ -149,6 +149,13 @@ cfq_cli_test(check.shared_once 0 "^S: as variant q-100x100$" check ${SCENARIOS}/
 cfq_cli_test(check.lattice_limit 2 "discretisation.cells: 7000 x 7000 = 49000000 cells exceed the limit of 4000000"
              check ${SCENARIOS}/house.yaml --set "discretisation.cells=[7000,7000]")
 cfq_cli_test(map.depot 0 "cfq-auto/macro-states.png" map ${SCENARIOS}/maps/depot.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/map-depot)
+# Start points over an included random start: the message says how to replace it, and the replacement works.
+cfq_cli_test(simulate.points_over_random 2 "start: give either random or points, not both .*--set start.random=null"
+             simulate ${SCENARIOS}/house.yaml --set "start.points=[[2,2]]" --episodes 1
+             --trace ${CMAKE_CURRENT_BINARY_DIR}/points.csv)
+cfq_cli_test(simulate.points_replace_random 0 "wrote .*points2.csv: 1 episodes"
+             simulate ${SCENARIOS}/house.yaml --set "start.points=[[3,6.5]]" --set start.random=null --episodes 1
+             --set experiment.max_steps=50 --trace ${CMAKE_CURRENT_BINARY_DIR}/points2.csv)
 cfq_cli_test(simulate.trace 0 "wrote .*trace.csv: 2 episodes"
              simulate ${SCENARIOS}/house.yaml --episodes 2 --trace ${CMAKE_CURRENT_BINARY_DIR}/trace.csv
              --set experiment.max_steps=200)

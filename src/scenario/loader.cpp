@@ -622,7 +622,9 @@ Scenario parse_scenario(const Node& document) {
     const Node* points = st.optional("points");
     st.finish();
     if (random != nullptr && points != nullptr)
-      fail(*start, "start", "give either random or points, not both");
+      fail(*start, "start",
+           "give either random or points, not both (where an included file or --set gives the other, null "
+           "removes it: --set start.random=null beside start.points)");
     if (random != nullptr) (void)as_choice(*random, "start.random", {"free"});
     if (points != nullptr) {
       if (!points->is_sequence() || points->items.empty())

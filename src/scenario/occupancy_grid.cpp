@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <string_view>
 
 #include "cfq/core/read_file.hpp"
 #include "cfq/scenario/reader.hpp"
@@ -14,6 +16,19 @@ std::filesystem::path relative_to(const Node& node, const std::string& name) {
   const std::filesystem::path path(name);
   if (path.is_absolute()) return path;
   return std::filesystem::path(node.where.file).parent_path() / path;
+}
+
+// The kind of image a file's first bytes say it is (PGM, PNG, BMP), or empty: world.map given the image instead
+// of its YAML descriptor read as YAML and failed on its bytes (issue 34).
+std::string image_kind(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char head[8] = {};
+  in.read(head, sizeof head);
+  const std::string_view bytes(head, static_cast<std::size_t>(in.gcount()));
+  if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '2' || bytes[1] == '5')) return "a PGM image";
+  if (bytes.substr(0, 4) == "\x89PNG") return "a PNG image";
+  if (bytes.substr(0, 2) == "BM") return "a BMP image";
+  return {};
 }
 
 }  // namespace
@@ -45,6 +60,16 @@ OccupancyGrid load_ros_map(const Node& node, const std::string& key_path) {
   const std::filesystem::path file = relative_to(node, name);
   if (const std::string problem = core::regular_file_problem(file); !problem.empty())
     fail(node, key_path, "cannot read map file '" + file.string() + "': " + problem);
+  if (const std::string kind = image_kind(file); !kind.empty()) {
+    std::string message = "'";
+    message += name;
+    message += "' is ";
+    message += kind;
+    message += ": give the map's YAML descriptor (ROS map_server's: image, resolution, origin), as '";
+    message += std::filesystem::path(name).replace_extension(".yaml").string();
+    message += "' beside it would be";
+    fail(node, key_path, message);
+  }
   const Node map_document = load_document(file);
   MapReader reader(map_document, "");
   const Node& image_node = reader.required("image");

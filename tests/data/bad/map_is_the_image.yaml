@@ -1,0 +1,4 @@
+name: bad
+world:
+  map: support/tiny.pgm
+goal: {rect: [0, 9, 1, 10]}
