@@ -75,6 +75,13 @@ function(cfq_cli_test name code pattern)
   add_test(NAME cli.${name} COMMAND bash ${EXPECT} ${code} ${pattern} ${CFQ} ${ARGN})
 endfunction()
 cfq_cli_test(check.house 0 "all constraints hold" check ${SCENARIOS}/house.yaml)
+cfq_cli_test(check.advice_on_uniform_blocks 1 "advice: uniform blocks cut this floor's rooms apart: macro_states: \\{auto: \\{\\}\\}"
+             check ${CMAKE_CURRENT_SOURCE_DIR}/data/advice/uniform.yaml)
+cfq_cli_test(check.advice_on_coarse_cells 0 "advice: discretisation.cells 60 x 40 gives cells of 0.50 x 0.39 m, wider than the robot \\(0.30 m across\\).*\\[202, 103\\] gives cells of about its radius"
+             check ${CMAKE_CURRENT_SOURCE_DIR}/data/advice/coarse.yaml)
+cfq_cli_test(run.warns_on_coarse_cells 0 "cfq: warning: variant cfq: discretisation.cells 60 x 40 gives cells"
+             run ${CMAKE_CURRENT_SOURCE_DIR}/data/advice/coarse.yaml --runs 1 --episodes 1 --set experiment.max_steps=5
+             --no-plots --quiet --force --out ${CMAKE_CURRENT_BINARY_DIR}/coarse)
 cfq_cli_test(check.sample.box2d 0 "C2 sampled \\(box2d, 5000 random decisions.*holds \\(0 transitions"
              check ${SCENARIOS}/house.yaml --sample 5000)
 cfq_cli_test(check.sample.grid 0 "C2 sampled \\(grid, 50000 random decisions.*holds \\(0 transitions"

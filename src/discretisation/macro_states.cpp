@@ -151,6 +151,13 @@ std::string target_note(const scenario::MacroStatesConfig& config, int count) {
               : "the free space has no more structure to cut at, and smaller pieces would be slivers");
 }
 
+std::string partition_advice(const scenario::MacroStatesConfig& config, bool holds) {
+  if (holds || config.kind != scenario::MacroKind::uniform) return {};
+  return "uniform blocks cut this floor's rooms apart: macro_states: {auto: {}} derives the macro-states "
+         "from the "
+         "map so that C1-C3 hold (docs/maps.md)";
+}
+
 std::vector<std::vector<int>> MacroStates::cells_of_each() const {
   std::vector<std::vector<int>> cells(count_);
   for (int cell = 0; cell < static_cast<int>(table_.size()); ++cell) {

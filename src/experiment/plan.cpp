@@ -60,11 +60,14 @@ void check_macro_constraints(const scenario::Scenario& variant, const VariantSpa
     warn("variant " + variant.variant + ": " + note);
   const discretisation::LevelReport m = discretisation::check_macro_level(
       space.layout->lattice(), space.layout->free_space(), *space.macro_states);
+  const std::string advice =
+      discretisation::partition_advice(learning::macro_states_config(*space.layout), m.all_hold());
   for (const auto& [name, check] : {std::pair{"C1", &m.c1}, std::pair{"C2", &m.c2}, std::pair{"C3", &m.c3}}) {
     if (check->holds) continue;
-    const std::string line = "variant " + variant.variant + ": its macro-states violate " + name + " (" +
-                             (check->offenders.empty() ? check->summary : check->offenders.front()) +
-                             "); cfq check " + variant.source_file + " lists them";
+    std::string line = "variant " + variant.variant + ": its macro-states violate " + name + " (" +
+                       (check->offenders.empty() ? check->summary : check->offenders.front()) +
+                       "); cfq check " + variant.source_file + " lists them";
+    if (!advice.empty()) line += "; " + advice;
     if (strict) throw std::invalid_argument("--strict: " + line);
     warn(line);
   }
@@ -253,6 +256,8 @@ Plan plan_experiment(const std::vector<scenario::Scenario>& variants, const Runn
     }
     plan.spaces.push_back(prepare_space(variant, learner, options));
     check_macro_constraints(variant, plan.spaces.back(), options.strict, warn);
+    if (const std::string note = world::coarse_cells_note(*plan.spaces.back().layout); !note.empty())
+      warn("variant " + variant.variant + ": " + note);
   }
   // A final window longer than the run is the whole run: said once, not left for the user to find.
   for (const scenario::Scenario& variant : variants) {

@@ -18,8 +18,8 @@ std::filesystem::path relative_to(const Node& node, const std::string& name) {
   return std::filesystem::path(node.where.file).parent_path() / path;
 }
 
-// The kind of image a file's first bytes say it is (PGM, PNG, BMP), or empty: world.map given the image instead
-// of its YAML descriptor read as YAML and failed on its bytes (issue 34).
+// The kind of image a file's first bytes say it is (PGM, PNG, BMP), or empty: world.map given the image
+// instead of its YAML descriptor read as YAML and failed on its bytes (issue 34).
 std::string image_kind(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   char head[8] = {};

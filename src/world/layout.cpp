@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 #include "cfq/world/pose_search.hpp"
@@ -183,6 +185,24 @@ Vec2 Layout::sample_start(core::Random& random) const {
 
 double Layout::sample_start_heading(core::Random& random) const {
   return actions_.differential() ? 2.0 * std::numbers::pi * random.uniform() : 0.0;
+}
+
+std::string coarse_cells_note(const Layout& layout) {
+  if (!layout.backend().traits.robot_extent) return {};
+  const auto& lattice = layout.lattice();
+  const scenario::Rect& b = lattice.bounds();
+  const double width = (b.xmax - b.xmin) / lattice.cols();
+  const double height = (b.ymax - b.ymin) / lattice.rows();
+  const double radius = layout.scenario().robot.radius;
+  if (std::max(width, height) <= 2.0 * radius) return {};
+  const auto count = [&](double extent) { return static_cast<long long>(std::ceil(extent / radius)); };
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << "discretisation.cells " << lattice.cols() << " x "
+      << lattice.rows() << " gives cells of " << width << " x " << height << " m, wider than the robot ("
+      << 2.0 * radius
+      << " m across): a passage it fits through may be closed on the lattice; discretisation.cells: ["
+      << count(b.xmax - b.xmin) << ", " << count(b.ymax - b.ymin) << "] gives cells of about its radius";
+  return out.str();
 }
 
 }  // namespace cfq::world

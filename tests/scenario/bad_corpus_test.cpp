@@ -71,7 +71,8 @@ const Expected corpus[] = {
     {"ascii_unknown_char.yaml", nullptr, 8, 11, "world.ascii.rows[2]", "'x' is not in the legend"},
     {"map_missing.yaml", nullptr, 3, 8, "world.map", "cannot read map file"},
     {"map_is_the_image.yaml", nullptr, 3, 8, "world.map",
-     "'support/tiny.pgm' is a PGM image: give the map's YAML descriptor (ROS map_server's: image, resolution, "
+     "'support/tiny.pgm' is a PGM image: give the map's YAML descriptor (ROS map_server's: image, "
+     "resolution, "
      "origin), as 'support/tiny.yaml' beside it would be"},
     {"map_name_too_long.yaml", nullptr, 3, 14, "world.map", "File name too long (ENAMETOOLONG)"},
     {"variant_include_name_too_long.yaml", nullptr, 6, 24, "variants[0].include",

@@ -104,6 +104,10 @@ nlohmann::json to_json(const VariantCheck& check) {
                      {"constraints", {{"S", level_json(check.report.s)}, {"M", level_json(check.report.m)}}},
                      {"all_hold", check.holds()}};
   if (layout.actions().differential()) out["commands"] = command_names(layout);
+  if (const std::string advice =
+          discretisation::partition_advice(learning::macro_states_config(layout), check.report.m.all_hold());
+      !advice.empty())
+    out["advice"] = advice;
   if (check.sample) {
     out["sample"] = {{"decisions", check.sample->decisions},
                      {"episodes", check.sample->episodes},
@@ -149,14 +153,19 @@ std::string s_text(const VariantCheck& check) {
   for (const auto& [name, count] : patch_states(layout))
     out << "  patch " << name << ": " << count << " free cells\n";
   out << discretisation::to_text(check.report.s);
+  if (const std::string note = world::coarse_cells_note(layout); !note.empty())
+    out << "  advice: " << note << "\n";
   return out.str();
 }
 
 std::string m_text(const VariantCheck& check) {
   const std::string note =
       discretisation::target_note(learning::macro_states_config(*check.layout), check.macro_states->count());
+  const std::string advice = discretisation::partition_advice(learning::macro_states_config(*check.layout),
+                                                              check.report.m.all_hold());
   return "|M| = " + std::to_string(check.macro_states->count()) + (note.empty() ? "" : " (" + note + ")") +
-         "\n" + discretisation::to_text(check.report.m);
+         "\n" + discretisation::to_text(check.report.m) +
+         (advice.empty() ? "" : "  advice: " + advice + "\n");
 }
 
 void print_sample(const VariantCheck& check) {

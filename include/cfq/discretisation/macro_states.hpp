@@ -21,6 +21,10 @@ class PartitionError : public std::invalid_argument {
 // else a sentence that says how far and why (the rooms are never merged across a doorway; C1-C3 cut
 // further).
 [[nodiscard]] std::string target_note(const scenario::MacroStatesConfig& config, int count);
+// What to use where a hand-made partition breaks C1-C3 on a floor (`holds`: the M level's constraints):
+// uniform blocks cut a real floor's rooms apart, and macro_states.auto derives them from the map; empty
+// otherwise.
+[[nodiscard]] std::string partition_advice(const scenario::MacroStatesConfig& config, bool holds);
 
 class MacroStates {
  public:

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "cfq/core/random.hpp"
@@ -148,5 +149,10 @@ class Layout {
   double time_unit_ = 1.0;
   std::uint64_t map_digest_ = 0;
 };
+
+// Where the robot has a body and a lattice cell is wider than the robot (its diameter): a passage the robot
+// fits through may close on the lattice (a large map under the default 100 x 100 cells; issue 34). The note
+// names the cells and the discretisation.cells that give cells of about the robot's radius; empty otherwise.
+[[nodiscard]] std::string coarse_cells_note(const Layout& layout);
 
 }  // namespace cfq::world
