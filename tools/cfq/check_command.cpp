@@ -104,10 +104,14 @@ nlohmann::json to_json(const VariantCheck& check) {
                      {"constraints", {{"S", level_json(check.report.s)}, {"M", level_json(check.report.m)}}},
                      {"all_hold", check.holds()}};
   if (layout.actions().differential()) out["commands"] = command_names(layout);
-  if (const std::string advice =
-          discretisation::partition_advice(learning::macro_states_config(layout), check.report.m.all_hold());
-      !advice.empty())
-    out["advice"] = advice;
+  // What does not suit the map, as the text's "advice:" lines say it.
+  nlohmann::json advice = nlohmann::json::array();
+  for (const std::string& line :
+       {world::coarse_cells_note(layout),
+        discretisation::partition_advice(learning::macro_states_config(layout), check.report.m.all_hold())}) {
+    if (!line.empty()) advice.push_back(line);
+  }
+  out["advice"] = advice;
   if (check.sample) {
     out["sample"] = {{"decisions", check.sample->decisions},
                      {"episodes", check.sample->episodes},
