@@ -75,6 +75,11 @@ function(cfq_cli_test name code pattern)
   add_test(NAME cli.${name} COMMAND bash ${EXPECT} ${code} ${pattern} ${CFQ} ${ARGN})
 endfunction()
 cfq_cli_test(check.house 0 "all constraints hold" check ${SCENARIOS}/house.yaml)
+add_test(NAME cli.check.one_variant
+         COMMAND bash ${EXPECT} 0 "^variants: cfq-16$"
+                 bash -c "echo variants: $(${CFQ} check ${SCENARIOS}/house.yaml --variant cfq-16 | sed -n 's/^variant \\(.*\\):$/\\1/p')")
+cfq_cli_test(check.unknown_variant 2 "^cfq: .*house.yaml: no variant 'nope' \\(there are: q-100x100, coarse-q-16, cfq-16, cfq-online-16\\)$"
+             check ${SCENARIOS}/house.yaml --variant nope)
 cfq_cli_test(check.advice_on_uniform_blocks 1 "advice: uniform blocks cut this floor's rooms apart: macro_states: \\{auto: \\{\\}\\}"
              check ${CMAKE_CURRENT_SOURCE_DIR}/data/advice/uniform.yaml)
 cfq_cli_test(check.advice_on_coarse_cells 0 "advice: discretisation.cells 60 x 40 gives cells of 0.50 x 0.39 m, wider than the robot \\(0.30 m across\\).*\\[202, 103\\] gives cells of about its radius"

@@ -24,6 +24,7 @@ namespace {
 
 struct CheckOptions {
   ScenarioOptions scenario;
+  std::vector<std::string> variants;  // --variant: only these (all when empty)
   long long sample = 0;
   bool json = false;
 };
@@ -188,7 +189,7 @@ int run(const CheckOptions& options) {
   std::map<std::string, std::string> m_seen;
   bool first = true;
   for (const experiment::Space& space :
-       experiment::load_spaces(options.scenario.file, options.scenario.overrides)) {
+       experiment::load_spaces(options.scenario.file, options.scenario.overrides, options.variants)) {
     const VariantCheck check = check_variant(space, options.sample);
     all_hold = all_hold && check.holds();
     if (options.json) {
@@ -225,6 +226,7 @@ Subcommand add_check(CLI::App& app) {
   CLI::App* command =
       app.add_subcommand("check", "Validate a scenario and report the discretisation constraints");
   add_scenario_options(*command, options->scenario);
+  command->add_option("--variant", options->variants, "only the variant of this name (repeatable)");
   command
       ->add_option("--sample", options->sample, "also drive N random decisions and check C2 in the physics")
       ->check(CLI::NonNegativeNumber);

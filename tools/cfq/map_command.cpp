@@ -24,6 +24,7 @@ namespace {
 
 struct MapOptions {
   ScenarioOptions scenario;
+  std::vector<std::string> variants;  // --variant: only these (all when empty)
   std::string out = "map";
   std::string truth;  // a ground-truth room image of the map (the benchmark's NAME-rooms.png)
   bool quiet = false;
@@ -70,7 +71,7 @@ void print_score(const discretisation::SegmentationScore& score, int macro_state
 int run(const MapOptions& options) {
   std::vector<std::string> plot_arguments{"--map"};
   for (const experiment::Space& space :
-       experiment::load_spaces(options.scenario.file, options.scenario.overrides)) {
+       experiment::load_spaces(options.scenario.file, options.scenario.overrides, options.variants)) {
     const auto& layout = space.layout;
     const auto& macro_states = space.macro_states;
     const std::filesystem::path dir =
@@ -100,6 +101,7 @@ Subcommand add_map(CLI::App& app) {
   CLI::App* command =
       app.add_subcommand("map", "Draw each variant's scenario and macro-states as cfq sees them");
   add_scenario_options(*command, options->scenario);
+  command->add_option("--variant", options->variants, "only the variant of this name (repeatable)");
   command->add_option("--out", options->out, "output directory");
   command->add_option(
       "--truth", options->truth,
