@@ -181,6 +181,10 @@ add_test(NAME report.browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/che
 set_tests_properties(report.browser PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "cfq replay wrote")
 # cfq report and replay on damaged folders and unwritable outputs, cfq run whose figures cannot be written.
 find_program(CFQ_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+# Figures the docs quote from cfq check, against the command (issue 34): fails when a doc drifts.
+add_test(NAME docs.figures COMMAND ${CFQ_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/figures.py ${CFQ}
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.figures PROPERTIES PASS_REGULAR_EXPRESSION "every figure of [0-9]+ sentences matches")
 add_test(NAME report.damaged COMMAND ${CFQ_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report/damaged.py ${CFQ}
          ${SCENARIOS} ${CMAKE_CURRENT_BINARY_DIR}/damaged)
 set_tests_properties(report.damaged PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "every damaged or unwritable case handled"
