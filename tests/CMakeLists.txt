@@ -179,12 +179,12 @@ add_test(NAME cli.flow.closed_pipe COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/
 add_test(NAME report.browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/check.sh ${CFQ} ${SCENARIOS}
          ${CMAKE_CURRENT_BINARY_DIR}/report)
 set_tests_properties(report.browser PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "cfq replay wrote")
-# cfq report and replay on damaged folders and unwritable outputs, cfq run whose figures cannot be written.
 find_program(CFQ_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 # Figures the docs quote from cfq check, against the command (issue 34): fails when a doc drifts.
 add_test(NAME docs.figures COMMAND ${CFQ_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/figures.py ${CFQ}
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.figures PROPERTIES PASS_REGULAR_EXPRESSION "every figure of [0-9]+ sentences matches")
+# cfq report and replay on damaged folders and unwritable outputs, cfq run whose figures cannot be written.
 add_test(NAME report.damaged COMMAND ${CFQ_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report/damaged.py ${CFQ}
          ${SCENARIOS} ${CMAKE_CURRENT_BINARY_DIR}/damaged)
 set_tests_properties(report.damaged PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "every damaged or unwritable case handled"
