@@ -131,27 +131,28 @@ def write_csv(path, rows):
 
 
 def plot(path, curves, steps, unit):
+    """Each learner's episodes as points (where in the budget each ended, how long it took) and the running
+    median over a fortieth of its seeds' episodes (at least 5) in the order they ended; the legend beside the axes."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(9, 5.5), dpi=110)
-    for learner, per_seed in curves.items():
-        grid = np.linspace(0, steps, 101)[1:]
-        values = []
-        for episodes in per_seed:
-            if not episodes:
-                continue
-            spent = np.array([e[0] for e in episodes])
-            length = np.array([e[2 if unit == "s" else 1] for e in episodes], dtype=float)
-            # The latest ended episode's mean over a window of 10 at each point of the budget (NaN before any).
-            idx = np.searchsorted(spent, grid, side="right")
-            values.append([length[max(0, k - 10):k].mean() if k else np.nan for k in idx])
-        if values:
-            ax.plot(grid, np.nanmean(np.array(values, dtype=float), axis=0), label=learner, lw=1.6)
+    fig, ax = plt.subplots(figsize=(11, 5.5), dpi=110)
+    for k, (learner, per_seed) in enumerate(curves.items()):
+        episodes = sorted(e for seed in per_seed for e in seed)
+        if not episodes:
+            continue
+        colour = f"C{k}"
+        spent = np.array([e[0] for e in episodes])
+        length = np.array([e[2] if unit == "s" else e[1] for e in episodes], dtype=float)
+        ax.scatter(spent, length, s=6, color=colour, alpha=0.35, linewidths=0)
+        window = max(5, len(length) // 40)  # a fortieth of the episodes: 181 of CFQ-16's, 5 of a PPO's
+        median = [np.median(length[max(0, i - window + 1):i + 1]) for i in range(len(length))]
+        ax.plot(spent, median, color=colour, lw=1.8, label=f"{learner} ({len(per_seed)}, {len(episodes)} episodes)")
     ax.set_yscale("log")
-    ax.set_xlabel("environment steps (S-level decisions)")
-    ax.set_ylabel("time to the goal per episode (s)" if unit == "s" else "steps per episode")
-    ax.legend(loc="upper right", fontsize=9, framealpha=0.85)
+    ax.set_xlim(0, steps)
+    ax.set_xlabel("environment steps (S-level decisions) when the episode ended")
+    ax.set_ylabel("time to the goal or the cap per episode (s)" if unit == "s" else "steps per episode")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=9, title="learner (seeds or runs)")
     ax.grid(alpha=0.3)
     fig.tight_layout()
     tmp = path.with_name(path.stem + ".tmp.png")
@@ -191,30 +192,38 @@ def main():
             print(f"{name}, seed {seed}: {len(episodes)} episodes, {time.time() - started:.0f} s", flush=True)
     write_csv(args.out / "episodes.csv", rows)
     plot(args.out / "curves.png", curves, args.steps, unit)
-    print(f"\n{args.steps:,} environment steps each; the learning episodes that ended in the budget, the last "
-          f"tenth of it, and {args.greedy} greedy episodes of the final policy ({unit} per episode, reached)")
-    print(f"| learner | seeds or runs | episodes in the budget | last tenth: {unit} per episode, reached | "
-          f"greedy: {unit} per episode | greedy: reached |")
-    print("| --- | ---: | ---: | ---: | ---: | ---: |")
+    write_table(args.out / "table.md", curves, greedy, args.steps, args.greedy, unit)
+    print((args.out / "table.md").read_text(encoding="utf-8"))
+
+
+def write_table(path, curves, greedy, steps, count, unit):
+    """The table of docs/python.md: per learner, the episodes that ended within the budget, the last 10 of them
+    (each seed's or run's mean, averaged), and the greedy episodes of the final policy."""
+    value = (lambda e: e[2]) if unit == "s" else (lambda e: e[1])
+    lines = [f"{steps:,} environment steps each; the learning episodes that ended, the last 10 of them, and "
+             f"{count} greedy episodes of the final policy ({unit} per episode, reached the goal)", "",
+             f"| learner | seeds or runs | steps at the last end | episodes ended | last 10: {unit} per episode | "
+             f"last 10: reached | greedy: {unit} per episode | greedy: reached |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for learner, per_seed in curves.items():
-        ended = [e for episodes in per_seed for e in episodes]
-        last = [e for e in ended if e[0] > 0.9 * args.steps]
-        value = (lambda e: e[2]) if unit == "s" else (lambda e: e[1])
-        tenth = (f"{np.mean([value(e) for e in last]):.1f}, {100 * np.mean([e[3] for e in last]):.0f} %"
-                 if last else "none ended")
+        ended = [episodes for episodes in per_seed if episodes]
+        spent = [episodes[-1][0] for episodes in ended]
+        last = np.mean([np.mean([value(e) for e in episodes[-10:]]) for episodes in ended]) if ended else np.nan
+        reached = np.mean([np.mean([e[3] for e in episodes[-10:]]) for episodes in ended]) if ended else np.nan
         g = greedy.get(learner)
         if isinstance(g, tuple):  # cfq's: (episodes, the summary's evaluation block)
-            fit, e = g
-            g_value = e["time_s"] if unit == "s" else e["steps"]
-            g_text = f"{g_value:.1f} | {100 * e['reached_goal']:.0f} %" if e else "- | -"
-            episodes_text = f"{len(ended) / len(per_seed):.0f} per run ({fit} episodes)"
+            e = g[1]
+            g_text = f"{e['time_s' if unit == 's' else 'steps']:.1f} | {100 * e['reached_goal']:.0f} %"
         else:
             flat = [x for seed in g for x in seed]
             g_text = (f"{np.mean([x[1] if unit == 's' else x[0] for x in flat]):.1f} | "
                       f"{100 * np.mean([x[2] for x in flat]):.0f} %")
-            episodes_text = f"{len(ended) / len(per_seed):.1f} per seed"
-        print(f"| {learner} | {len(per_seed)} | {episodes_text} | {tenth} | {g_text} |")
-
+        spent_text = f"{min(spent):,}-{max(spent):,}" if spent else "-"
+        lines.append(f"| {learner} | {len(per_seed)} | {spent_text} | {np.mean([len(x) for x in per_seed]):.1f} | "
+                     f"{last:.1f} | {100 * reached:.0f} % | {g_text} |")
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    os.replace(tmp, path)
 
 if __name__ == "__main__":
     main()
