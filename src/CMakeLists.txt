@@ -10,6 +10,7 @@ add_library(cfq
   scenario/occupancy_grid.cpp
   scenario/pgm.cpp
   scenario/reader.cpp
+  scenario/starter.cpp
   scenario/referenced_files.cpp
   scenario/variant_documents.cpp
   scenario/variant_file_name.cpp

@@ -7,6 +7,7 @@ add_executable(cfq_tests
   scenario/emit_test.cpp
   scenario/keys_test.cpp
   scenario/loader_test.cpp
+  scenario/starter_test.cpp
   scenario/occupancy_grid_test.cpp
   scenario/variant_selection_test.cpp
   discretisation/auto_partition_test.cpp
@@ -75,6 +76,21 @@ function(cfq_cli_test name code pattern)
   add_test(NAME cli.${name} COMMAND bash ${EXPECT} ${code} ${pattern} ${CFQ} ${ARGN})
 endfunction()
 cfq_cli_test(check.house 0 "all constraints hold" check ${SCENARIOS}/house.yaml)
+# cfq init: a starter scenario for a map, which passes cfq check as written; its refusals say what to give.
+cfq_cli_test(init.depot 0 "wrote .*depot-start.yaml: 202 x 103 cells of 0.15 m, the goal at \\(2.025, 13.325\\)"
+             init ${SCENARIOS}/maps/depot/depot.yaml --goal-pixel 40,40 --force
+             --out ${CMAKE_CURRENT_BINARY_DIR}/init/depot-start.yaml)
+cfq_cli_test(init.depot_checks 0 "all constraints hold" check ${CMAKE_CURRENT_BINARY_DIR}/init/depot-start.yaml)
+set_tests_properties(cli.init.depot_checks PROPERTIES DEPENDS cli.init.depot)
+cfq_cli_test(init.exists 2 "^cfq: .*depot-start.yaml exists: --force replaces it$"
+             init ${SCENARIOS}/maps/depot/depot.yaml --goal-pixel 40,40 --out ${CMAKE_CURRENT_BINARY_DIR}/init/depot-start.yaml)
+set_tests_properties(cli.init.exists PROPERTIES DEPENDS cli.init.depot)
+cfq_cli_test(init.no_goal 2 "^cfq: give the goal: --goal X,Y \\(m\\) or --goal-pixel U,V$"
+             init ${SCENARIOS}/maps/depot/depot.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/init/none.yaml)
+cfq_cli_test(init.goal_unreachable 2 "^cfq: the starter for this map is refused: .*: start: no free cell outside the goal reaches the goal$"
+             init ${SCENARIOS}/maps/depot/depot.yaml --goal-pixel 0,0 --out ${CMAKE_CURRENT_BINARY_DIR}/init/pocket.yaml)
+cfq_cli_test(init.image_not_yaml 2 "^cfq: .*depot.pgm: .* is a PGM image: give the map's YAML descriptor"
+             init ${SCENARIOS}/maps/depot/depot.pgm --goal 2,13 --out ${CMAKE_CURRENT_BINARY_DIR}/init/image.yaml)
 add_test(NAME cli.check.one_variant
          COMMAND bash ${EXPECT} 0 "^variants: cfq-16$"
                  bash -c "echo variants: $(${CFQ} check ${SCENARIOS}/house.yaml --variant cfq-16 | sed -n 's/^variant \\(.*\\):$/\\1/p')")

@@ -9,10 +9,10 @@
 #include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
-#include "cfq/scenario/variant_selection.hpp"
 #include "cfq/scenario/maps.hpp"
 #include "cfq/scenario/reader.hpp"
 #include "cfq/scenario/variant_documents.hpp"
+#include "cfq/scenario/variant_selection.hpp"
 
 namespace cfq::experiment {
 
@@ -291,8 +291,8 @@ std::vector<Space> load_spaces(const std::filesystem::path& file, const std::vec
                                const std::vector<std::string>& variants) {
   Spaces spaces;
   std::vector<Space> ordered;
-  for (const Scenario& s :
-       scenario::select_variants(load_scenarios(file, overrides, world::builtin_backends(), &spaces), variants, file))
+  for (const Scenario& s : scenario::select_variants(
+           load_scenarios(file, overrides, world::builtin_backends(), &spaces), variants, file))
     ordered.push_back(*spaces.find(s));
   return ordered;
 }

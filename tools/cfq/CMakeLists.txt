@@ -1,4 +1,4 @@
-add_executable(cfq_tool main.cpp check_command.cpp compare_command.cpp experiment_options.cpp flow_command.cpp map_command.cpp plots.cpp
+add_executable(cfq_tool main.cpp check_command.cpp compare_command.cpp experiment_options.cpp flow_command.cpp init_command.cpp map_command.cpp plots.cpp
                         report_command.cpp run_command.cpp simulate_command.cpp)
 set_target_properties(cfq_tool PROPERTIES OUTPUT_NAME cfq RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(cfq_tool PRIVATE cfq::cfq CLI11::CLI11)

@@ -26,6 +26,7 @@ struct Subcommand {
 };
 
 Subcommand add_check(CLI::App& app);
+Subcommand add_init(CLI::App& app);
 Subcommand add_simulate(CLI::App& app);
 Subcommand add_flow(CLI::App& app);
 Subcommand add_map(CLI::App& app);

@@ -42,10 +42,10 @@ int main(int argc, char** argv) {
   std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{"cfq: Compulsory Flow Q-Learning for robot navigation"};
   app.require_subcommand(1);
-  const std::vector<cfq::cli::Subcommand> commands{cfq::cli::add_run(app),    cfq::cli::add_compare(app),
-                                                   cfq::cli::add_check(app),  cfq::cli::add_simulate(app),
-                                                   cfq::cli::add_flow(app),   cfq::cli::add_map(app),
-                                                   cfq::cli::add_report(app), cfq::cli::add_replay(app)};
+  const std::vector<cfq::cli::Subcommand> commands{
+      cfq::cli::add_run(app),  cfq::cli::add_compare(app),  cfq::cli::add_check(app),
+      cfq::cli::add_init(app), cfq::cli::add_simulate(app), cfq::cli::add_flow(app),
+      cfq::cli::add_map(app),  cfq::cli::add_report(app),   cfq::cli::add_replay(app)};
 
   app.set_version_flag("--version", "cfq " CFQ_VERSION);
   if (argc > 1 && argv[1][0] != '-') {

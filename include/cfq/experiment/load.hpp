@@ -28,8 +28,9 @@ namespace cfq::experiment {
 [[nodiscard]] std::vector<Space> load_spaces(
     const std::filesystem::path& file, const std::vector<std::string>& overrides = {},
     const world::BackendRegistry& backends = world::builtin_backends());
-// Those of the variants named (`cfq check --variant`, `cfq map --variant`; all when `variants` is empty), in the
-// file's order; an unknown name throws std::invalid_argument listing the known ones (scenario::select_variants).
+// Those of the variants named (`cfq check --variant`, `cfq map --variant`; all when `variants` is empty), in
+// the file's order; an unknown name throws std::invalid_argument listing the known ones
+// (scenario::select_variants).
 [[nodiscard]] std::vector<Space> load_spaces(const std::filesystem::path& file,
                                              const std::vector<std::string>& overrides,
                                              const std::vector<std::string>& variants);
