@@ -126,7 +126,7 @@ cfq_cli_test(check.bad_set 2 "^--set\\[1\\]:1:1: learning.gamma: must be in \\(0
              check ${SCENARIOS}/house.yaml --set learning.gamma=7)
 cfq_cli_test(check.missing_file 2 "cannot read file" check ${SCENARIOS}/no-such-file.yaml)
 cfq_cli_test(usage 2 "^cfq: A subcommand is required \\(cfq --help\\)$")
-cfq_cli_test(unknown_subcommand 2 "^cfq: unknown subcommand 'frobnicate' \\(one of run, compare, check, simulate, flow, map, report, replay\\)$"
+cfq_cli_test(unknown_subcommand 2 "^cfq: unknown subcommand 'frobnicate' \\(one of run, compare, check, init, simulate, flow, map, report, replay\\)$"
              frobnicate)
 cfq_cli_test(run.warns_on_constraints 0 "cfq: warning: variant cfq-16: its macro-states violate C1 \\(m7: its free cells are split into 2 parts\\)"
              run ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]" --set physics.backend=grid --runs 1 --episodes 2
