@@ -46,6 +46,17 @@ int value_at(const OccupancyGrid& grid, const Vec2& p) {
   return grid.value(col, row);
 }
 
+// A YAML single-quoted scalar: a path or a name with spaces, colons or a '#' stays one string.
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) {
+    out += c;
+    if (c == '\'') out += '\'';
+  }
+  out += "'";
+  return out;
+}
+
 std::string point_text(const Vec2& p) {
   // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on a literal + std::string chain.
   std::string text = "(";
@@ -72,9 +83,9 @@ Starter plan_starter(const StarterRequest& request) {
   const std::filesystem::path map = std::filesystem::absolute(request.map);
   // The map read as world.map reads it, from a one-key document naming it (its errors located in its own
   // file).
-  std::string document_text = "map: '";
-  document_text += map.string();
-  document_text += "'\n";
+  std::string document_text = "map: ";
+  document_text += quoted(map.string());
+  document_text += "\n";
   const Node document = parse_yaml(document_text, "cfq init");
   OccupancyGrid grid;
   try {
@@ -115,10 +126,10 @@ Starter plan_starter(const StarterRequest& request) {
     << ", written by `cfq init` (docs/maps.md).\n"
     << "# Check it, then learn:  cfq check " << request.out.filename().string() << "  &&  cfq run "
     << request.out.filename().string() << "\n"
-    << "name: " << name << "\n"
+    << "name: " << quoted(name) << "\n"
     << "seed: 1\n"
     << "world:\n"
-    << "  map: " << map_name << "\n"
+    << "  map: " << quoted(map_name) << "\n"
     << "  unknown: wall   # space the map leaves unknown is a wall: no start or route through it\n"
     << "# The goal: a square of " << metres(2 * half) << " m around " << point_text(goal)
     << (request.goal_pixel ? " (the image's pixel " + std::to_string((*request.goal_pixel)[0]) + ", " +
@@ -139,7 +150,7 @@ Starter plan_starter(const StarterRequest& request) {
     << "discretisation: {lattice: square8, cells: [" << starter.cols << ", " << starter.rows << "]}\n"
     << "macro_states: {auto: {}}   # derived from the map so that C1-C3 hold (docs/maps.md)\n"
     << "experiment: {runs: 4, episodes: 300, block: 20, final_window: 50, max_steps: 5000, evaluation: 100}\n"
-    << "output: {dir: results/" << name << "}\n"
+    << "output: {dir: " << quoted("results/" + name) << "}\n"
     << "# CFQ against the planner that knows the ground, on the Box2D world and on the paper's grid world.\n"
     << "variants:\n"
     << "  - {name: cfq, learning: {algorithm: cfq}}\n"
