@@ -4,10 +4,10 @@ Imported only when Stable-Baselines3 is (`import cfq.sb3`; `import cfq` never im
 stepped in C++ in one call, as cfq.make_vec_env does, with SB3's own conventions: SAME_STEP autoreset (the step
 that ends an episode returns the next episode's first observation, the last one in
 infos[i]["terminal_observation"]), `dones` = terminated or truncated, infos[i]["TimeLimit.truncated"] at every
-step (true on a truncation), seeds from VecEnv.seed() used at the next reset. infos[i] holds cfq's keys of the step (cell,
-macro_state, patch, tau, discount, time, collided, contacts, restarted: at an ended episode the ended step's),
-reset_infos[i] those of environment i's latest reset, as SB3's DummyVecEnv over cfq.make_env gives them
-(docs/python.md)."""
+step (true on a truncation), seeds from VecEnv.seed() used at the next reset. infos[i] holds cfq's keys of the
+step (cell, macro_state, patch, tau, discount, time, collided, contacts, restarted: at an ended episode the
+ended step's), reset_infos[i] those of environment i's latest reset, as SB3's DummyVecEnv over cfq.make_env
+gives them (docs/python.md)."""
 
 import contextlib
 
