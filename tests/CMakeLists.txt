@@ -200,6 +200,10 @@ find_program(CFQ_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME docs.figures COMMAND ${CFQ_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/figures.py ${CFQ}
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.figures PROPERTIES PASS_REGULAR_EXPRESSION "every figure of [0-9]+ sentences matches")
+# The macro-state figures' labels (mN as cfq check names them) and the goal (issue 34).
+add_test(NAME report.macro_labels COMMAND ${CFQ_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report/macro_labels.py ${CFQ}
+         ${SCENARIOS} ${CMAKE_CURRENT_BINARY_DIR}/macro-labels)
+set_tests_properties(report.macro_labels PROPERTIES PASS_REGULAR_EXPRESSION "16 macro-states labelled on their own cells")
 # cfq report and replay on damaged folders and unwritable outputs, cfq run whose figures cannot be written.
 add_test(NAME report.damaged COMMAND ${CFQ_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report/damaged.py ${CFQ}
          ${SCENARIOS} ${CMAKE_CURRENT_BINARY_DIR}/damaged)

@@ -187,6 +187,25 @@ def macro_image(m, free):
     return m.image(image)
 
 
+def mark_macro_states(ax, m, shown):
+    """The goal's cells outlined and each macro-state's number (cfq check's mN) on one of its own cells, the
+    cell nearest its cells' mean, so that the label lies inside a macro-state of any shape (issue 34)."""
+    goal = m.image((m.goal == 1).astype(float))
+    if goal.any():
+        ax.contour(goal, levels=[0.5], colors=["black"], linewidths=1.6, extent=m.extent, origin="upper")
+        ax.contourf(goal, levels=[0.5, 1.5], colors=["none"], hatches=["////"], extent=m.extent, origin="upper")
+    states = np.unique(m.macro_state[shown & (m.macro_state >= 0)])
+    size = 8 if len(states) <= 40 else 6 if len(states) <= 150 else 4.5
+    for state in states:
+        cells = np.flatnonzero(shown & (m.macro_state == state))
+        cx, cy = m.x[cells].mean(), m.y[cells].mean()
+        at = cells[np.argmin((m.x[cells] - cx) ** 2 + (m.y[cells] - cy) ** 2)]
+        ax.text(m.x[at], m.y[at], f"m{state}", ha="center", va="center", fontsize=size,
+                bbox={"boxstyle": "round,pad=0.15", "facecolor": "white", "alpha": 0.7, "linewidth": 0})
+    ax.plot([], [], color="black", lw=1.6, label="goal (hatched)")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+
+
 def figure_size(extent, width=7.0):
     aspect = (extent[3] - extent[2]) / max(extent[1] - extent[0], 1e-9)
     return (width, max(2.5, min(12.0, width * aspect + 0.8)))
@@ -195,6 +214,7 @@ def figure_size(extent, width=7.0):
 def plot_macro(out, name, m, written, scenario=""):
     fig, ax = plt.subplots(figsize=figure_size(m.extent, 6))
     ax.imshow(macro_image(m, m.free == 1), extent=m.extent, interpolation="nearest", origin="upper")
+    mark_macro_states(ax, m, m.free == 1)
     count = len(np.unique(m.macro_state[m.macro_state >= 0]))
     ax.set_title(f"{name}: {count} macro-states" + paper_figure(scenario, 8))
     save(fig, os.path.join(out, "figures", f"macro-{name}.png"), written)
@@ -230,6 +250,7 @@ def plot_scenario_map(dir_, written):
     save(fig, os.path.join(dir_, "scenario.png"), written)
     fig, ax = plt.subplots(figsize=figure_size(m.extent))
     ax.imshow(macro_image(m, free), extent=m.extent, interpolation="nearest", origin="upper")
+    mark_macro_states(ax, m, free)
     count = len(np.unique(m.macro_state[(m.macro_state >= 0) & free]))
     ax.set_title(f"{name}: {count} macro-states, neighbours in distinct colours")
     save(fig, os.path.join(dir_, "macro-states.png"), written)
