@@ -200,6 +200,10 @@ find_program(CFQ_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME docs.figures COMMAND ${CFQ_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/figures.py ${CFQ}
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.figures PROPERTIES PASS_REGULAR_EXPRESSION "every figure of [0-9]+ sentences matches")
+# A run shorter than its final window: the report says the window is the whole run (issue 34).
+add_test(NAME report.short_run_window
+         COMMAND bash ${EXPECT} 0 "^each run's last 20 episodes$"
+                 bash -c "${CFQ} run ${SCENARIOS}/house.yaml --variant cfq-16 --runs 1 --episodes 20 --quiet --force --set physics.backend=grid --out ${CMAKE_CURRENT_BINARY_DIR}/short-run > /dev/null 2>&1 && grep -o \"each run's last [0-9]* episodes\" ${CMAKE_CURRENT_BINARY_DIR}/short-run/report.html")
 # The macro-state figures' labels (mN as cfq check names them) and the goal (issue 34).
 add_test(NAME report.macro_labels COMMAND ${CFQ_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report/macro_labels.py ${CFQ}
          ${SCENARIOS} ${CMAKE_CURRENT_BINARY_DIR}/macro-labels)

@@ -123,7 +123,7 @@ def plot_curves(out, summary, written, figure="curves", pattern=None):
     runs = "-".join(str(c) for c in (counts[:1] + counts[-1:] if len(counts) > 1 else counts)) or "0"
     block = shown[0]["block"] if shown else 0
     ax.set_title(f"learning curves: {runs} runs, blocks of {block} episodes, band = 1 standard error")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # beside the curves, never over one
     save(fig, os.path.join(out, "figures", f"{figure}.png"), written)
 
 

@@ -245,7 +245,8 @@ def summary_section(summary):
             f"{share_cell(final, 'reached_goal')}{share_cell(final, 'success')}"
             f"<td>{mean_text(final, 'contacts', 2)}</td><td>{mean_text(final, weighted, 3)}</td>"
             f"<td>{reached_text(final.get('stuck'))}</td><td>{reference_text(v, planners)}</td></tr>")
-    window = variants[0]["final_window"] if variants else 0
+    # The final window is the whole run when the run is shorter (the runner's own rule): say what was averaged.
+    window = min(variants[0]["final_window"], variants[0]["episodes"]) if variants else 0
     time_head = "<th>time to goal (s)</th>" if continuous else ""
     return (
         f"<section id=\"summary\"><h2>Summary</h2><p>Means over runs of each run's last {window} episodes, "
