@@ -58,12 +58,16 @@ py::dict variant_curves(const experiment::VariantResult& v) {
   return d;
 }
 
+// A mean over runs as `key` and its standard error as `key_stderr`.
+void put_mean(py::dict& d, const std::string& key, const experiment::MeanError& m) {
+  d[py::str(key)] = m.mean;
+  d[py::str(key + "_stderr")] = m.error;
+}
+
 py::dict final_stats(const experiment::VariantResult& v) {
   py::dict d;
   const auto put = [&](const char* key, double experiment::EpisodeMeans::*member) {
-    const experiment::MeanError m = experiment::final_mean(v, member);
-    d[key] = m.mean;
-    d[(std::string(key) + "_stderr").c_str()] = m.error;
+    put_mean(d, key, experiment::final_mean(v, member));
   };
   put("steps", &experiment::EpisodeMeans::steps);
   put("time_s", &experiment::EpisodeMeans::time);
@@ -76,9 +80,7 @@ py::dict final_stats(const experiment::VariantResult& v) {
   if (v.scenario.experiment.evaluation > 0) {
     py::dict e;
     const auto put_evaluation = [&](const char* key, double experiment::EpisodeMeans::*member) {
-      const experiment::MeanError m = experiment::evaluation_mean(v, member);
-      e[key] = m.mean;
-      e[(std::string(key) + "_stderr").c_str()] = m.error;
+      put_mean(e, key, experiment::evaluation_mean(v, member));
     };
     put_evaluation("steps", &experiment::EpisodeMeans::steps);
     put_evaluation("time_s", &experiment::EpisodeMeans::time);

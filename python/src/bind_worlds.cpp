@@ -223,98 +223,105 @@ class VectorWorld {
   // copy=False: the arrays of the first step's outcome, overwritten in place by every later step (Gymnasium's
   // vector environments offer the same with copy=False), so that a step creates no array.
   void overwrite() {
-    const py::ssize_t n = count();
     write_observations(py::reinterpret_borrow<py::array>(kept_[0]), batch_.position, batch_.velocity,
                        batch_.heading, batch_.cell);
     fill<double>(kept_[1], batch_.reward);
     fill<bool>(kept_[2], batch_.terminated);
     fill<bool>(kept_[3], batch_.truncated);
     const auto info = py::reinterpret_borrow<py::dict>(kept_[4]);
-    std::vector<int> macro(static_cast<std::size_t>(n));
-    for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(batch_.cell[i]);
-    fill<std::int64_t>(info["cell"], batch_.cell);
-    fill<std::int64_t>(info["macro_state"], macro);
-    fill<std::int64_t>(info["patch"], batch_.patch);
-    fill<double>(info["tau"], batch_.tau);
-    fill<double>(info["time"], batch_.time);
-    fill<double>(info["discount"], batch_.discount);
-    fill<bool>(info["collided"], batch_.collided);
-    fill<std::int64_t>(info["contacts"], batch_.contacts);
-    fill<bool>(info["restarted"], batch_.restarted);
+    fill_info(info, step_columns());
     fill<bool>(info["reset"], batch_.reset);
     if (same_step()) {
       write_observations(py::reinterpret_borrow<py::array>(info["final_obs"]), batch_.final_position,
                          batch_.final_velocity, batch_.final_heading, batch_.final_cell);
       fill<bool>(info["_final_obs"], batch_.reset);
-      const auto final_info = py::reinterpret_borrow<py::dict>(info["final_info"]);
-      for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(batch_.final_cell[i]);
-      fill<std::int64_t>(final_info["cell"], batch_.final_cell);
-      fill<std::int64_t>(final_info["macro_state"], macro);
-      fill<std::int64_t>(final_info["patch"], batch_.final_patch);
-      fill<double>(final_info["tau"], batch_.final_tau);
-      fill<double>(final_info["time"], batch_.final_time);
-      fill<double>(final_info["discount"], batch_.final_discount);
-      fill<bool>(final_info["collided"], batch_.final_collided);
-      fill<std::int64_t>(final_info["contacts"], batch_.final_contacts);
-      fill<bool>(final_info["restarted"], batch_.final_restarted);
+      fill_info(py::reinterpret_borrow<py::dict>(info["final_info"]), final_columns());
       fill<bool>(info["_final_info"], batch_.reset);
     }
+  }
+
+  // The columns of cfq's info keys: those of each environment's step, or (SAME_STEP) of the step that ended
+  // its episode. One layout serves infos, final_info and their in-place refills.
+  struct InfoColumns {
+    const std::vector<int>& cell;
+    const std::vector<int>& patch;
+    const std::vector<double>& tau;
+    const std::vector<double>& time;
+    const std::vector<double>& discount;
+    const std::vector<std::uint8_t>& collided;
+    const std::vector<int>& contacts;
+    const std::vector<std::uint8_t>& restarted;
+  };
+  [[nodiscard]] InfoColumns step_columns() const {
+    return {batch_.cell,     batch_.patch,    batch_.tau,      batch_.time,
+            batch_.discount, batch_.collided, batch_.contacts, batch_.restarted};
+  }
+  [[nodiscard]] InfoColumns final_columns() const {
+    return {batch_.final_cell,     batch_.final_patch,    batch_.final_tau,      batch_.final_time,
+            batch_.final_discount, batch_.final_collided, batch_.final_contacts, batch_.final_restarted};
+  }
+
+  [[nodiscard]] std::vector<int> macro_states_of(const std::vector<int>& cells) const {
+    std::vector<int> macro(cells.size());
+    for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(cells[i]);
+    return macro;
+  }
+
+  // cfq's info keys as fresh arrays (and "reset" where given), each with its "_key" mask `mask`, one shared
+  // array for all of them.
+  [[nodiscard]] py::dict info_dict(const InfoColumns& c, const py::array_t<bool>& mask,
+                                   const std::vector<std::uint8_t>* reset = nullptr) const {
+    const py::ssize_t n = count();
+    py::dict d;
+    d["cell"] = int64s_of(c.cell);
+    d["macro_state"] = int64s_of(macro_states_of(c.cell));
+    d["patch"] = int64s_of(c.patch);
+    d["tau"] = array_of(c.tau, {n});
+    d["time"] = array_of(c.time, {n});
+    d["discount"] = array_of(c.discount, {n});
+    d["collided"] = bools_of(c.collided);
+    d["contacts"] = int64s_of(c.contacts);
+    d["restarted"] = bools_of(c.restarted);
+    if (reset != nullptr) d["reset"] = bools_of(*reset);
+    std::vector<std::string> keys;
+    for (const auto& item : d) keys.push_back(py::str(item.first));
+    for (const std::string& key : keys) d[py::str("_" + key)] = mask;
+    return d;
+  }
+
+  // copy=False: info_dict's arrays overwritten in place.
+  void fill_info(const py::dict& d, const InfoColumns& c) const {
+    fill<std::int64_t>(d["cell"], c.cell);
+    fill<std::int64_t>(d["macro_state"], macro_states_of(c.cell));
+    fill<std::int64_t>(d["patch"], c.patch);
+    fill<double>(d["tau"], c.tau);
+    fill<double>(d["time"], c.time);
+    fill<double>(d["discount"], c.discount);
+    fill<bool>(d["collided"], c.collided);
+    fill<std::int64_t>(d["contacts"], c.contacts);
+    fill<bool>(d["restarted"], c.restarted);
   }
 
   // After a step in SAME_STEP mode, "final_obs" holds the observation that ended each episode where
   // "_final_obs" (the entries whose observation is a new episode's first) is set.
   [[nodiscard]] py::dict infos(bool after_step) const {
-    const py::ssize_t n = count();
-    std::vector<int> macro(static_cast<std::size_t>(n));
-    for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(batch_.cell[i]);
-    py::dict d;
-    d["cell"] = int64s_of(batch_.cell);
-    d["macro_state"] = int64s_of(macro);
-    d["patch"] = int64s_of(batch_.patch);
-    d["tau"] = array_of(batch_.tau, {n});
-    d["time"] = array_of(batch_.time, {n});
-    d["discount"] = array_of(batch_.discount, {n});
-    d["collided"] = bools_of(batch_.collided);
-    d["contacts"] = int64s_of(batch_.contacts);
-    d["restarted"] = bools_of(batch_.restarted);
-    d["reset"] = bools_of(batch_.reset);
     // Gymnasium's vector infos pair each key with "_key", which environments the entry holds: every one here,
     // so every key shares one read-only array of trues (ten fresh masks were a sixth of a grid step's cost).
-    std::vector<std::string> keys;
-    for (const auto& item : d) keys.push_back(py::str(item.first));
-    for (const std::string& key : keys) d[py::str("_" + key)] = all_true_;
+    py::dict d = info_dict(step_columns(), all_true_, &batch_.reset);
     if (same_step()) {
+      // After a step, the entries whose observation is a new episode's first; after a reset, none.
+      const auto ended = [&] {
+        return after_step ? bools_of(batch_.reset)
+                          : bools_of(std::vector<std::uint8_t>(static_cast<std::size_t>(count()), 0));
+      };
       d["final_obs"] = observations_of(batch_.final_position, batch_.final_velocity, batch_.final_heading,
                                        batch_.final_cell);
-      d["_final_obs"] = after_step ? bools_of(batch_.reset)
-                                   : bools_of(std::vector<std::uint8_t>(static_cast<std::size_t>(n), 0));
-      py::array_t<bool> ended = after_step
-                                    ? bools_of(batch_.reset)
-                                    : bools_of(std::vector<std::uint8_t>(static_cast<std::size_t>(n), 0));
-      d["final_info"] = final_infos(ended);
-      d["_final_info"] = ended;
+      d["_final_obs"] = ended();
+      // Gymnasium's "final_info": a dict of arrays whose "_key" masks are the one array "_final_info" is.
+      const py::array_t<bool> final_mask = ended();
+      d["final_info"] = info_dict(final_columns(), final_mask);
+      d["_final_info"] = final_mask;
     }
-    return d;
-  }
-
-  // SAME_STEP: the info of the step that ended each episode, where "_final_info" is set (Gymnasium's
-  // "final_info", a dict of arrays whose "_key" masks are `ended`, the one array "_final_info" also is).
-  [[nodiscard]] py::dict final_infos(const py::array_t<bool>& ended) const {
-    std::vector<int> macro(static_cast<std::size_t>(count()));
-    for (std::size_t i = 0; i < macro.size(); ++i) macro[i] = macro_of(batch_.final_cell[i]);
-    py::dict d;
-    d["cell"] = int64s_of(batch_.final_cell);
-    d["macro_state"] = int64s_of(macro);
-    d["patch"] = int64s_of(batch_.final_patch);
-    d["tau"] = array_of(batch_.final_tau, {count()});
-    d["time"] = array_of(batch_.final_time, {count()});
-    d["discount"] = array_of(batch_.final_discount, {count()});
-    d["collided"] = bools_of(batch_.final_collided);
-    d["contacts"] = int64s_of(batch_.final_contacts);
-    d["restarted"] = bools_of(batch_.final_restarted);
-    std::vector<std::string> keys;
-    for (const auto& item : d) keys.push_back(py::str(item.first));
-    for (const std::string& key : keys) d[py::str("_" + key)] = ended;
     return d;
   }
 
