@@ -23,6 +23,7 @@ add_executable(cfq_tests
   experiment/persist_test.cpp
   experiment/load_test.cpp
   experiment/spaces_test.cpp
+  experiment/standing_test.cpp
   experiment/sweep_table_test.cpp
   experiment/best_q_record_test.cpp
   experiment/scenario_map_test.cpp
@@ -94,7 +95,7 @@ cfq_cli_test(init.image_not_yaml 2 "^cfq: .*depot.pgm: .* is a PGM image: give t
 add_test(NAME cli.check.one_variant
          COMMAND bash ${EXPECT} 0 "^variants: cfq-16$"
                  bash -c "echo variants: $(${CFQ} check ${SCENARIOS}/house.yaml --variant cfq-16 | sed -n 's/^variant \\(.*\\):$/\\1/p')")
-cfq_cli_test(check.unknown_variant 2 "^cfq: .*house.yaml: no variant 'nope' \\(there are: q-100x100, coarse-q-16, cfq-16, cfq-online-16\\)$"
+cfq_cli_test(check.unknown_variant 2 "^cfq: .*house.yaml: no variant 'nope' \\(there are: q-100x100, coarse-q-16, cfq-16, cfq-online-16, planner-ground\\)$"
              check ${SCENARIOS}/house.yaml --variant nope)
 cfq_cli_test(check.advice_on_uniform_blocks 1 "advice: uniform blocks cut this floor's rooms apart: macro_states: \\{auto: \\{\\}\\}"
              check ${CMAKE_CURRENT_SOURCE_DIR}/data/advice/uniform.yaml)
@@ -135,7 +136,7 @@ cfq_cli_test(run.strict 2 "^cfq: --strict: variant coarse-q-16: its macro-states
              run ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]" --strict --out ${CMAKE_CURRENT_BINARY_DIR}/run-strict)
 # From an empty output folder, so that the Best-Q run is computed (a kept one is reused and not counted).
 add_test(NAME cli.run.progress_counts_best_q
-         COMMAND bash ${EXPECT} 0 "cfq run: 100%  runs 5/5 " bash -c
+         COMMAND bash ${EXPECT} 0 "cfq run: 100%  runs 6/6 " bash -c
                  "rm -rf \"$1\" && exec \"$0\" run \"$2\" --runs 1 --episodes 30 --set physics.backend=grid --no-plots --set 'experiment.reference.best_q={episodes: 20, eval_episodes: 10}' --out \"$1\""
                  ${CFQ} ${CMAKE_CURRENT_BINARY_DIR}/run-progress ${SCENARIOS}/house.yaml)
 cfq_cli_test(simulate.bad_constant 2 "^cfq: --policy constant:abc: the action must be in \\[0, 8\\)$"
@@ -156,7 +157,7 @@ cfq_cli_test(run.sweep 0 "^wrote .*run-sweep/sweep.csv$"
              --set "sweep={learning.flow.n_min: [5, 17], learning.flow.gamma: [0.97]}"
              --out ${CMAKE_CURRENT_BINARY_DIR}/run-sweep)
 # --variant chooses variants of a file by name; an unknown name lists the known ones; --set cannot set variants.
-cfq_cli_test(run.variant_unknown 2 "^cfq: .*house.yaml: no variant 'nope' \\(there are: q-100x100, coarse-q-16, cfq-16, cfq-online-16\\)$"
+cfq_cli_test(run.variant_unknown 2 "^cfq: .*house.yaml: no variant 'nope' \\(there are: q-100x100, coarse-q-16, cfq-16, cfq-online-16, planner-ground\\)$"
              run ${SCENARIOS}/house.yaml --variant nope --no-plots --quiet)
 add_test(NAME cli.run.variant COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/variant.sh ${CFQ} ${SCENARIOS}/house.yaml
          ${CMAKE_CURRENT_BINARY_DIR}/run-variant)

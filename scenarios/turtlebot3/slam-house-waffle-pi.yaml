@@ -3,3 +3,7 @@
 include: ../floors/box2d/slam-house.yaml
 robot: {preset: turtlebot3_waffle_pi}
 output: {dir: results/turtlebot3/slam-house-waffle-pi}
+# Cells of 0.1 m instead of the floor's 0.2: the waffle pi is 0.44 m across, and a door of 0.8 m leaves 0.36 m
+# of play, too little for a primitive that must be clear from anywhere in a 0.2 m cell and sector (D2), so
+# that doors closed (docs/algorithms.md, "the waffle pi's cells"). The burger keeps the floor's cells.
+discretisation: {cells: [180,140]}

@@ -17,6 +17,7 @@
 #include "cfq/experiment/persist.hpp"
 #include "cfq/experiment/recording_environment.hpp"
 #include "cfq/experiment/scenario_map.hpp"
+#include "cfq/experiment/standing.hpp"
 #include "cfq/scenario/emit.hpp"
 
 namespace cfq::experiment {
@@ -120,6 +121,36 @@ void write_incidents(const ExperimentResult& result, const std::vector<RunIncide
 
 std::string algorithm_of(const scenario::Scenario& s) {
   return s.learning.algorithm;
+}
+
+// The traits a reader of summary.json asks for, rather than testing a learner's or a backend's name (the
+// report's units, its "against" column, which figures a variant has).
+nlohmann::json learner_traits_json(const learning::LearnerTraits& t) {
+  return {{"tables_on_macro_states", t.tables_on_macro_states},
+          {"needs_precomputed_flow", t.needs_precomputed_flow},
+          {"writes_tables", t.writes_tables},
+          {"external", t.external},
+          {"acts_in_directions", t.acts_in_directions},
+          {"plans", t.plans}};
+}
+
+nlohmann::json backend_traits_json(const world::BackendTraits& t) {
+  return {{"continuous_time", t.continuous_time}, {"robot_extent", t.robot_extent},
+          {"has_velocity", t.has_velocity},       {"wall_bodies", t.wall_bodies},
+          {"continuous_pose", t.continuous_pose}, {"exact_optimum", t.exact_optimum},
+          {"contact_margin", t.contact_margin}};
+}
+
+// Who won and by how much (experiment/standing): each variant's "against" and the winner, beside the
+// variants of summary.json.
+void add_standing(const ExperimentResult& result, nlohmann::json& summary) {
+  for (std::size_t k = 0; k < result.variants.size(); ++k) {
+    const std::optional<Against> a = against(result, k);
+    if (a) summary["variants"][k]["against"] = {{"ratio", a->ratio}, {"reference", a->reference}};
+  }
+  const std::optional<std::size_t> best = winner(result);
+  if (best)
+    summary["winner"] = {{"variant", result.variants[*best].scenario.variant}, {"rule", winner_rule()}};
 }
 
 }  // namespace
@@ -246,6 +277,8 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
         {"max_steps", e.max_steps},
         {"robot_radius", v.scenario.robot.radius},
         {"tables_on_macro_states", v.learner_traits.tables_on_macro_states},
+        {"learner_traits", learner_traits_json(v.learner_traits)},
+        {"backend_traits", backend_traits_json(v.backend_traits)},
         {"stuck_time", v.stuck_time},
         {"time_unit", v.backend_traits.continuous_time ? "s" : "steps"},
         {"curve", curve_json(v)},
@@ -273,6 +306,7 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
         {"decisions_per_second", v.seconds > 0.0 ? static_cast<double>(v.decisions) / v.seconds : 0.0}};
     summary["variants"].push_back(j);
   }
+  add_standing(result, summary);
   summary["timing"] = {{"wall_seconds", result.wall_seconds},
                        {"plan_seconds", result.plan_seconds},
                        {"threads", result.threads},
@@ -309,7 +343,7 @@ std::string summary_table(const ExperimentResult& result) {
                   [](const VariantResult& v) { return v.scenario.experiment.evaluation > 0; });
   std::vector<std::string> header{"variant", "algorithm", "|S|", "|M|", "final steps"};
   if (timed) header.emplace_back("time (s)");
-  for (const char* h : {"goal", "success", "contacts", "SPL", "SCT", "stuck", "reference"})
+  for (const char* h : {"goal", "success", "contacts", "SPL", "SCT", "stuck", "reference", "against"})
     header.emplace_back(h);
   if (evaluated) header.emplace_back("greedy: steps, success");
   std::vector<std::vector<std::string>> rows{header};
@@ -318,7 +352,9 @@ std::string summary_table(const ExperimentResult& result) {
     std::snprintf(text, sizeof text, format, m.mean, m.error);
     return std::string(text);
   };
-  for (const VariantResult& v : result.variants) {
+  const std::optional<std::size_t> best = winner(result);
+  for (std::size_t k = 0; k < result.variants.size(); ++k) {
+    const VariantResult& v = result.variants[k];
     const auto final = [&v](double EpisodeMeans::*member) { return final_mean(v, member); };
     std::string reference = "-";
     if (v.optimal_mean_steps) reference = "opt " + format(std::round(*v.optimal_mean_steps * 10.0) / 10.0);
@@ -339,6 +375,8 @@ std::string summary_table(const ExperimentResult& result) {
     row.push_back(plus_minus(final(&EpisodeMeans::sct), "%.3f"));
     row.push_back(share_text(final(&EpisodeMeans::stuck).mean));
     row.push_back(reference);
+    const std::optional<Against> a = against(result, k);
+    row.push_back(a ? plus_minus({a->ratio, 0.0}, "%.2f x ") + a->reference : "-");
     if (evaluated) {
       std::string greedy = "-";
       if (v.scenario.experiment.evaluation > 0) {
@@ -349,6 +387,8 @@ std::string summary_table(const ExperimentResult& result) {
       }
       row.push_back(greedy);
     }
+    // The winner's name marked, as the report marks its row.
+    if (best && *best == k) row[0] += " *";
     rows.push_back(row);
   }
   std::vector<std::size_t> width(header.size(), 0);
@@ -364,6 +404,7 @@ std::string summary_table(const ExperimentResult& result) {
     }
     out << '\n';
   }
+  if (best) out << "* the winner: " << winner_rule() << '\n';
   return out.str();
 }
 

@@ -243,8 +243,7 @@ Learner ground_planner_learner() {
   return {"planner-ground",
           "the cheapest way over the map and the ground's friction and patch costs, tracked with braking "
           "before turns (learns nothing)",
-          {},
-          [](const AgentContext& context) -> std::unique_ptr<Agent> {
+          LearnerTraits{.plans = true}, [](const AgentContext& context) -> std::unique_ptr<Agent> {
             if (context.layout->actions().differential())
               return std::make_unique<LatticePlanner>(context.layout, true);
             return std::make_unique<GroundPlanner>(context.layout);

@@ -111,10 +111,8 @@ int Planner::best_aligned(int cell, const world::Vec2& heading) const {
 }
 
 Learner planner_learner() {
-  return {"planner",
-          "the shortest way on the map, followed with look-ahead (learns nothing)",
-          {},
-          [](const AgentContext& context) -> std::unique_ptr<Agent> {
+  return {"planner", "the shortest way on the map, followed with look-ahead (learns nothing)",
+          LearnerTraits{.plans = true}, [](const AgentContext& context) -> std::unique_ptr<Agent> {
             // A differential drive plans over its headings with its commands as motion primitives.
             if (context.layout->actions().differential())
               return std::make_unique<LatticePlanner>(context.layout, false);

@@ -124,11 +124,28 @@ TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
   test::TempDir dir;
   (void)run(small_experiment(), dir.path(), 2);
   const nlohmann::json j = nlohmann::json::parse(read(dir.path() / "summary.json"));
-  REQUIRE(j["variants"].size() == 4);
+  REQUIRE(j["variants"].size() == 5);  // the house's four learners and planner-ground
   for (const auto& v : j["variants"]) {
-    for (const char* key : {"name", "algorithm", "states", "macro_states", "actions", "runs", "episodes",
-                            "block", "max_steps", "robot_radius", "tables_on_macro_states", "stuck_time",
-                            "time_unit", "curve", "final", "incidents", "reference", "timing"}) {
+    for (const char* key : {"name",
+                            "algorithm",
+                            "states",
+                            "macro_states",
+                            "actions",
+                            "runs",
+                            "episodes",
+                            "block",
+                            "max_steps",
+                            "robot_radius",
+                            "tables_on_macro_states",
+                            "stuck_time",
+                            "time_unit",
+                            "curve",
+                            "final",
+                            "incidents",
+                            "reference",
+                            "timing",
+                            "learner_traits",
+                            "backend_traits"}) {
       INFO(key);
       CHECK(v.contains(key));
     }
@@ -155,7 +172,17 @@ TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
     // On the grid world one step is one time unit: time equals steps, return is minus the steps.
     CHECK(v["final"]["mean_time_s"].get<double>() == Approx(v["final"]["mean_steps"].get<double>()));
     CHECK(v["final"]["mean_return"].get<double>() == Approx(-v["final"]["mean_steps"].get<double>()));
+    // The traits a reader asks for instead of names: only the planner plans; the grid world counts steps.
+    CHECK(v["learner_traits"]["plans"] == (v["algorithm"] == "planner-ground"));
+    CHECK(v["learner_traits"]["tables_on_macro_states"] == v["tables_on_macro_states"]);
+    CHECK(v["backend_traits"]["continuous_time"] == false);
+    // With the optimum known, every variant stands against it.
+    CHECK(v["against"]["reference"] == "optimum");
+    CHECK(v["against"]["ratio"].get<double>() == Approx(v["final"]["mean_steps"].get<double>() /
+                                                        v["reference"]["optimal_mean_steps"].get<double>()));
   }
+  REQUIRE(j.contains("winner"));
+  CHECK(j["winner"]["variant"] != "planner-ground");
   CHECK(j["variants"][0]["algorithm"] == "q");
   CHECK(j["variants"][0]["states"] == 10000);
   CHECK(j["variants"][2]["macro_states"] == 16);
@@ -193,7 +220,7 @@ TEST_CASE("a corrupt run record is reported and redone, and the outputs end as i
   for (const std::string& warning : resumed.warnings) CHECK_THAT(warning, Catch::Contains("run redone"));
   CHECK_THAT(resumed.warnings[0], Catch::Contains("does not match its checksum"));
   CHECK_THAT(resumed.warnings[3], Catch::Contains("it is the record of run 5, not of run 4"));
-  CHECK(resumed.runs_resumed == 4 * 6 - 5);
+  CHECK(resumed.runs_resumed == static_cast<int>(variants.size()) * 6 - 5);
   CHECK(read(dir.path() / "whole" / "curves.csv") == curves);
 }
 
@@ -235,7 +262,7 @@ TEST_CASE("an output folder that holds results is refused without resume or forc
       run(variants, dir.path() / "out", 2), experiment::OutputExists,
       Catch::Message("output directory '" + (dir.path() / "out").string() +
                      "' already holds results: --resume continues them, --force replaces them"));
-  CHECK(run(variants, dir.path() / "out", 2, true).runs_resumed == 4);
+  CHECK(run(variants, dir.path() / "out", 2, true).runs_resumed == static_cast<int>(variants.size()));
   experiment::RunnerOptions options;
   options.out = dir.path() / "out";
   options.force = true;
@@ -274,7 +301,7 @@ TEST_CASE("output.episodes writes every episode, and a record without its episod
     std::getline(fields, steps, ',');
     steps_per_variant[variant] += std::stoll(steps);
   }
-  CHECK(rows == 4 * 2 * 40);  // four variants, two runs, forty episodes
+  CHECK(rows == static_cast<long long>(variants.size()) * 2 * 40);  // every variant, two runs, forty episodes
   // The episodes add up to the curves' blocks: mean steps x block size, over the runs.
   const nlohmann::json summary = nlohmann::json::parse(read(dir.path() / "out" / "summary.json"));
   for (const auto& v : summary["variants"]) {
@@ -285,7 +312,7 @@ TEST_CASE("output.episodes writes every episode, and a record without its episod
   const experiment::ExperimentResult resumed = run(variants, dir.path() / "out", 2, true);
   REQUIRE(resumed.warnings.size() == 1);
   CHECK_THAT(resumed.warnings[0], Catch::Contains("has no episodes file (output.episodes): run redone"));
-  CHECK(resumed.runs_resumed == 4 * 2 - 1);
+  CHECK(resumed.runs_resumed == static_cast<int>(variants.size()) * 2 - 1);
   CHECK(read(dir.path() / "out" / "episodes.csv") == text);
 }
 
@@ -540,7 +567,7 @@ TEST_CASE("a run taken from the cache keeps its incidents", "[experiment][runner
                         "experiment.final_window=10", "experiment.block=5",
                         "output.cache=" + (dir.path() / "cache").string()});
   CHECK(run(variants, dir.path() / "first", 2).runs_resumed == 0);
-  CHECK(run(variants, dir.path() / "second", 2).runs_resumed == 8);
+  CHECK(run(variants, dir.path() / "second", 2).runs_resumed == static_cast<int>(variants.size()) * 2);
   const nlohmann::json first = untimed_summary(dir.path() / "first");
   const nlohmann::json second = untimed_summary(dir.path() / "second");
   std::size_t incidents = 0;

@@ -33,15 +33,15 @@ echo "mpirun -np 2 wrote the same outputs as one process"
 same "$work/one" "$work/resumed"
 echo "a run resumed under 2 ranks ended the same"
 
-# The progress line counts every rank's jobs (20 runs: 4 variants x 5), and a run
+# The progress line counts every rank's jobs (25 runs: 5 variants x 5), and a run
 # resumed whole says so.
 loud=(--episodes 60 --set physics.backend=grid --no-plots --threads 1 --runs 5)
 "${mpi[@]}" "$cfq" run "$scenario" "${loud[@]}" --out "$work/progress" 2> "$work/progress.txt" > /dev/null
-grep -q "cfq run: 100%  runs 20/20  " "$work/progress.txt"
+grep -q "cfq run: 100%  runs 25/25  " "$work/progress.txt"
 "${mpi[@]}" "$cfq" run "$scenario" "${loud[@]}" --resume --out "$work/progress" 2> "$work/resumed.txt" > /dev/null
-grep -q "cfq run: 100%  runs 20/20 (20 resumed)" "$work/resumed.txt"
+grep -q "cfq run: 100%  runs 25/25 (25 resumed)" "$work/resumed.txt"
 [ -z "$(find "$work/progress" -name '.progress-rank-*')" ]
-echo "progress counted all 20 runs over 2 ranks, and the 20 resumed"
+echo "progress counted all 25 runs over 2 ranks, and the 25 resumed"
 
 # Rank 0 refuses the folder (it holds results); rank 1 must not wait for it.
 set +e

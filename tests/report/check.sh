@@ -24,15 +24,33 @@ small=(--runs 2 --episodes 60 --set physics.backend=grid --set experiment.final_
 "$cfq" run "$scenarios/house.yaml" "${small[@]}" --out "$work/run" > "$work/run.txt"
 grep -q "$work/run/report.html" "$work/run.txt"
 body=$(load "$work/run/report.html")
-case "$body" in *'data-ready="4"'*'data-errors="0"'*) ;; *) echo "report: $body"; exit 1 ;; esac
-players=$("$browser" --headless --no-sandbox --disable-gpu --user-data-dir="$work/chrome" --virtual-time-budget=10000 \
-  --dump-dom "file://$work/run/report.html#selftest" 2>/dev/null | grep -o 'class="player"[^>]*data-drawn="[1-9][0-9]*"' | wc -l)
-[ "$players" -eq 4 ] || { echo "$players of 4 replays drawn"; exit 1; }
+case "$body" in *'data-ready="5"'*'data-errors="0"'*) ;; *) echo "report: $body"; exit 1 ;; esac
+dom=$("$browser" --headless --no-sandbox --disable-gpu --user-data-dir="$work/chrome" --virtual-time-budget=10000 \
+  --dump-dom "file://$work/run/report.html#selftest" 2>/dev/null)
+players=$(grep -o 'class="player"[^>]*data-drawn="[1-9][0-9]*"' <<< "$dom" | wc -l)
+[ "$players" -eq 5 ] || { echo "$players of 5 replays drawn"; exit 1; }
+# The robot is drawn at least 5 pixels across on the screen, whatever the floor's size.
+small_robot=$(grep -o 'data-robot-pixels="[0-9.]*"' <<< "$dom" | grep -o '[0-9.]*' | awk '$1 < 5' | wc -l)
+[ "$small_robot" -eq 0 ] || { echo "$small_robot replays draw the robot under 5 pixels"; exit 1; }
+# One row is the winner's, the main job's learners stand against its planner, and only the learners with
+# macro-states have a macro-state figure.
+[ "$(grep -o '<tr class="winner">' "$work/run/report.html" | wc -l)" -eq 1 ]
+grep -q 'x planner-ground</td>' "$work/run/report.html"
+[ -e "$work/run/figures/macro-cfq-16.png" ] && [ ! -e "$work/run/figures/macro-q-100x100.png" ] &&
+  [ ! -e "$work/run/figures/macro-planner-ground.png" ]
 "$browser" --headless --no-sandbox --disable-gpu --user-data-dir="$work/chrome" --hide-scrollbars \
   --window-size=1200,1800 --virtual-time-budget=10000 --screenshot="$work/report.png" \
   "file://$work/run/report.html#selftest" > /dev/null 2>&1
 [ "$(stat -c %s "$work/report.png")" -gt 20000 ]
-echo "the report loads in Chromium without script errors, its 4 replays drawn; screenshot $work/report.png"
+echo "the report loads in Chromium without script errors, its 5 replays drawn, the winner marked; screenshot $work/report.png"
+
+# On a 60 m floor the robot's true size is under 5 pixels: drawn at 5.
+"$cfq" run "$scenarios/maps/depot.yaml" --runs 1 --episodes 4 --set physics.backend=grid --set experiment.block=2 \
+  --set experiment.final_window=2 --quiet --force --out "$work/depot" > /dev/null
+depot=$("$browser" --headless --no-sandbox --disable-gpu --user-data-dir="$work/chrome" --virtual-time-budget=10000 \
+  --dump-dom "file://$work/depot/report.html#selftest" 2>/dev/null | grep -o 'data-robot-pixels="[0-9.]*"' | sort -u)
+[ "$depot" = 'data-robot-pixels="5.0"' ] || { echo "depot's robot: $depot"; exit 1; }
+echo "the robot is drawn 5 pixels across on a large floor"
 
 rm "$work/run/report.html"
 "$cfq" report "$work/run" --out "$work/again.html" > /dev/null

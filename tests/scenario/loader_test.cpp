@@ -441,9 +441,10 @@ TEST_CASE("P5 maps read like P2 maps", "[scenario][loader][ros]") {
   CHECK_FALSE(s.world.occupied(Vec2(0.5, 0.5)));
 }
 
-TEST_CASE("the shipped house loads with its four learners", "[scenario][loader]") {
+TEST_CASE("the shipped house loads with its four learners and their reference", "[scenario][loader]") {
   const std::vector<Scenario> all = load_scenarios(cfq::test::source_dir() / "scenarios/house.yaml");
-  REQUIRE(all.size() == 4);
+  REQUIRE(all.size() == 5);
+  CHECK(all[4].learning.algorithm == "planner-ground");
   CHECK(all[0].name == "house");
   CHECK(all[0].variant == "q-100x100");
   CHECK(all[2].learning.algorithm == "cfq");

@@ -26,6 +26,7 @@ import json
 import math
 import os
 import re
+import shutil
 import sys
 
 
@@ -88,7 +89,7 @@ def plot_curves(out, summary, written, figure="curves", pattern=None):
         x = [p["block_end_episode"] for p in curve]
         y = [p["mean_steps"] for p in curve]
         e = [p["mean_steps_stderr"] for p in curve]
-        on_cells = variant["algorithm"] in ("q", "planner", "planner-ground")
+        on_cells = not results.on_macro_states(variant)
         size = f'|S|={variant["states"]}' if on_cells else f'|M|={variant["macro_states"]}'
         label = f'{variant["name"]} ({variant["algorithm"]}, {size})'
         line, = ax.plot(x, y, label=label, linewidth=1.2)
@@ -211,13 +212,20 @@ def figure_size(extent, width=7.0):
     return (width, max(2.5, min(12.0, width * aspect + 0.8)))
 
 
-def plot_macro(out, name, m, written, scenario=""):
+def plot_macro(out, names, m, written, scenario=""):
+    """The macro-states of the variants `names`, which share this partition: drawn once, written per variant
+    (the report shows each variant's own)."""
     fig, ax = plt.subplots(figsize=figure_size(m.extent, 6))
     ax.imshow(macro_image(m, m.free == 1), extent=m.extent, interpolation="nearest", origin="upper")
     mark_macro_states(ax, m, m.free == 1)
     count = len(np.unique(m.macro_state[m.macro_state >= 0]))
-    ax.set_title(f"{name}: {count} macro-states" + paper_figure(scenario, 8))
-    save(fig, os.path.join(out, "figures", f"macro-{name}.png"), written)
+    ax.set_title(f"{', '.join(names)}: {count} macro-states" + paper_figure(scenario, 8), wrap=True)
+    first = os.path.join(out, "figures", f"macro-{names[0]}.png")
+    save(fig, first, written)
+    for name in names[1:]:
+        path = os.path.join(out, "figures", f"macro-{name}.png")
+        results.write_output(path, lambda tmp: shutil.copyfile(first, tmp))
+        written.append(path)
 
 
 def plot_scenario_map(dir_, written):
@@ -450,14 +458,19 @@ def draw_output(out, written):
         scenario = scenario_name(out)
         plot_curves(out, summary, written)
         plot_sweep(out, written)
+        partitions = {}  # the variants' macro-states, drawn once per distinct partition (issue 34)
         for variant in summary["variants"]:
             name = results.file_name(variant["name"])  # as the runner names its files
             plot_flow(out, name, written, scenario)
             map_path = os.path.join(out, "maps", f"{name}.csv")
             if os.path.exists(map_path):
                 m = results.MapColumns(map_path, variant.get("lattice_cells"))
-                plot_macro(out, name, m, written, scenario)
+                if results.on_macro_states(variant):  # a learner on S has no macro-states to show
+                    key = (m.macro_state.shape, m.macro_state.tobytes(), m.free.tobytes())
+                    partitions.setdefault(key, (m, []))[1].append(name)
                 plot_policy(out, name, m, written)
+        for m, names in partitions.values():
+            plot_macro(out, names, m, written, scenario)
     # Written last: the figures are complete (cfq report draws them again where this file is missing).
     figures = os.path.join(out, "figures")
     text = "".join(os.path.relpath(path, figures) + "\n" for path in written[first:])

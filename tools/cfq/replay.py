@@ -82,7 +82,7 @@ def draw_replay(out, variant, chosen, target, episodes, fps, seconds):
     shown = ax.imshow(background, interpolation="nearest")
     label = ax.text(4, 4, "", color="black", fontsize=9, va="top", ha="left",
                     bbox={"facecolor": "white", "alpha": 0.7, "edgecolor": "none", "pad": 2})
-    unit = "s" if chosen["backend"] == "box2d" else "steps"
+    unit = "s" if results.continuous_time(chosen) else "steps"
     frames = 0
 
     def write(tmp):

@@ -33,7 +33,6 @@ import numpy as np  # noqa: E402  (after the re-run with Debian's Python, which 
 # A replay holds at most this many points per episode (a 20,000-decision episode at the step cap is thinned
 # evenly, its last point kept): the page stays a few MB whatever the run.
 MAX_REPLAY_POINTS = 4000
-PLANNERS = ("planner", "planner-ground")
 START = (31, 78, 156)  # the tint of the start cells on the scenario's map
 # Who chose a decision (the agent's decision_mode in the trace), as the replay colours the disc.
 MODE_COLOURS = {"flow": "#7d3c98", "guard": "#2471a3"}
@@ -50,6 +49,8 @@ table { border-collapse: collapse; margin: 10px 0; font-variant-numeric: tabular
 th, td { padding: 4px 8px; border-bottom: 1px solid #e3e6eb; text-align: right; white-space: nowrap; }
 th:first-child, td:first-child { text-align: left; } th { background: #f3f5f8; }
 td.short { color: #b03a2e; font-weight: 600; }
+tr.winner td { background: #eaf6ec; } .badge { background: #2e7d32; color: #fff; border-radius: 4px;
+  padding: 0 5px; margin-left: 6px; font-size: 12px; } .verdict { font-size: 16px; }
 img { max-width: 100%; height: auto; } figure { margin: 12px 0; } figcaption { color: #566; font-size: 13px; }
 .variant { display: grid; grid-template-columns: repeat(auto-fill, minmax(320px, 1fr)); gap: 12px; }
 .player { border: 1px solid #d5d9e0; border-radius: 6px; padding: 10px; margin: 14px 0; }
@@ -108,7 +109,10 @@ SCRIPT = r"""
       const p = pixel(here[0], here[1]);
       ctx.lineTo(p[0], p[1]);
       ctx.stroke();
-      const radius = Math.max(3, v.radius / (xmax - xmin) * canvas.width);
+      // The robot at its size, but never under 5 pixels on the screen (a TurtleBot on a 60 m floor is 2).
+      const shown = canvas.width / Math.max(canvas.clientWidth || canvas.width, 1);
+      const radius = Math.max(5 * shown, v.radius / (xmax - xmin) * canvas.width);
+      root.dataset.robotPixels = (radius / shown).toFixed(1);
       ctx.beginPath();
       ctx.arc(p[0], p[1], radius, 0, 2 * Math.PI);
       ctx.fillStyle = data.colours.modes[v.modes[E.m[i]]] || data.colours.robot;
@@ -200,17 +204,22 @@ def mean_text(final, key, digits):
     return f"{mean:,.{digits}f} &plusmn; {error:,.{digits}f}"
 
 
-def reference_text(variant, planners):
-    """Final steps against the optimum when there is one, else time to goal against the best planner."""
-    final, ref = variant["final"], variant.get("reference", {})
-    if ref.get("optimal_mean_steps"):
-        return f"{final['mean_steps'] / ref['optimal_mean_steps']:.2f} x optimum"
-    if ref.get("best_q_mean_steps"):
-        return f"{final['mean_steps'] / ref['best_q_mean_steps']:.2f} x Best-Q"
-    if variant["algorithm"] in PLANNERS or not planners:
+def against_text(variant):
+    """summary.json's "against" (experiment/standing): final steps over the optimum or Best-Q, or the time to the
+    goal (steps on the grid world) over the fastest planner's."""
+    against = variant.get("against")
+    if not against:
         return "-"
-    best = min(planners, key=lambda p: p["final"]["mean_time_s"])
-    return f"{final['mean_time_s'] / best['final']['mean_time_s']:.2f} x {esc(best['name'])}"
+    return f"{against['ratio']:.2f} x {esc(against['reference'])}"
+
+
+def greedy_text(variant, continuous):
+    """The greedy episodes after learning (experiment.evaluation), as cfq run's table gives them."""
+    evaluation = variant.get("evaluation")
+    if not evaluation:
+        return "-"
+    key, digits, unit = ("mean_time_s", 2, " s") if continuous else ("mean_steps", 1, "")
+    return f"{mean_text(evaluation, key, digits)}{unit}, {reached_text(evaluation.get('success'))}"
 
 
 def reached_text(reached):
@@ -228,29 +237,35 @@ def share_cell(final, key):
 
 def summary_section(summary):
     variants = summary["variants"]
-    planners = [v for v in variants if v["algorithm"] in PLANNERS and v["final"].get("reached_goal", 1) > 0]
-    # On the grid world time is the step count (summary.json's time_unit; older outputs: the backend).
-    continuous = any(v.get("time_unit", "s" if v["backend"] == "box2d" else "steps") == "s" for v in variants)
+    continuous = any(results.continuous_time(v) for v in variants)
     weighted = "sct" if continuous else "spl"
+    evaluated = any(v.get("evaluation") for v in variants)
+    winner = summary.get("winner", {}).get("variant")
     rows = []
     for v in variants:
         final = v["final"]
-        on_macro = v.get("tables_on_macro_states", True)
+        on_macro = results.on_macro_states(v)
         time_cell = f"<td>{mean_text(final, 'mean_time_s', 2)}</td>" if continuous else ""
+        greedy_cell = f"<td>{greedy_text(v, continuous)}</td>" if evaluated else ""
+        won = v["name"] == winner
+        name = esc(v["name"]) + (" <span class=\"badge\">winner</span>" if won else "")
         rows.append(
-            f"<tr><td>{esc(v['name'])}</td><td>{esc(v['algorithm'])}</td>"
+            f"<tr class=\"{'winner' if won else ''}\"><td>{name}</td><td>{esc(v['algorithm'])}</td>"
             f"<td>{v['macro_states'] if on_macro else '-'}</td>"
             f"<td>{mean_text(final, 'mean_steps', 1)}</td>{time_cell}"
             f"<td>{mean_text(final, 'mean_return', 1)}</td>"
             f"{share_cell(final, 'reached_goal')}{share_cell(final, 'success')}"
             f"<td>{mean_text(final, 'contacts', 2)}</td><td>{mean_text(final, weighted, 3)}</td>"
-            f"<td>{reached_text(final.get('stuck'))}</td><td>{reference_text(v, planners)}</td></tr>")
+            f"<td>{reached_text(final.get('stuck'))}</td><td>{against_text(v)}</td>{greedy_cell}</tr>")
     # The final window is the whole run when the run is shorter (the runner's own rule): say what was averaged.
     window = min(variants[0]["final_window"], variants[0]["episodes"]) if variants else 0
     time_head = "<th>time to goal (s)</th>" if continuous else ""
+    greedy_head = "<th>greedy after learning</th>" if evaluated else ""
+    winner_part = (f"<p class=\"verdict\">Winner: <strong>{esc(winner)}</strong> "
+                   f"({esc(summary['winner'].get('rule', ''))}).</p>" if winner else "")
     return (
-        f"<section id=\"summary\"><h2>Summary</h2><p>Means over runs of each run's last {window} episodes, "
-        "&plusmn; one standard error over runs. <em>M</em> is the macro-states a learner's tables are over "
+        f"<section id=\"summary\"><h2>Summary</h2>{winner_part}<p>Means over runs of each run's last {window} "
+        "episodes, &plusmn; one standard error over runs. <em>M</em> is the macro-states a learner's tables are over "
         "(- for learners on the lattice's cells), <em>reached</em> the share of the final episodes that reached "
         "the goal (the others stopped at the step cap; red below 100 %), <em>success</em> the share that "
         "reached it without any contact, as the navigation benchmarks count it (BARN, arena-rosnav), "
@@ -261,10 +276,13 @@ def summary_section(summary):
            "(Anderson et al. 2018)")
         + ", <em>stuck</em> the share that made no progress for the stuck time (docs/results.md), "
         "<em>against</em> the final steps over the exact optimum (or Best-Q), or the time to goal over the "
-        "best planner's.</p>"
+        "fastest planner's"
+        + (", <em>greedy after learning</em> the learnt policy's own episodes after the run (experiment."
+           "evaluation): time or steps, and success" if evaluated else "")
+        + ".</p>"
         "<div class=\"wide\"><table><tr><th>variant</th><th>learner</th><th>M</th>"
         f"<th>steps</th>{time_head}<th>return</th><th>reached</th><th>success</th><th>contacts</th>"
-        f"<th>{weighted.upper()}</th><th>stuck</th><th>against</th></tr>{''.join(rows)}</table></div>"
+        f"<th>{weighted.upper()}</th><th>stuck</th><th>against</th>{greedy_head}</tr>{''.join(rows)}</table></div>"
         f"{incidents_part(variants)}</section>")
 
 
@@ -381,7 +399,7 @@ def replay_data(out, summary, floors):
             if e.get("theta") is not None:  # a differential drive: its heading at each kept decision
                 entries[-1]["h"] = [round(e["theta"][i], 4) for i in keep]
         variants.append({"index": index, "name": v["name"], "floor": images[key], "radius": v.get("robot_radius", 0.15),
-                         "unit": "s" if v["backend"] == "box2d" else "steps", "modes": modes, "episodes": entries})
+                         "unit": "s" if results.continuous_time(v) else "steps", "modes": modes, "episodes": entries})
     return variants, pictures
 
 
@@ -500,6 +518,17 @@ def run_report(out, target):
         return write_report(out, target, summary)
 
 
+def wall_time_text(timing, runs):
+    """The last session's wall time, and, after --resume, that the runs done before it are not in it (they keep
+    no time of their own)."""
+    text = f"{timing.get('wall_seconds', 0):,.1f} s of wall time"
+    resumed = timing.get("runs_resumed", 0)
+    if resumed:
+        text += (f" in the last session; {resumed} of the {runs} runs {'was' if resumed == 1 else 'were'} done "
+                 f"before it (--resume), {'its' if resumed == 1 else 'their'} time not counted")
+    return text
+
+
 def write_report(out, target, summary):
     ensure_figures(out)
     floors = {}
@@ -515,7 +544,7 @@ def write_report(out, target, summary):
     shapes = sorted({f"{v['runs']} runs x {v['episodes']:,} episodes" for v in variants})
     facts = (f"{len(variants)} variant{'s' if len(variants) != 1 else ''} on the "
              f"{', '.join(sorted({v['backend'] for v in variants}))} world, {', '.join(shapes)}; "
-             f"{timing.get('wall_seconds', 0):,.1f} s of wall time. "
+             f"{wall_time_text(timing, sum(v['runs'] for v in variants))}. "
              f"From {esc(os.path.abspath(out))}.")
     sections = [summary_section(summary), scenario_section(first, name), curves_section(out),
                 replay_section(replays, pictures), variant_figures_section(out, summary), sweep_section(out)]

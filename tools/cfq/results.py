@@ -183,6 +183,26 @@ def read_summary(out):
     return summary
 
 
+def continuous_time(variant):
+    """Whether the variant's time is in seconds: its backend's traits in summary.json (older outputs: the time
+    unit, or the backend's name)."""
+    traits = variant.get("backend_traits")
+    if isinstance(traits, dict) and "continuous_time" in traits:
+        return bool(traits["continuous_time"])
+    return variant.get("time_unit", "s" if variant.get("backend") == "box2d" else "steps") == "s"
+
+
+def on_macro_states(variant):
+    """Whether the variant's tables are over the macro-states (its learner's traits; older outputs say it at the
+    top level, and before that every learner but Q-learning and the planners had them)."""
+    traits = variant.get("learner_traits")
+    if isinstance(traits, dict) and "tables_on_macro_states" in traits:
+        return bool(traits["tables_on_macro_states"])
+    if "tables_on_macro_states" in variant:
+        return bool(variant["tables_on_macro_states"])
+    return variant.get("algorithm") not in ("q", "planner", "planner-ground")
+
+
 def scenario_name(out):
     """The scenario's name from an output's config.yaml (its first `name:` line); the folder's name where the
     file is missing or damaged (random bytes) or has no such line."""

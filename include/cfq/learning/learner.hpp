@@ -29,6 +29,9 @@ struct LearnerTraits {
   // Its macro actions are the lattice's directions, steered into a differential drive's commands (CFQ's, D1);
   // else its table's actions are the layout's S-level actions.
   bool acts_in_directions = false;
+  // It plans on the map and learns nothing: a reference the learners are measured against (the report's
+  // "against" column, docs/results.md).
+  bool plans = false;
 };
 
 // The shape of the Q table a learner with these traits saves (q.txt) for the layout: rows over S or M,
