@@ -252,11 +252,11 @@ def summary_section(summary):
         rows.append(
             f"<tr class=\"{'winner' if won else ''}\"><td>{name}</td><td>{esc(v['algorithm'])}</td>"
             f"<td>{v['macro_states'] if on_macro else '-'}</td>"
-            f"<td>{mean_text(final, 'mean_steps', 1)}</td>{time_cell}"
-            f"<td>{mean_text(final, 'mean_return', 1)}</td>"
+            f"<td>{mean_text(final, 'mean_steps', 1)}</td>{time_cell}<td>{against_text(v)}</td>"
             f"{share_cell(final, 'reached_goal')}{share_cell(final, 'success')}"
             f"<td>{mean_text(final, 'contacts', 2)}</td><td>{mean_text(final, weighted, 3)}</td>"
-            f"<td>{reached_text(final.get('stuck'))}</td><td>{against_text(v)}</td>{greedy_cell}</tr>")
+            f"<td>{reached_text(final.get('stuck'))}</td>{greedy_cell}"
+            f"<td>{mean_text(final, 'mean_return', 1)}</td></tr>")
     # The final window is the whole run when the run is shorter (the runner's own rule): say what was averaged.
     window = min(variants[0]["final_window"], variants[0]["episodes"]) if variants else 0
     time_head = "<th>time to goal (s)</th>" if continuous else ""
@@ -281,8 +281,8 @@ def summary_section(summary):
            "evaluation): time or steps, and success" if evaluated else "")
         + ".</p>"
         "<div class=\"wide\"><table><tr><th>variant</th><th>learner</th><th>M</th>"
-        f"<th>steps</th>{time_head}<th>return</th><th>reached</th><th>success</th><th>contacts</th>"
-        f"<th>{weighted.upper()}</th><th>stuck</th><th>against</th>{greedy_head}</tr>{''.join(rows)}</table></div>"
+        f"<th>steps</th>{time_head}<th>against</th><th>reached</th><th>success</th><th>contacts</th>"
+        f"<th>{weighted.upper()}</th><th>stuck</th>{greedy_head}<th>return</th></tr>{''.join(rows)}</table></div>"
         f"{incidents_part(variants)}</section>")
 
 
