@@ -134,6 +134,11 @@ cfq_cli_test(run.warns_on_constraints 0 "cfq: warning: variant cfq-16: its macro
              --no-plots --quiet --force --out ${CMAKE_CURRENT_BINARY_DIR}/run-warns)
 cfq_cli_test(run.strict 2 "^cfq: --strict: variant coarse-q-16: its macro-states violate C1"
              run ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]" --strict --out ${CMAKE_CURRENT_BINARY_DIR}/run-strict)
+# --variant on a finished output: the other variants' runs stay in summary.json (issue 34).
+add_test(NAME cli.run.variant_keeps_others
+         COMMAND bash ${EXPECT} 0 "^5 variants: q-100x100 coarse-q-16 cfq-16 cfq-online-16 planner-ground$" bash -c
+                 "set -e; o=(--runs 1 --episodes 20 --set physics.backend=grid --set experiment.final_window=10 --no-plots --quiet --out \"$1\"); \"$0\" run \"$2\" \"\${o[@]}\" --force > /dev/null 2>&1; \"$0\" run \"$2\" \"\${o[@]}\" --variant cfq-16 --force > /dev/null 2>&1; /usr/bin/python3 -c 'import json,sys; v=[x[\"name\"] for x in json.load(open(sys.argv[1]))[\"variants\"]]; print(len(v), \"variants:\", *v)' \"$1/summary.json\""
+                 ${CFQ} ${CMAKE_CURRENT_BINARY_DIR}/run-variant-keeps ${SCENARIOS}/house.yaml)
 # From an empty output folder, so that the Best-Q run is computed (a kept one is reused and not counted).
 add_test(NAME cli.run.progress_counts_best_q
          COMMAND bash ${EXPECT} 0 "cfq run: 100%  runs 6/6 " bash -c

@@ -68,4 +68,45 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
 }
 
+std::vector<VariantResult> kept_variants(const std::vector<scenario::Scenario>& variants,
+                                         const RunnerOptions& options) {
+  if (variants.empty()) return {};
+  RunnerOptions reading = options;
+  reading.resume = true;
+  reading.force = false;
+  reading.spaces = nullptr;  // built here: the front door kept only the chosen variants'
+  Plan plan = plan_experiment(variants, reading, PlanRole::reader);
+  std::vector<char> missing(variants.size(), 0);
+  for (const Job& job : plan.jobs) {
+    if (job.reference < 0) {
+      missing[job.variant] = 1;
+      continue;
+    }
+    for (const int v : plan.references[job.reference].variants) missing[v] = 1;
+  }
+  plan.jobs.clear();
+  ExperimentResult assembled = assemble(std::move(plan), {}, 0.0);
+  std::vector<VariantResult> kept;
+  for (std::size_t v = 0; v < assembled.variants.size(); ++v) {
+    if (!missing[v]) kept.push_back(std::move(assembled.variants[v]));
+  }
+  return kept;
+}
+
+ExperimentResult with_kept(ExperimentResult result, std::vector<VariantResult> kept,
+                           const std::vector<std::string>& order) {
+  std::vector<VariantResult> all = std::move(result.variants);
+  for (VariantResult& v : kept) all.push_back(std::move(v));
+  result.variants.clear();
+  for (const std::string& name : order) {
+    for (VariantResult& v : all) {
+      if (v.scenario.variant == name && !v.scenario.variant.empty()) {
+        result.variants.push_back(std::move(v));
+        v.scenario.variant.clear();  // taken
+      }
+    }
+  }
+  return result;
+}
+
 }  // namespace cfq::experiment

@@ -576,3 +576,41 @@ TEST_CASE("a run taken from the cache keeps its incidents", "[experiment][runner
   CHECK(first == second);
   CHECK(read(dir.path() / "first" / "incidents.csv") == read(dir.path() / "second" / "incidents.csv"));
 }
+
+TEST_CASE("a run of some variants keeps the others' runs in the outputs", "[experiment][runner]") {
+  // cfq run --variant cfq-16 --force on a finished output: cfq-16 is run again, the other variants' records
+  // are read as they are (issue 34: summary.json, the curves and the report had cfq-16 alone).
+  test::TempDir dir;
+  const auto variants =
+      small_experiment({"experiment.runs=2", "experiment.episodes=30", "experiment.block=10",
+                        "experiment.final_window=10", "experiment.reference.optimal=false"});
+  (void)run(variants, dir.path(), 2);
+  const nlohmann::json whole = untimed_summary(dir.path());
+  std::vector<scenario::Scenario> chosen, others;
+  std::vector<std::string> order;
+  for (const auto& v : variants) {
+    order.push_back(v.variant);
+    (v.variant == "cfq-16" ? chosen : others).push_back(v);
+  }
+  experiment::RunnerOptions options;
+  options.out = dir.path();
+  options.threads = 2;
+  options.force = true;
+  experiment::ExperimentResult result = experiment::run_experiment(chosen, options);
+  REQUIRE(result.complete);
+  std::vector<experiment::VariantResult> kept = experiment::kept_variants(others, options);
+  REQUIRE(kept.size() == others.size());
+  CHECK(kept.front().runs.size() == 2);
+  CHECK(kept.front().seconds == 0.0);  // read, not run
+  result = experiment::with_kept(std::move(result), std::move(kept), order);
+  REQUIRE(result.variants.size() == variants.size());
+  for (std::size_t k = 0; k < variants.size(); ++k) CHECK(result.variants[k].scenario.variant == order[k]);
+  experiment::write_outputs(result, dir.path());
+  CHECK(untimed_summary(dir.path()) == whole);  // the same seeds: cfq-16 runs again to the same records
+  // A variant with a run missing is left out, not run.
+  std::filesystem::remove(dir.path() / "runs" / "coarse-q-16" / "run-00001.txt");
+  kept = experiment::kept_variants(others, options);
+  CHECK(kept.size() == others.size() - 1);
+  for (const auto& v : kept) CHECK(v.scenario.variant != "coarse-q-16");
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "runs" / "coarse-q-16" / "run-00001.txt"));
+}

@@ -147,6 +147,11 @@ std::optional<FileRun> run_file(const std::string& file, const std::filesystem::
               << "; continue with --resume\n";
     return std::nullopt;
   }
+  // With --variant, the file's other variants whose runs are all on disk stay in the outputs (issue 34: they
+  // vanished from summary.json, the curves and the report).
+  if (!loaded.others.empty())
+    run.result = experiment::with_kept(std::move(run.result),
+                                       experiment::kept_variants(loaded.others, runner), loaded.order);
   experiment::write_outputs(run.result, run.out);
   return run;
 }

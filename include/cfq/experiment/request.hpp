@@ -27,6 +27,10 @@ struct Request {
 struct LoadedRequest {
   std::vector<scenario::Scenario> variants;
   std::shared_ptr<const Spaces> spaces;
+  // The file's variants not chosen (a request naming some): their runs already on disk stay in the outputs
+  // (kept_variants), and the names of all, in the file's order, to write them in.
+  std::vector<scenario::Scenario> others;
+  std::vector<std::string> order;
 };
 
 // The request's variants: the file through the front door (experiment::load_scenarios) with the overrides,

@@ -101,6 +101,16 @@ struct ExperimentResult {
 // True when `out` holds the results of an experiment: curves.csv, summary.json or run records.
 [[nodiscard]] bool holds_results(const std::filesystem::path& out);
 
+// The variants whose every run (and Best-Q run) is already in options.out with their configuration, as a
+// run would assemble them, without running, writing or locking anything; the others are left out. For the
+// variants of a file that a run did not choose (cfq run --variant), so that its outputs go on holding them.
+[[nodiscard]] std::vector<VariantResult> kept_variants(const std::vector<scenario::Scenario>& variants,
+                                                       const RunnerOptions& options);
+
+// The result with the kept variants beside its own, in `order` (variant names, the file's order).
+[[nodiscard]] ExperimentResult with_kept(ExperimentResult result, std::vector<VariantResult> kept,
+                                         const std::vector<std::string>& order);
+
 // Throws core::FolderInUse when another process runs on `out`, OutputExists when `out` holds results and
 // neither `resume` nor `force` is set.
 [[nodiscard]] ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
