@@ -144,6 +144,8 @@ add_test(NAME cli.run.progress_counts_best_q
          COMMAND bash ${EXPECT} 0 "cfq run: 100%  runs 6/6 " bash -c
                  "rm -rf \"$1\" && exec \"$0\" run \"$2\" --runs 1 --episodes 30 --set physics.backend=grid --no-plots --set 'experiment.reference.best_q={episodes: 20, eval_episodes: 10}' --out \"$1\""
                  ${CFQ} ${CMAKE_CURRENT_BINARY_DIR}/run-progress ${SCENARIOS}/house.yaml)
+cfq_cli_test(simulate.replay_not_a_video 2 "^cfq: --replay: the file must end in .gif or .mp4"
+             simulate ${SCENARIOS}/house.yaml --episodes 1 --replay out.txt)
 cfq_cli_test(simulate.bad_constant 2 "^cfq: --policy constant:abc: the action must be in \\[0, 8\\)$"
              simulate ${SCENARIOS}/house.yaml --policy constant:abc --episodes 1)
 cfq_cli_test(run.unwritable_out 3 "^cfq: cannot create the folder '/proc/cfq-no-such-folder': No such file or directory \\(ENOENT\\)$"
@@ -239,7 +241,7 @@ set_tests_properties(cli.simulate.learnt PROPERTIES DEPENDS cli.run.small)
 cfq_cli_test(run.accent 0 "maps/__.csv|report.html"
              run ${CMAKE_CURRENT_SOURCE_DIR}/data/names/accent.yaml --force --quiet
              --out ${CMAKE_CURRENT_BINARY_DIR}/run-accent)
-cfq_cli_test(replay.accent 0 "wrote .*accent.gif: [0-9]+ frames"
+cfq_cli_test(replay.accent 0 "wrote .*accent.gif: 1 episode, [0-9]+ frames"
              replay ${CMAKE_CURRENT_BINARY_DIR}/run-accent é --out ${CMAKE_CURRENT_BINARY_DIR}/run-accent/accent.gif)
 set_tests_properties(cli.replay.accent PROPERTIES DEPENDS cli.run.accent)
 add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check.sh ${PROJECT_BINARY_DIR}

@@ -77,7 +77,16 @@ frames=$(/usr/bin/python3 -c "from PIL import Image; print(Image.open('$work/rep
 frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 \
   "$work/replay.mp4")
 [ "$frames" -eq 10 ] || { echo "replay.mp4 has $frames frames, not 10"; exit 1; }
+# --episodes counts traced greedy episodes; asked for more, it says how many there were.
+"$cfq" replay "$work/run" cfq-16 --episodes 9 --fps 2 --seconds 1 --out "$work/nine.gif" | grep -q "the run traced 5 greedy episodes"
 echo "cfq replay wrote a GIF of 20 frames and an MP4 of 10"
+
+# A simulated episode becomes the same replay: 1 episode x 10 frames per second x 8 s.
+"$cfq" simulate "$scenarios/house.yaml" --set physics.backend=grid --set experiment.max_steps=200 --policy random \
+  --episodes 1 --trace "$work/sim.csv" --replay "$work/sim.gif" > /dev/null
+frames=$(/usr/bin/python3 -c "from PIL import Image; print(Image.open('$work/sim.gif').n_frames)")
+[ "$frames" -eq 80 ] || { echo "sim.gif has $frames frames, not 80"; exit 1; }
+echo "cfq simulate --replay wrote a GIF of 80 frames"
 
 # A differential drive: its trace has theta, and the report's replays and cfq replay draw the heading.
 "$cfq" run "$scenarios/turtlebot3/house-burger.yaml" --runs 1 --episodes 20 --set experiment.final_window=10 \

@@ -109,7 +109,7 @@ def draw_replay(out, variant, chosen, target, episodes, fps, seconds):
         results.write_output(target, write)
     finally:
         plt.close(fig)
-    return frames
+    return frames, min(episodes, len(recorded))
 
 
 def main(argv):
@@ -135,9 +135,12 @@ def main(argv):
         raise results.InputError("--episodes and --fps take integers, --seconds a number")
     if not (1 <= episodes <= 100 and 1 <= fps <= 60 and 0.5 <= seconds <= 600):
         raise results.InputError("--episodes must be in [1, 100], --fps in [1, 60], --seconds in [0.5, 600]")
-    frames = write_replay(args[0], args[1], options["--out"], episodes, fps, seconds)
+    frames, replayed = write_replay(args[0], args[1], options["--out"], episodes, fps, seconds)
     if "--quiet" not in argv:
-        print(f"wrote {options['--out']}: {frames} frames at {fps} per second")
+        # --episodes counts the greedy episodes the run traced, not its learning episodes (cfq run --episodes).
+        asked = f" (--episodes {episodes}: the run traced {replayed} greedy episodes)" if replayed < episodes else ""
+        print(f"wrote {options['--out']}: {replayed} episode{'s' if replayed != 1 else ''}, {frames} frames at "
+              f"{fps} per second{asked}")
 
 
 if __name__ == "__main__":

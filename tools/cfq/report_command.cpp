@@ -66,7 +66,10 @@ Subcommand add_replay(CLI::App& app) {
   command->add_option("variant", options->variant, "the variant's name")->required();
   const std::pair<const char*, const char*> forwarded[] = {
       {"--out", "FILE.gif (Pillow) or FILE.mp4 (ffmpeg); default replay.gif"},
-      {"--episodes", "greedy episodes of the first run, one after another (1 to 100; default 1)"},
+      {"--episodes",
+       "the greedy episodes traced after learning (the first run's, traces/VARIANT.csv), one after another; "
+       "not the "
+       "learning episodes of cfq run --episodes (1 to 100; default 1)"},
       {"--fps", "frames per second (1 to 60; default 10)"},
       {"--seconds", "seconds of video per episode (0.5 to 600; default 8)"}};
   for (const auto& [name, help] : forwarded) {

@@ -1,19 +1,27 @@
-// cfq simulate FILE --policy P --episodes N --trace trace.csv: run a policy and write its trajectory.
-// P is random, constant:A (always action A), or a learnt policy: the tables directory of an output
-// (OUT/tables/VARIANT), replayed greedily.
+// cfq simulate FILE --policy P --episodes N --trace trace.csv [--replay FILE.gif|.mp4]: run a policy and
+// write its trajectory, and as a video the way cfq replay draws a run's. P is random, constant:A (always
+// action A), or a learnt policy: the tables directory of an output (OUT/tables/VARIANT), replayed greedily.
+#include <unistd.h>
+
+#include <algorithm>
 #include <charconv>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "cfq/experiment/load.hpp"
 #include "cfq/experiment/recording_environment.hpp"
 #include "cfq/experiment/request.hpp"
+#include "cfq/experiment/scenario_map.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
+#include "cfq/scenario/variant_file_name.hpp"
 #include "cfq/scenario/variant_selection.hpp"
 #include "commands.hpp"
+#include "plots.hpp"
 
 namespace cfq::cli {
 
@@ -25,7 +33,68 @@ struct SimulateOptions {
   std::string policy = "random";
   long long episodes = 1;
   std::string trace = "trace.csv";
+  std::string replay;  // a video of the episodes (cfq replay's), when given
 };
+
+// A folder removed with everything in it when it goes out of scope.
+class TemporaryFolder {
+ public:
+  TemporaryFolder()
+      : path_(std::filesystem::temp_directory_path() / ("cfq-replay-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  ~TemporaryFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// The simulated episodes as the part of an output folder cfq replay reads (docs/results.md): summary.json
+// with the one variant's robot, lattice and time unit, maps/VARIANT.csv (cfq map's cells) and
+// traces/VARIANT.csv.
+void write_replay_folder(const std::filesystem::path& dir,
+                         const experiment::RecordingEnvironment& environment, const world::Layout& layout,
+                         const discretisation::MacroStates& macro_states) {
+  const scenario::Scenario& s = layout.scenario();
+  const std::string name = s.variant.empty() ? s.name : s.variant;
+  const std::string file = scenario::variant_file_name(name);
+  const nlohmann::json variant{
+      {"name", name},
+      {"backend", s.physics.backend},
+      {"robot_radius", s.robot.radius},
+      {"lattice_cells", {s.discretisation.cols, s.discretisation.rows}},
+      {"traced_episodes", environment.episodes()},
+      {"max_steps", s.experiment.max_steps},
+      {"backend_traits", {{"continuous_time", layout.backend().traits.continuous_time}}}};
+  std::filesystem::create_directories(dir / "maps");
+  std::filesystem::create_directories(dir / "traces");
+  std::ofstream(dir / "summary.json") << nlohmann::json{{"variants", {variant}}}.dump() << "\n";
+  experiment::write_scenario_cells(layout, macro_states, dir / "maps" / (file + ".csv"));
+  environment.write_csv(dir / "traces" / (file + ".csv"), macro_states);
+}
+
+// The video of the simulated episodes, by replay.py as cfq replay draws a run's (at most its 100 episodes).
+int write_replay(const std::string& target, const experiment::RecordingEnvironment& environment,
+                 const world::Layout& layout, const discretisation::MacroStates& macro_states) {
+  const TemporaryFolder folder;
+  write_replay_folder(folder.path(), environment, layout, macro_states);
+  const scenario::Scenario& s = layout.scenario();
+  const long long episodes = std::min<long long>(environment.episodes(), 100);
+  const int status =
+      run_python_script("replay.py", {folder.path().string(), s.variant.empty() ? s.name : s.variant, "--out",
+                                      target, "--episodes", std::to_string(episodes), "--quiet"});
+  if (status == -1) return 3;  // no Python with matplotlib: cfq replay's exit
+  if (status == 0)
+    std::cout << "wrote " << target << ": " << episodes << " episodes as cfq replay draws them\n";
+  return status;
+}
 
 // The chosen variant's space, as the front door built it.
 experiment::Space chosen_space(const SimulateOptions& options) {
@@ -106,7 +175,8 @@ int run(const SimulateOptions& options) {
   std::cout << "wrote " << options.trace << ": " << environment.episodes() << " episodes, "
             << environment.rows().size() << " decisions, " << reached << " reached the goal, " << collisions
             << " decisions with a collision\n";
-  return 0;
+  if (options.replay.empty()) return 0;
+  return write_replay(options.replay, environment, *layout, *macro_states);
 }
 
 }  // namespace
@@ -122,6 +192,19 @@ Subcommand add_simulate(CLI::App& app) {
       "random, constant:A (always action A), or a learnt policy's tables directory (OUT/tables/VARIANT)");
   command->add_option("--episodes", options->episodes, "number of episodes")->check(CLI::PositiveNumber);
   command->add_option("--trace", options->trace, "CSV file to write");
+  command
+      ->add_option("--replay", options->replay,
+                   "also a video of the episodes, FILE.gif or FILE.mp4, as cfq replay draws a run's (at most "
+                   "100 episodes)")
+      ->check(CLI::Validator(
+          [](const std::string& file) -> std::string {
+            const auto ends = [&](const std::string& tail) {
+              return file.size() >= tail.size() &&
+                     file.compare(file.size() - tail.size(), tail.size(), tail) == 0;
+            };
+            return ends(".gif") || ends(".mp4") ? "" : "the file must end in .gif or .mp4";
+          },
+          "FILE.gif|FILE.mp4", "video"));
   return {command, [options](const Context&) { return run(*options); }};
 }
 
