@@ -185,6 +185,8 @@ cfq_cli_test(check.shared_once 0 "^S: as variant q-100x100$" check ${SCENARIOS}/
 cfq_cli_test(check.lattice_limit 2 "discretisation.cells: 7000 x 7000 = 49000000 cells exceed the limit of 4000000"
              check ${SCENARIOS}/house.yaml --set "discretisation.cells=[7000,7000]")
 cfq_cli_test(map.depot 0 "cfq-auto/macro-states.png" map ${SCENARIOS}/maps/depot.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/map-depot)
+# Variants on one floor with the same macro-states share one picture, in the folder of a learner that has them.
+cfq_cli_test(map.shared_picture 0 "variant cfq-16: as variant coarse-q-16" map ${SCENARIOS}/house.yaml --set physics.backend=grid --out ${CMAKE_CURRENT_BINARY_DIR}/map-house)
 # Start points over an included random start: the message says how to replace it, and the replacement works.
 cfq_cli_test(simulate.points_over_random 2 "start: give either random or points, not both .*--set start.random=null"
              simulate ${SCENARIOS}/house.yaml --set "start.points=[[2,2]]" --episodes 1

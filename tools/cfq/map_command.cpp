@@ -1,10 +1,14 @@
 // cfq map FILE --out DIR: pictures of each variant's scenario as cfq sees it (walls and unknown space,
 // patches, goal, reachable starts, cut-off pockets, macro-states), drawn by tools/cfq/plot.py from
 // DIR/VARIANT/cells.csv.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
+#include <utility>
 
 #include "cfq/scenario/image.hpp"
 
@@ -12,6 +16,7 @@
 #include "cfq/experiment/load.hpp"
 #include "cfq/experiment/runner.hpp"
 #include "cfq/experiment/scenario_map.hpp"
+#include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "cfq/scenario/variant_file_name.hpp"
@@ -68,23 +73,64 @@ void print_score(const discretisation::SegmentationScore& score, int macro_state
   std::cout << line;
 }
 
+std::string file_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A variant's picture: its folder, and the cells.csv it draws.
+struct Picture {
+  const experiment::Space* space;
+  std::filesystem::path dir;
+  std::string cells;
+};
+
 int run(const MapOptions& options) {
-  std::vector<std::string> plot_arguments{"--map"};
-  for (const experiment::Space& space :
-       experiment::load_spaces(options.scenario.file, options.scenario.overrides, options.variants)) {
-    const auto& layout = space.layout;
-    const auto& macro_states = space.macro_states;
+  const std::vector<experiment::Space> spaces =
+      experiment::load_spaces(options.scenario.file, options.scenario.overrides, options.variants);
+  std::vector<Picture> pictures;
+  for (const experiment::Space& space : spaces) {
     const std::filesystem::path dir =
-        std::filesystem::path(options.out) / scenario::variant_file_name(layout->scenario().variant);
+        std::filesystem::path(options.out) / scenario::variant_file_name(space.layout->scenario().variant);
     std::filesystem::create_directories(dir);
-    experiment::write_scenario_cells(*layout, *macro_states, dir / "cells.csv");
+    experiment::write_scenario_cells(*space.layout, *space.macro_states, dir / "cells.csv");
+    pictures.push_back({&space, dir, file_text(dir / "cells.csv")});
+  }
+  // Variants that see the same scenario and macro-states (a file's learners on one floor) share one picture,
+  // in the folder of the first whose learner has macro-states (else the first).
+  const auto has_macro_states = [](const Picture& p) {
+    return learning::learner(p.space->layout->scenario().learning.algorithm).traits.tables_on_macro_states;
+  };
+  std::vector<const Picture*> shown;
+  for (const Picture& p : pictures) {
+    const auto same =
+        std::find_if(shown.begin(), shown.end(), [&](const Picture* s) { return s->cells == p.cells; });
+    if (same == shown.end()) {
+      shown.push_back(&p);
+    } else if (!has_macro_states(**same) && has_macro_states(p)) {
+      *same = &p;
+    }
+  }
+  std::vector<std::string> plot_arguments{"--map"};
+  for (const Picture& p : pictures) {
+    const auto& layout = p.space->layout;
+    const auto& macro_states = p.space->macro_states;
+    const auto mine =
+        std::find_if(shown.begin(), shown.end(), [&](const Picture* s) { return s->cells == p.cells; });
+    if (*mine != &p) {
+      std::filesystem::remove_all(p.dir);
+      if (!options.quiet)
+        std::cout << "variant " << layout->scenario().variant << ": as variant "
+                  << (*mine)->space->layout->scenario().variant << "\n";
+      continue;
+    }
     if (!options.quiet) {
-      std::cout << "wrote " << (dir / "cells.csv").string() << ": " << layout->free_space().free_count()
+      std::cout << "wrote " << (p.dir / "cells.csv").string() << ": " << layout->free_space().free_count()
                 << " free cells (" << layout->start_cells().size() << " can start an episode, "
                 << layout->cut_off_cells().size() << " cut off from the goal), " << macro_states->count()
                 << " macro-states\n";
     }
-    plot_arguments.push_back(dir.string());
+    plot_arguments.push_back(p.dir.string());
     if (!options.truth.empty()) {
       print_score(discretisation::score_segmentation(layout->lattice(), *macro_states,
                                                      read_truth(options.truth, layout->scenario().world)),
