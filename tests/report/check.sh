@@ -29,6 +29,9 @@ dom=$("$browser" --headless --no-sandbox --disable-gpu --user-data-dir="$work/ch
   --dump-dom "file://$work/run/report.html#selftest" 2>/dev/null)
 players=$(grep -o 'class="player"[^>]*data-drawn="[1-9][0-9]*"' <<< "$dom" | wc -l)
 [ "$players" -eq 5 ] || { echo "$players of 5 replays drawn"; exit 1; }
+# The policies, macro-states and flows are shown at least 480 pixels wide (they were 90-pixel thumbnails).
+narrowest=$(grep -o 'data-narrowest-figure="[0-9]*"' <<< "$dom" | grep -o '[0-9]*')
+[ "${narrowest:-0}" -ge 480 ] || { echo "the narrowest figure is ${narrowest:-0} pixels wide"; exit 1; }
 # The robot is drawn at least 5 pixels across on the screen, whatever the floor's size.
 small_robot=$(grep -o 'data-robot-pixels="[0-9.]*"' <<< "$dom" | grep -o '[0-9.]*' | awk '$1 < 5' | wc -l)
 [ "$small_robot" -eq 0 ] || { echo "$small_robot replays draw the robot under 5 pixels"; exit 1; }

@@ -52,7 +52,7 @@ td.short { color: #b03a2e; font-weight: 600; }
 tr.winner td { background: #eaf6ec; } .badge { background: #2e7d32; color: #fff; border-radius: 4px;
   padding: 0 5px; margin-left: 6px; font-size: 12px; } .verdict { font-size: 16px; }
 img { max-width: 100%; height: auto; } figure { margin: 12px 0; } figcaption { color: #566; font-size: 13px; }
-.variant { display: grid; grid-template-columns: repeat(auto-fill, minmax(320px, 1fr)); gap: 12px; }
+.variant figure img { width: auto; max-width: 100%; }  /* one figure a row, at its own size: its legend legible */
 .player { border: 1px solid #d5d9e0; border-radius: 6px; padding: 10px; margin: 14px 0; }
 .player canvas { display: block; border: 1px solid #ccc; image-rendering: pixelated; max-width: 100%; }
 .controls { display: flex; gap: 10px; align-items: center; margin-top: 8px; flex-wrap: wrap; }
@@ -166,10 +166,17 @@ SCRIPT = r"""
   window.cfqReport = { players: players };
   // Ready once every map is drawn; the browser test (#selftest) also moves every replay to its end, and
   // #seek=F to the fraction F of its episode (the screenshots of docs/results.md).
-  Promise.all(players.map(function (p) { return p.ready; })).then(function () {
+  const figures = Array.from(document.querySelectorAll("#variants img"));
+  const shown = figures.map(function (i) {
+    return i.complete ? Promise.resolve() : new Promise(function (done) { i.onload = done; i.onerror = done; });
+  });
+  Promise.all(players.map(function (p) { return p.ready; }).concat(shown)).then(function () {
     const asked = /seek=([0-9.]+)/.exec(location.hash);
     const fraction = location.hash === "#selftest" ? 1 : asked ? Number(asked[1]) : null;
     if (fraction !== null) players.forEach(function (p) { p.seek(fraction); });
+    // The narrowest figure of the variants' section as shown, for the browser test (legible, not a thumbnail).
+    const widths = figures.map(function (i) { return i.clientWidth; });
+    body.dataset.narrowestFigure = String(widths.length ? Math.min.apply(null, widths) : 0);
     body.dataset.ready = String(players.length);
   });
 })();
@@ -303,9 +310,11 @@ def incidents_part(variants):
         return "<p>No episode ended at the step cap or was stuck.</p>"
     return ("<h3>Episodes that ended badly</h3><p>The latest of each run at the step cap or stuck (no progress "
             "towards the goal for the stuck time): where it was first stuck and who chose then. Their last "
-            "decisions are in incidents.csv.</p><div class=\"wide\"><table><tr><th>variant</th><th>run</th>"
+            "decisions are in incidents.csv.</p>"
+            f"<details><summary>{len(rows):,} episode{'s' if len(rows) != 1 else ''} (show the table)</summary>"
+            "<div class=\"wide\"><table><tr><th>variant</th><th>run</th>"
             "<th>phase</th><th>episode</th><th>how</th><th>decisions</th><th>contacts</th>"
-            f"<th>stuck where</th></tr>{''.join(rows[:200])}</table></div>")
+            f"<th>stuck where</th></tr>{''.join(rows[:200])}</table></div></details>")
 
 
 def scenario_section(floor, name):
