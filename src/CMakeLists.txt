@@ -55,6 +55,7 @@ add_library(cfq
   experiment/run_record.cpp
   experiment/runner.cpp
   experiment/scenario_map.cpp
+  experiment/live_curves.cpp
   experiment/standing.cpp
   experiment/sweep_table.cpp
   learning/best_q.cpp

@@ -23,6 +23,7 @@ add_executable(cfq_tests
   experiment/persist_test.cpp
   experiment/load_test.cpp
   experiment/spaces_test.cpp
+  experiment/live_curves_test.cpp
   experiment/standing_test.cpp
   experiment/sweep_table_test.cpp
   experiment/best_q_record_test.cpp
@@ -134,6 +135,12 @@ cfq_cli_test(run.warns_on_constraints 0 "cfq: warning: variant cfq-16: its macro
              --no-plots --quiet --force --out ${CMAKE_CURRENT_BINARY_DIR}/run-warns)
 cfq_cli_test(run.strict 2 "^cfq: --strict: variant coarse-q-16: its macro-states violate C1"
              run ${SCENARIOS}/house.yaml --set "macro_states.uniform=[5,5]" --strict --out ${CMAKE_CURRENT_BINARY_DIR}/run-strict)
+# A run under way or stopped has no summary.json yet, only curves.live.csv (here made from a finished run's
+# curves.csv): cfq report draws its curves so far.
+add_test(NAME report.unfinished_run
+         COMMAND bash ${EXPECT} 0 "^report page: Curves so far, figure curves-so-far.png$" bash -c
+                 "set -e; \"$0\" run \"$2\" --runs 2 --episodes 40 --set physics.backend=grid --no-plots --quiet --force --out \"$1\" > /dev/null 2>&1; mv \"$1/curves.csv\" \"$1/curves.live.csv\"; rm \"$1/summary.json\"; \"$0\" report \"$1\" > /dev/null; echo \"report page: $(grep -o 'Curves so far' \"$1/report.html\" | head -1), figure $(ls \"$1/figures\")\""
+                 ${CFQ} ${CMAKE_CURRENT_BINARY_DIR}/unfinished-run ${SCENARIOS}/house.yaml)
 # --variant on a finished output: the other variants' runs stay in summary.json (issue 34).
 add_test(NAME cli.run.variant_keeps_others
          COMMAND bash ${EXPECT} 0 "^5 variants: q-100x100 coarse-q-16 cfq-16 cfq-online-16 planner-ground$" bash -c

@@ -242,8 +242,12 @@ ExperimentResult run_experiment_distributed(const std::vector<scenario::Scenario
                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   if (session.writer()) {
     remove_progress_files(options.out, session.size());
-    if (result.complete && report)  // the last line, once every rank's jobs are in
-      (*report)({all.episodes_total, all.episodes_total, all.runs_total, all.runs_total, all.runs_resumed});
+    if (result.complete && report) {  // the last line, once every rank's jobs are in
+      Progress last = all;
+      last.episodes_done = all.episodes_total;
+      last.runs_done = all.runs_total;
+      (*report)(last);
+    }
   }
   return result;
 }

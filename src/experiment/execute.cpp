@@ -25,8 +25,12 @@ using Clock = std::chrono::steady_clock;
 // Progress of the jobs under way, reported a few times a second from one thread at a time.
 class ProgressReport {
  public:
-  ProgressReport(const Progress& start, const RunnerOptions& options)
-      : episodes_(start.episodes_done), runs_(start.runs_done), total_(start), options_(options) {}
+  ProgressReport(const Progress& start, const RunnerOptions& options, const LiveCurves* live)
+      : episodes_(start.episodes_done),
+        runs_(start.runs_done),
+        total_(start),
+        options_(options),
+        live_(live) {}
 
   void episode(long long count = 1) {
     episodes_ += count;
@@ -37,9 +41,22 @@ class ProgressReport {
     tick();
   }
   void last() const {
-    if (options_.on_progress)
-      options_.on_progress(
-          {episodes_.load(), total_.episodes_total, runs_.load(), total_.runs_total, total_.runs_resumed});
+    if (!options_.on_progress) return;
+    Progress p;
+    p.episodes_done = episodes_.load();
+    p.episodes_total = total_.episodes_total;
+    p.runs_done = runs_.load();
+    p.runs_total = total_.runs_total;
+    p.runs_resumed = total_.runs_resumed;
+    if (live_ != nullptr) {
+      if (const std::optional<LiveCurves::Latest> latest = live_->latest()) {
+        p.latest_variant = latest->variant;
+        p.latest_end_episode = latest->end_episode;
+        p.latest_mean = latest->mean;
+        p.latest_timed = latest->timed;
+      }
+    }
+    options_.on_progress(p);
   }
 
  private:
@@ -55,6 +72,7 @@ class ProgressReport {
   std::atomic<int> runs_;
   Progress total_;
   const RunnerOptions& options_;
+  const LiveCurves* live_;
   std::mutex report_;
   Clock::time_point last_report_ = Clock::now();
 };
@@ -90,7 +108,7 @@ EpisodeMeans evaluate(learning::Agent& agent, world::Environment& environment, c
 // One learning run; persisted (with, for run 0, what the figures show of it) before it returns. Not done when
 // stopped.
 void execute_run(const Plan& plan, const Job& job, const RunnerOptions& options, ProgressReport& progress,
-                 JobOutcome& outcome) {
+                 LiveCurves* live, JobOutcome& outcome) {
   const scenario::Scenario& variant = plan.variants[job.variant];
   const VariantSpace& space = plan.spaces[job.variant];
   const learning::AgentContext context{space.layout, space.macro_states, space.flow};
@@ -108,7 +126,10 @@ void execute_run(const Plan& plan, const Job& job, const RunnerOptions& options,
   for (long long e = 0; e < variant.experiment.episodes; ++e) {
     if (options.stop != nullptr && options.stop->load()) return;
     const learning::EpisodeStats stats = agent->learn_episode(*environment, random, e);
+    const std::size_t blocks = recorder.blocks().size();
     recorder.add(stats);
+    if (live != nullptr && recorder.blocks().size() > blocks)
+      live->block(job.variant, job.run, recorder.blocks().back());
     incidents.observe("learning", e, *environment, *space.macro_states);
     if (variant.output.episodes) outcome.episodes.push_back(stats);
     progress.episode();
@@ -132,9 +153,9 @@ void execute_run(const Plan& plan, const Job& job, const RunnerOptions& options,
 }  // namespace
 
 std::vector<JobOutcome> execute_jobs(const Plan& plan, const RunnerOptions& options,
-                                     const std::function<bool(std::size_t)>& mine) {
+                                     const std::function<bool(std::size_t)>& mine, LiveCurves* live) {
   std::vector<JobOutcome> outcomes(plan.jobs.size());
-  ProgressReport progress(plan.progress, options);
+  ProgressReport progress(plan.progress, options, live);
   std::atomic<bool> halted{false};
   std::exception_ptr
       failure;  // of the lowest-numbered job that failed, so the same input gives the same error
@@ -153,9 +174,13 @@ std::vector<JobOutcome> execute_jobs(const Plan& plan, const RunnerOptions& opti
       if (job.reference >= 0) {
         execute_best_q(plan, job, progress, outcomes[j]);
       } else {
-        execute_run(plan, job, options, progress, outcomes[j]);
+        execute_run(plan, job, options, progress, live, outcomes[j]);
       }
-      if (outcomes[j].done) progress.run();
+      if (outcomes[j].done) {
+        if (live != nullptr && job.reference < 0)
+          live->write();  // a run's end: its last block is in the file
+        progress.run();
+      }
     } catch (...) {
       // A failure keeps its type (an I/O error stays one); the other jobs stop at their next start.
 #pragma omp critical(cfq_runner_failure)

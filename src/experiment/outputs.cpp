@@ -14,6 +14,7 @@
 #include "cfq/core/atomic_file.hpp"
 #include "cfq/core/io_error.hpp"
 #include "cfq/experiment/incidents.hpp"
+#include "cfq/experiment/live_curves.hpp"
 #include "cfq/experiment/persist.hpp"
 #include "cfq/experiment/recording_environment.hpp"
 #include "cfq/experiment/scenario_map.hpp"
@@ -238,9 +239,7 @@ void write_episodes(const ExperimentResult& result, const std::filesystem::path&
 
 void write_outputs(const ExperimentResult& result, const std::filesystem::path& out) {
   std::ostringstream curves;
-  curves << "variant,run,block_end_episode";
-  for (const MeanField& f : mean_fields) curves << ',' << f.key;
-  curves << '\n';
+  curves << curves_header();
   nlohmann::json summary;
   summary["variants"] = nlohmann::json::array();
   std::vector<scenario::Scenario> scenarios;
@@ -249,11 +248,8 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
     scenarios.push_back(v.scenario);
     incidents.push_back(variant_incidents(v, out));
     for (std::size_t r = 0; r < v.runs.size(); ++r) {
-      for (const BlockMeans& b : v.runs[r].blocks) {
-        curves << csv_field(v.scenario.variant) << ',' << r << ',' << b.end_episode;
-        for (const MeanField& f : mean_fields) curves << ',' << format(b.means.*f.member);
-        curves << '\n';
-      }
+      for (const BlockMeans& b : v.runs[r].blocks)
+        curves << curves_line(v.scenario.variant, static_cast<int>(r), b);
     }
     const auto& e = v.scenario.experiment;
     nlohmann::json j{
@@ -312,6 +308,8 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
                        {"threads", result.threads},
                        {"runs_resumed", result.runs_resumed}};
   core::write_file_atomically(out / "curves.csv", curves.str());
+  std::error_code no_live_file;  // the curves of the run under way, superseded
+  std::filesystem::remove(out / live_curves_file, no_live_file);
   core::write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
   if (has_sweep(result)) write_sweep_table(result, out);
   write_episodes(result, out);

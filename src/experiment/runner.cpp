@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "cfq/experiment/execute.hpp"
+#include "cfq/experiment/live_curves.hpp"
 #include "cfq/experiment/plan.hpp"
 #include "cfq/scenario/emit.hpp"
 #include "cfq/scenario/referenced_files.hpp"
@@ -63,7 +64,11 @@ ExperimentResult run_experiment(const std::vector<scenario::Scenario>& variants,
   Plan plan = plan_experiment(variants, options);
   plan.result.plan_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const std::vector<JobOutcome> outcomes = execute_jobs(plan, options, [](std::size_t) { return true; });
+  // The curves so far, rewritten at most every 2 s as blocks complete (curves.live.csv; removed by
+  // write_outputs).
+  LiveCurves live(plan, options.out, std::chrono::milliseconds(2000));
+  const std::vector<JobOutcome> outcomes = execute_jobs(
+      plan, options, [](std::size_t) { return true; }, plan.jobs.empty() ? nullptr : &live);
   return assemble(std::move(plan), outcomes,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
 }

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "cfq/experiment/incidents.hpp"
+#include "cfq/experiment/live_curves.hpp"
 #include "cfq/experiment/load.hpp"
 #include "cfq/experiment/outputs.hpp"
 #include "cfq/experiment/runner.hpp"
@@ -613,4 +614,40 @@ TEST_CASE("a run of some variants keeps the others' runs in the outputs", "[expe
   CHECK(kept.size() == others.size() - 1);
   for (const auto& v : kept) CHECK(v.scenario.variant != "coarse-q-16");
   CHECK_FALSE(std::filesystem::exists(dir.path() / "runs" / "coarse-q-16" / "run-00001.txt"));
+}
+
+TEST_CASE("a run stopped midway leaves its curves so far in curves.live.csv, a finished one none",
+          "[experiment][runner]") {
+  test::TempDir dir;
+  const auto variants =
+      small_experiment({"experiment.runs=3", "experiment.episodes=40", "experiment.block=10",
+                        "experiment.final_window=10", "experiment.reference.optimal=false"});
+  const std::vector<scenario::Scenario> one{variants[2]};  // cfq-16
+  std::atomic<bool> stop{false};
+  experiment::RunnerOptions options;
+  options.out = dir.path();
+  options.threads = 1;
+  options.stop = &stop;
+  std::string latest;
+  // Stopped once a run is done: its four blocks are in the file (written at its end), with the latest block.
+  options.on_progress = [&](const experiment::Progress& p) {
+    if (p.runs_done >= 1) stop = true;
+    if (!p.latest_variant.empty()) latest = p.latest_variant;
+  };
+  CHECK_FALSE(experiment::run_experiment(one, options).complete);  // its folder lock released with it
+  CHECK(latest == "cfq-16");
+  const std::string live = read(dir.path() / experiment::live_curves_file);
+  CHECK_THAT(live, Catch::StartsWith(experiment::curves_header()));
+  CHECK_THAT(live, Catch::Contains("\ncfq-16,0,40,"));
+  // Resumed to the end: the final curves.csv begins with the same run's blocks, and the live file is gone.
+  options.stop = nullptr;
+  options.on_progress = nullptr;
+  options.resume = true;
+  const experiment::ExperimentResult finished = experiment::run_experiment(one, options);
+  REQUIRE(finished.complete);
+  experiment::write_outputs(finished, dir.path());
+  CHECK_FALSE(std::filesystem::exists(dir.path() / experiment::live_curves_file));
+  const std::string curves = read(dir.path() / "curves.csv");
+  const std::string run0 = live.substr(0, live.find("\ncfq-16,1,"));
+  CHECK(curves.substr(0, run0.size()) == run0);
 }

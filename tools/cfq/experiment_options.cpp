@@ -69,9 +69,15 @@ std::function<void(const experiment::Progress&)> progress_reporter() {
     const double left = rate > 0.0 ? static_cast<double>(p.episodes_total - p.episodes_done) / rate : 0.0;
     char resumed[48] = "";
     if (p.runs_resumed > 0) std::snprintf(resumed, sizeof resumed, " (%d resumed)", p.runs_resumed);
-    char text[200];
-    std::snprintf(text, sizeof text, "%3.0f%%  runs %d/%d%s  %.0f episodes/s  %s left", 100.0 * fraction,
-                  p.runs_done, p.runs_total, resumed, rate, clock_text(left).c_str());
+    // The latest block's mean (issue 34: nothing but the ETA was shown until the end).
+    char latest[160] = "";
+    if (!p.latest_variant.empty())
+      std::snprintf(latest, sizeof latest, "  latest block: %.60s to episode %lld, %.*f %s",
+                    p.latest_variant.c_str(), p.latest_end_episode, p.latest_timed ? 2 : 1, p.latest_mean,
+                    p.latest_timed ? "s" : "steps");
+    char text[360];
+    std::snprintf(text, sizeof text, "%3.0f%%  runs %d/%d%s  %.0f episodes/s  %s left%s", 100.0 * fraction,
+                  p.runs_done, p.runs_total, resumed, rate, clock_text(left).c_str(), latest);
     // Done when every job is: the last episodes are counted a moment before their run is.
     const bool done = p.episodes_done >= p.episodes_total && p.runs_done >= p.runs_total;
     finished = done;

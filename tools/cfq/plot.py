@@ -89,9 +89,11 @@ def plot_curves(out, summary, written, figure="curves", pattern=None):
         x = [p["block_end_episode"] for p in curve]
         y = [p["mean_steps"] for p in curve]
         e = [p["mean_steps_stderr"] for p in curve]
-        on_cells = not results.on_macro_states(variant)
-        size = f'|S|={variant["states"]}' if on_cells else f'|M|={variant["macro_states"]}'
-        label = f'{variant["name"]} ({variant["algorithm"]}, {size})'
+        label = variant["name"]
+        if "algorithm" in variant:  # a live summary (a run under way) has the curves alone
+            on_cells = not results.on_macro_states(variant)
+            size = f'|S|={variant["states"]}' if on_cells else f'|M|={variant["macro_states"]}'
+            label += f' ({variant["algorithm"]}, {size})'
         line, = ax.plot(x, y, label=label, linewidth=1.2)
         ax.fill_between(x, [a - b for a, b in zip(y, e)], [a + b for a, b in zip(y, e)], color=line.get_color(),
                         alpha=0.25, linewidth=0)
@@ -123,7 +125,8 @@ def plot_curves(out, summary, written, figure="curves", pattern=None):
     counts = sorted({v["runs"] for v in shown})
     runs = "-".join(str(c) for c in (counts[:1] + counts[-1:] if len(counts) > 1 else counts)) or "0"
     block = shown[0]["block"] if shown else 0
-    ax.set_title(f"learning curves: {runs} runs, blocks of {block} episodes, band = 1 standard error")
+    so_far = " so far (the run is under way or stopped)" if summary.get("live") else ""
+    ax.set_title(f"learning curves{so_far}: {runs} runs, blocks of {block} episodes, band = 1 standard error")
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # beside the curves, never over one
     save(fig, os.path.join(out, "figures", f"{figure}.png"), written)
 
@@ -451,7 +454,11 @@ def main(argv):
 
 def draw_output(out, written):
     """The figures of one output directory of cfq run: curves, sweep, and each variant's flow, macro-states and
-    policy."""
+    policy; of a run under way or stopped (no summary.json yet, its curves.live.csv), the curves so far."""
+    live = None if os.path.isfile(os.path.join(out, "summary.json")) else results.live_summary(out)
+    if live is not None:
+        plot_curves(out, live, written, "curves-so-far")
+        return
     summary = results.read_summary(out)
     first = len(written)
     with results.reading(out):  # curves.csv, sweep.csv, flow/: what is damaged is named, one line

@@ -520,11 +520,37 @@ def ensure_figures(out):
 
 
 def run_report(out, target):
+    if not os.path.isfile(os.path.join(out, "summary.json")):
+        live = results.live_summary(out)
+        if live is not None:
+            return write_live_report(out, target, live)
     summary = results.read_summary(out)
     # What the page takes from summary.json beyond read_summary's checks: a value of another type or a key
     # another version named otherwise is one line naming the file (docs/reliability.md, the fourth probe).
     with results.reading(os.path.join(out, "summary.json")):
         return write_report(out, target, summary)
+
+
+def write_live_report(out, target, live):
+    """The page of a run under way or stopped: its curves so far (curves.live.csv), redrawn on each call."""
+    import plot
+    written = []
+    plot.plot_curves(out, live, written, "curves-so-far")
+    uri = figure_uri(written[0]) if written else None
+    figure = f"<figure><img alt=\"learning curves so far\" src=\"{uri}\"></figure>" if uri else ""
+    rows = "".join(
+        f"<tr><td>{esc(v['name'])}</td><td>{v['runs']}</td><td>{v['curve'][-1]['block_end_episode']:,} "
+        f"({v['curve'][-1]['runs']} run{'s' if v['curve'][-1]['runs'] != 1 else ''})</td>"
+        f"<td>{mean_text(v['curve'][-1], 'mean_steps', 1)}</td><td>{mean_text(v['curve'][-1], 'mean_time_s', 2)}</td>"
+        f"<td>{reached_text(v['curve'][-1].get('success'))}</td></tr>" for v in live["variants"] if v["curve"])
+    section = ("<section id=\"curves\"><h2>Curves so far</h2><p>The run is under way, or was stopped "
+               "(<code>--resume</code> continues it): its blocks done so far, from curves.live.csv. The summary, "
+               "replays and figures come when it ends.</p><div class=\"wide\"><table><tr><th>variant</th>"
+               "<th>runs begun</th><th>latest block to episode</th><th>steps</th><th>time to goal</th>"
+               f"<th>success</th></tr>{rows}</table></div>{figure}</section>")
+    write_atomically(target, page(f"cfq: {results.scenario_name(out)} (under way)",
+                                  f"The curves so far. From {esc(os.path.abspath(out))}.", [section]))
+    return target
 
 
 def wall_time_text(timing, runs):

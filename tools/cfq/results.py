@@ -183,6 +183,46 @@ def read_summary(out):
     return summary
 
 
+LIVE_CURVES = "curves.live.csv"
+
+
+def live_summary(out):
+    """The curves of a run under way or stopped (OUT/curves.live.csv, which cfq run rewrites as blocks complete
+    and removes at the end) as summary.json's variants hold them: per variant its name, runs so far, block and
+    curve, each block's means over the runs that reached it with their standard errors, as the runner computes
+    them. None where there is no such file."""
+    path = os.path.join(out, LIVE_CURVES)
+    if not os.path.isfile(path):
+        return None
+    if os.path.getsize(path) > SUMMARY_BYTES:
+        raise InputError(f"{path}: {os.path.getsize(path):,} bytes, above the {SUMMARY_BYTES:,} of any live curves")
+    blocks = {}  # variant -> block_end -> key -> values over runs
+    runs = {}
+    with reading(path):
+        for row in csv_rows(path):
+            name = row["variant"]
+            runs.setdefault(name, set()).add(int(row["run"]))
+            values = blocks.setdefault(name, {}).setdefault(int(row["block_end_episode"]), {})
+            for key, text in row.items():
+                if key not in ("variant", "run", "block_end_episode"):
+                    values.setdefault(key, []).append(float(text))
+    variants = []
+    for name, by_end in blocks.items():
+        curve = []
+        for end in sorted(by_end):
+            point = {"block_end_episode": end, "runs": len(next(iter(by_end[end].values()), []))}
+            for key, values in by_end[end].items():
+                n = len(values)
+                mean = sum(values) / n
+                point[key] = mean
+                point[key + "_stderr"] = (math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1) / n)
+                                          if n > 1 else 0.0)
+            curve.append(point)
+        ends = sorted(by_end)
+        variants.append({"name": name, "runs": len(runs[name]), "block": ends[0] if ends else 0, "curve": curve})
+    return {"variants": variants, "live": True}
+
+
 def continuous_time(variant):
     """Whether the variant's time is in seconds: its backend's traits in summary.json (older outputs: the time
     unit, or the backend's name)."""

@@ -4,6 +4,7 @@
 #include <functional>
 #include <vector>
 
+#include "cfq/experiment/live_curves.hpp"
 #include "cfq/experiment/plan.hpp"
 
 namespace cfq::experiment {
@@ -20,9 +21,11 @@ struct JobOutcome {
 
 // Runs the jobs of `plan` whose index `mine` accepts, over the plan's threads; each finished job is persisted
 // at once (experiment/persist.hpp). Returns an outcome per job of plan.jobs. Stops early when options.stop is
-// set; rethrows the failure of the lowest-numbered failed job.
+// set; rethrows the failure of the lowest-numbered failed job. Given `live`, each block a run completes goes
+// to it (curves.live.csv), and the progress reports the latest.
 [[nodiscard]] std::vector<JobOutcome> execute_jobs(const Plan& plan, const RunnerOptions& options,
-                                                   const std::function<bool(std::size_t)>& mine);
+                                                   const std::function<bool(std::size_t)>& mine,
+                                                   LiveCurves* live = nullptr);
 
 // The result of the experiment from its plan and the outcomes of every job (complete when all are done).
 [[nodiscard]] ExperimentResult assemble(Plan plan, const std::vector<JobOutcome>& outcomes,

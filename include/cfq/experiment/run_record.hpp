@@ -92,6 +92,8 @@ class RunRecorder {
   RunRecorder(long long episodes, int block, int final_window);
   void add(const world::EpisodeOutcome& episode);
   [[nodiscard]] RunRecord finish();
+  // The blocks complete so far.
+  [[nodiscard]] const std::vector<BlockMeans>& blocks() const { return record_.blocks; }
 
  private:
   // Sums of the means' values (EpisodeMeans holding sums until divided by its episodes).

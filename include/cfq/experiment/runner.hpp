@@ -33,6 +33,12 @@ struct Progress {
   int runs_done = 0;
   int runs_total = 0;
   int runs_resumed = 0;  // of runs_done, those kept from an earlier run (--resume) rather than computed
+  // The latest block completed (none yet: latest_variant empty): its variant, last episode and mean over the
+  // block, time where time is continuous (latest_timed), else steps.
+  std::string latest_variant;
+  long long latest_end_episode = 0;
+  double latest_mean = 0.0;
+  bool latest_timed = false;
 };
 
 struct RunnerOptions {
