@@ -452,7 +452,7 @@ def main(argv):
         print("  " + path)
 
 
-def draw_output(out, written):
+def draw_output(out, written, maps=None):
     """The figures of one output directory of cfq run: curves, sweep, and each variant's flow, macro-states and
     policy; of a run under way or stopped (no summary.json yet, its curves.live.csv), the curves so far."""
     live = None if os.path.isfile(os.path.join(out, "summary.json")) else results.live_summary(out)
@@ -471,7 +471,7 @@ def draw_output(out, written):
             plot_flow(out, name, written, scenario)
             map_path = os.path.join(out, "maps", f"{name}.csv")
             if os.path.exists(map_path):
-                m = results.MapColumns(map_path, variant.get("lattice_cells"))
+                m = (maps or results.Maps()).columns(map_path, variant.get("lattice_cells"))
                 if results.on_macro_states(variant):  # a learner on S has no macro-states to show
                     key = (m.macro_state.shape, m.macro_state.tobytes(), m.free.tobytes())
                     partitions.setdefault(key, (m, []))[1].append(name)

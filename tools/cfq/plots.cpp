@@ -79,13 +79,14 @@ int draw_plots(const std::vector<std::string>& arguments, bool quiet) {
   return run_drawing("plot.py", arguments, quiet, "drawing the figures") ? 0 : 3;
 }
 
-int draw_figures_and_report(const std::vector<std::string>& arguments, bool quiet) {
-  const bool drawn = run_drawing("plot.py", arguments, quiet, "drawing the figures");
-  const bool reported = run_drawing("report.py", arguments, quiet, "writing the report");
-  if (drawn && reported) return 0;
+int draw_figures_and_report(std::vector<std::string> arguments, bool quiet) {
+  // One Python draws both (report.py --draw), each map file read once: a 4-variant run's figures took 19 % of
+  // its learning time on lab_ipa as two scripts (issue 34's budget is 15 %).
+  arguments.emplace_back("--draw");
+  if (run_drawing("report.py", arguments, quiet, "drawing the figures and the report")) return 0;
   // The records are written and complete (docs/reliability.md): only the pictures are missing.
   const bool compared = arguments.front() == "--compare";
-  const std::string out = compared ? arguments[1] : arguments.front();
+  const std::string out = compared ? arguments.at(1) : arguments.front();
   std::cerr << "cfq: the records in " << out << " are kept; `cfq report " << (compared ? "GROUND" : out)
             << "` draws the figures and the report again" << (compared ? " for each ground's folder" : "")
             << "\n";

@@ -17,9 +17,9 @@ int run_python_script(const std::string& script, const std::vector<std::string>&
 // it failed (said on stderr; the files it draws from are kept).
 int draw_plots(const std::vector<std::string>& arguments, bool quiet);
 
-// plot.py, then report.py, with `arguments` (an output directory; or --compare DIR OUT...): the figures and
+// report.py --draw with `arguments` (an output directory; or --compare DIR OUT...): the figures and
 // OUT/report.html. Returns 0, or 3 when either failed (a full disk, a missing folder; said on stderr, with
 // how to draw them again from the records, which are kept).
-int draw_figures_and_report(const std::vector<std::string>& arguments, bool quiet);
+int draw_figures_and_report(std::vector<std::string> arguments, bool quiet);
 
 }  // namespace cfq::cli

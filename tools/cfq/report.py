@@ -2,9 +2,13 @@
 """One self-contained HTML page of a cfq output directory (cfq run and cfq compare write it; cfq report calls
 this script):
 
-    report.py OUT [--out FILE] [--quiet]                 OUT/report.html (or FILE)
-    report.py --compare DIR OUT_A OUT_B ... [--quiet]    DIR/report.html: the grounds side by side, linking
-                                                         each ground's own OUT/report.html (written too)
+    report.py OUT [--out FILE] [--draw] [--quiet]                 OUT/report.html (or FILE)
+    report.py --compare DIR OUT_A OUT_B ... [--draw] [--quiet]    DIR/report.html: the grounds side by side,
+                                                                  linking each ground's own OUT/report.html
+                                                                  (written too)
+
+--draw draws every figure first, as plot.py does (cfq run and cfq compare: one Python for both, each map file
+read once).
 
 The page holds the scenario (walls, patches, goal, starts), the summary table (steps, time, return, the share
 that reached the goal, collisions, against the optimum or the best planner), the learning curves with their
@@ -510,16 +514,16 @@ def write_atomically(path, text):
     results.write_output(path, write)
 
 
-def ensure_figures(out):
+def ensure_figures(out, maps=None):
     """The figures of plot.py, drawn first when they are not all there (figures/index.txt, which plot.py writes
     last, is missing): a run made with --no-plots, or one whose disk filled while drawing."""
     if os.path.isfile(os.path.join(out, "figures", "index.txt")):
         return
     import plot
-    plot.draw_output(out, [])
+    plot.draw_output(out, [], maps)
 
 
-def run_report(out, target):
+def run_report(out, target, maps=None):
     if not os.path.isfile(os.path.join(out, "summary.json")):
         live = results.live_summary(out)
         if live is not None:
@@ -528,7 +532,7 @@ def run_report(out, target):
     # What the page takes from summary.json beyond read_summary's checks: a value of another type or a key
     # another version named otherwise is one line naming the file (docs/reliability.md, the fourth probe).
     with results.reading(os.path.join(out, "summary.json")):
-        return write_report(out, target, summary)
+        return write_report(out, target, summary, maps)
 
 
 def write_live_report(out, target, live):
@@ -564,11 +568,12 @@ def wall_time_text(timing, runs):
     return text
 
 
-def write_report(out, target, summary):
-    ensure_figures(out)
+def write_report(out, target, summary, maps=None):
+    maps = maps or results.Maps()
+    ensure_figures(out, maps)
     floors = {}
     for v in summary["variants"]:
-        floor = results.read_floor(out, v["name"], v.get("robot_radius", 0.15), v.get("lattice_cells"))
+        floor = results.read_floor(out, v["name"], v.get("robot_radius", 0.15), v.get("lattice_cells"), maps)
         if floor is not None:
             floors[v["name"]] = floor
     name = results.scenario_name(out)
@@ -587,8 +592,8 @@ def write_report(out, target, summary):
     return target
 
 
-def run_compare(dir_, outs):
-    written = [run_report(out, os.path.join(out, "report.html")) for out in outs]
+def run_compare(dir_, outs, maps=None):
+    written = [run_report(out, os.path.join(out, "report.html"), maps) for out in outs]
     links = "".join(f"<li><a href=\"{esc(os.path.relpath(path, dir_))}\">{esc(results.scenario_name(out))}</a></li>"
                     for out, path in zip(outs, written))
     table = csv_table(os.path.join(dir_, "compare.csv")) if os.path.isfile(os.path.join(dir_, "compare.csv")) else ""
@@ -602,6 +607,20 @@ def run_compare(dir_, outs):
     return written + [target]
 
 
+def draw_figures(outs, quiet, maps, compare_dir=None):
+    """plot.py's figures of each output (and of the comparison), listed as plot.py lists them."""
+    import plot
+    written = []
+    if compare_dir is not None:
+        plot.plot_comparison(compare_dir, outs, written)
+    for out in outs:
+        plot.draw_output(out, written, maps)
+    if not quiet:
+        print("figures:")
+    for path in written:
+        print("  " + path)
+
+
 def main(argv):
     args = [a for a in argv[1:] if not a.startswith("--")]
     quiet = "--quiet" in argv
@@ -612,14 +631,19 @@ def main(argv):
             sys.exit(__doc__)
         target = argv[at + 1]
         args.remove(target)
+    maps = results.Maps()
     if "--compare" in argv:
         if len(args) < 2:
             sys.exit(__doc__)
-        written = run_compare(args[0], args[1:])
+        if "--draw" in argv:
+            draw_figures(args[1:], quiet, maps, args[0])
+        written = run_compare(args[0], args[1:], maps)
     else:
         if len(args) != 1:
             sys.exit(__doc__)
-        written = [run_report(args[0], target or os.path.join(args[0], "report.html"))]
+        if "--draw" in argv:
+            draw_figures(args, quiet, maps)
+        written = [run_report(args[0], target or os.path.join(args[0], "report.html"), maps)]
     if not quiet:
         print("report:")
     for path in written:

@@ -278,28 +278,42 @@ class MapColumns:
         values = {key: array("i") for key in (*self.INTEGERS, "kind", "start")}
         names = {}
         limit = lattice_cells[0] * lattice_cells[1] if lattice_cells else None
-        for r in csv_rows(path):
-            for key in where:
-                where[key].append(int(r[key]))
-            if lattice_cells:
-                if not (0 <= where["col"][-1] < lattice_cells[0] and 0 <= where["row"][-1] < lattice_cells[1]):
-                    raise InputError(f"{path}: cell ({where['col'][-1]}, {where['row'][-1]}) is outside the "
-                                     f"{lattice_cells[0]} x {lattice_cells[1]} lattice of summary.json")
-                if len(where["col"]) > limit:
-                    raise InputError(f"{path}: more rows than the {lattice_cells[0]} x {lattice_cells[1]} "
-                                     f"lattice of summary.json has cells")
-            for key in xy:
-                xy[key].append(float(r[key]))
-                if not math.isfinite(xy[key][-1]) or abs(xy[key][-1]) > 1e5:
-                    raise InputError(f"{path}: {key} {r[key]} is no coordinate of a cell")
-            for key, default in self.INTEGERS.items():
-                text = r.get(key)
-                values[key].append(int(text) if text not in (None, "") else default)
-            kind = r.get("kind") or ("free" if r.get("free") == "1" else "wall")
-            values["kind"].append(self.KINDS.index(kind) if kind in self.KINDS else 1)
-            values["start"].append(1 if r.get("start") == "1" else 0)
-            if values["patch"][-1] >= 0:
-                names[values["patch"][-1]] = r.get("patch_name") or f"patch {values['patch'][-1]}"
+        # csv.reader with the header's positions rather than a dict per row: the same checks at a third of
+        # the time (a report draws four maps of a floor; issue 34's figure budget).
+        with open(path, newline="") as f:
+            reader = csv.reader(f)
+            header = next(reader, None) or []
+            at = {key: i for i, key in enumerate(header)}
+            i_col, i_row, i_x, i_y = at["col"], at["row"], at["x"], at["y"]
+            integers = [(values[key], at.get(key), default) for key, default in self.INTEGERS.items()]
+            i_kind, i_free, i_start, i_patch_name = at.get("kind"), at.get("free"), at.get("start"), at.get("patch_name")
+            cols, rows, xs, ys = where["col"], where["row"], xy["x"], xy["y"]
+            kinds, starts, patches = values["kind"], values["start"], values["patch"]
+            for r in reader:
+                c, w = int(r[i_col]), int(r[i_row])
+                cols.append(c)
+                rows.append(w)
+                if limit is not None:
+                    if not (0 <= c < lattice_cells[0] and 0 <= w < lattice_cells[1]):
+                        raise InputError(f"{path}: cell ({c}, {w}) is outside the "
+                                         f"{lattice_cells[0]} x {lattice_cells[1]} lattice of summary.json")
+                    if len(cols) > limit:
+                        raise InputError(f"{path}: more rows than the {lattice_cells[0]} x {lattice_cells[1]} "
+                                         f"lattice of summary.json has cells")
+                for column, i, key in ((xs, i_x, "x"), (ys, i_y, "y")):
+                    value = float(r[i])
+                    if not math.isfinite(value) or abs(value) > 1e5:
+                        raise InputError(f"{path}: {key} {r[i]} is no coordinate of a cell")
+                    column.append(value)
+                for column, i, default in integers:
+                    text = r[i] if i is not None else ""
+                    column.append(int(text) if text != "" else default)
+                kind = (r[i_kind] if i_kind is not None else "") or (
+                    "free" if i_free is not None and r[i_free] == "1" else "wall")
+                kinds.append(self.KINDS.index(kind) if kind in self.KINDS else 1)
+                starts.append(1 if i_start is not None and r[i_start] == "1" else 0)
+                if patches[-1] >= 0:
+                    names[patches[-1]] = (r[i_patch_name] if i_patch_name is not None else "") or f"patch {patches[-1]}"
         if not where["col"]:
             raise InputError(f"{path}: an empty map file")
         col = np.frombuffer(where["col"], dtype=np.int32)
@@ -332,13 +346,27 @@ class MapColumns:
         return layer.reshape(self.rows, self.cols, *layer.shape[1:])[::-1]
 
 
+class Maps:
+    """The map files of an output, each read once (MapColumns): the figures and the report of one cfq run share
+    them, four variants' maps of a floor being most of their reading time (issue 34's figure budget)."""
+
+    def __init__(self):
+        self._read = {}
+
+    def columns(self, path, lattice_cells=None):
+        key = (os.path.abspath(path), tuple(lattice_cells) if lattice_cells else None)
+        if key not in self._read:
+            self._read[key] = MapColumns(path, lattice_cells)
+        return self._read[key]
+
+
 class Floor:
     """A variant's lattice as its map file (maps/VARIANT.csv) has it: the picture's description and cell layers
     and the start cells, as numpy arrays."""
 
-    def __init__(self, path, robot_radius, lattice_cells=None):
+    def __init__(self, path, robot_radius, lattice_cells=None, maps=None):
         import numpy as np
-        m = MapColumns(path, lattice_cells)
+        m = (maps or Maps()).columns(path, lattice_cells)
         kind = m.kind
         self.bounds = (m.extent[0], m.extent[2], m.extent[1], m.extent[3])
         wall = np.where(kind == 0, 0, np.where(kind == 3, 2, 1)).astype(np.uint8)
@@ -351,11 +379,11 @@ class Floor:
         self.start = start  # the cells an episode may start in
 
 
-def read_floor(out, variant, robot_radius, lattice_cells=None):
+def read_floor(out, variant, robot_radius, lattice_cells=None, maps=None):
     path = os.path.join(out, "maps", file_name(variant) + ".csv")
     if not os.path.isfile(path):
         return None
-    return Floor(path, robot_radius, lattice_cells)
+    return Floor(path, robot_radius, lattice_cells, maps)
 
 
 def read_episodes(out, variant, bound=None):
