@@ -178,6 +178,13 @@ SCRIPT = r"""
     const asked = /seek=([0-9.]+)/.exec(location.hash);
     const fraction = location.hash === "#selftest" ? 1 : asked ? Number(asked[1]) : null;
     if (fraction !== null) players.forEach(function (p) { p.seek(fraction); });
+    // #show=ID shows that section alone (the screenshots of docs/results.md, tools/dev/results_figures.sh).
+    const shown_section = /show=([a-z]+)/.exec(location.hash);
+    if (shown_section && document.getElementById(shown_section[1])) {
+      document.querySelectorAll("section").forEach(function (s) {
+        if (s.id !== shown_section[1]) s.style.display = "none";
+      });
+    }
     // The narrowest figure of the variants' section as shown, for the browser test (legible, not a thumbnail).
     const widths = figures.map(function (i) { return i.clientWidth; });
     body.dataset.narrowestFigure = String(widths.length ? Math.min.apply(null, widths) : 0);
