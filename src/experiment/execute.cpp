@@ -14,7 +14,6 @@
 #include "cfq/learning/best_q.hpp"
 #include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
-#include "cfq/world/box2d_world.hpp"
 
 namespace cfq::experiment {
 
@@ -162,7 +161,8 @@ std::vector<JobOutcome> execute_jobs(const Plan& plan, const RunnerOptions& opti
   std::size_t failed_job = plan.jobs.size();
   const auto stopped = [&] { return halted.load() || (options.stop != nullptr && options.stop->load()); };
 
-  world::Box2DWorld::prepare_for_threads();  // Box2D's lazily built contact table, before any worker starts
+  // Box2D's lazily built contact table needs no step here: every Box2DWorld builds it under std::call_once
+  // before its first b2World, whichever thread constructs it.
   // No more threads than jobs: results do not depend on the count, and idle threads cost their stacks.
   const int threads = std::max(1, std::min(plan.result.threads, static_cast<int>(plan.jobs.size())));
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)

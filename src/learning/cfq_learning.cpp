@@ -8,7 +8,8 @@
 
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/make_agent.hpp"
-#include "dispatch.hpp"
+
+#include "cfq/world/dispatch.hpp"
 
 namespace cfq::learning {
 
@@ -298,13 +299,13 @@ void CfqLearning::load_tables(const std::filesystem::path& dir) {
 
 EpisodeStats CfqLearning::learn_episode(world::Environment& environment, core::Random& random,
                                         long long episode) {
-  return dispatch(environment, [&](auto& env) {
+  return world::dispatch(environment, [&](auto& env) {
     return run(env, random, alpha_.at(episode), epsilon_.at(episode), true, episode);
   });
 }
 
 EpisodeStats CfqLearning::greedy_episode(world::Environment& environment, core::Random& random) {
-  return dispatch(environment, [&](auto& env) { return run(env, random, 0.0, 0.0, false, 0); });
+  return world::dispatch(environment, [&](auto& env) { return run(env, random, 0.0, 0.0, false, 0); });
 }
 
 namespace {

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "dispatch.hpp"
+#include "cfq/world/dispatch.hpp"
 
 namespace cfq::learning {
 
@@ -48,13 +48,13 @@ EpisodeStats CoarseQLearning::run(Env& environment, core::Random& random, double
 
 EpisodeStats CoarseQLearning::learn_episode(world::Environment& environment, core::Random& random,
                                             long long episode) {
-  return dispatch(environment, [&](auto& env) {
+  return world::dispatch(environment, [&](auto& env) {
     return run(env, random, alpha_.at(episode), epsilon_.at(episode), true);
   });
 }
 
 EpisodeStats CoarseQLearning::greedy_episode(world::Environment& environment, core::Random& random) {
-  return dispatch(environment, [&](auto& env) { return run(env, random, 0.0, 0.0, false); });
+  return world::dispatch(environment, [&](auto& env) { return run(env, random, 0.0, 0.0, false); });
 }
 
 Learner coarse_q_learner() {

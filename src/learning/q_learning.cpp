@@ -2,9 +2,7 @@
 
 #include <stdexcept>
 
-#include "cfq/world/box2d_world.hpp"
-#include "cfq/world/grid_world.hpp"
-#include "dispatch.hpp"
+#include "cfq/world/dispatch.hpp"
 
 namespace cfq::learning {
 
@@ -29,13 +27,13 @@ EpisodeStats QLearning::run(Env& environment, core::Random& random, double alpha
 
 EpisodeStats QLearning::learn_episode(world::Environment& environment, core::Random& random,
                                       long long episode) {
-  return dispatch(environment, [&](auto& env) {
+  return world::dispatch(environment, [&](auto& env) {
     return run(env, random, alpha_.at(episode), epsilon_.at(episode), true);
   });
 }
 
 EpisodeStats QLearning::greedy_episode(world::Environment& environment, core::Random& random) {
-  return dispatch(environment, [&](auto& env) { return run(env, random, 0.0, 0.0, false); });
+  return world::dispatch(environment, [&](auto& env) { return run(env, random, 0.0, 0.0, false); });
 }
 
 Learner q_learning_learner() {
