@@ -60,6 +60,7 @@ add_library(cfq
   experiment/sweep_table.cpp
   learning/best_q.cpp
   learning/cfq_learning.cpp
+  learning/cfq_settings.cpp
   learning/macro_model.cpp
   learning/escape_routes.cpp
   learning/coarse_q_learning.cpp

@@ -37,6 +37,7 @@ add_executable(cfq_tests
   learning/compulsory_flow_test.cpp
   learning/door_test.cpp
   learning/macro_learners_test.cpp
+  learning/cfq_settings_test.cpp
   learning/macro_model_test.cpp
   learning/escape_routes_test.cpp
   learning/flow_model_test.cpp
@@ -141,6 +142,9 @@ add_test(NAME report.unfinished_run
          COMMAND bash ${EXPECT} 0 "^report page: Curves so far, figure curves-so-far.png$" bash -c
                  "set -e; \"$0\" run \"$2\" --runs 2 --episodes 40 --set physics.backend=grid --no-plots --quiet --force --out \"$1\" > /dev/null 2>&1; mv \"$1/curves.csv\" \"$1/curves.live.csv\"; rm \"$1/summary.json\"; \"$0\" report \"$1\" > /dev/null; echo \"report page: $(grep -o 'Curves so far' \"$1/report.html\" | head -1), figure $(ls \"$1/figures\")\""
                  ${CFQ} ${CMAKE_CURRENT_BINARY_DIR}/unfinished-run ${SCENARIOS}/house.yaml)
+# A key set but unused under the resolved settings is said (issue 33): replay where the model plans.
+cfq_cli_test(check.unused_setting 0 "unused: learning.cfq.replay = unused \\(given 4\\): learning.cfq.planning resolves to model"
+             check ${SCENARIOS}/house.yaml --variant cfq-16 --set learning.cfq.replay=4)
 # --variant on a finished output: the other variants' runs stay in summary.json (issue 34).
 add_test(NAME cli.run.variant_keeps_others
          COMMAND bash ${EXPECT} 0 "^5 variants: q-100x100 coarse-q-16 cfq-16 cfq-online-16 planner-ground$" bash -c

@@ -135,6 +135,29 @@ nlohmann::json learner_traits_json(const learning::LearnerTraits& t) {
           {"plans", t.plans}};
 }
 
+// Each setting the learner resolved (learning/cfq_settings): what the file gave, what was used, and why.
+nlohmann::json resolved_json(const std::vector<learning::ResolvedSetting>& settings) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const learning::ResolvedSetting& r : settings)
+    list.push_back({{"key", r.key}, {"given", r.given}, {"value", r.value}, {"reason", r.reason}});
+  return list;
+}
+
+// config.yaml's closing comment: each variant's settings as resolved, beside what the file says above.
+std::string resolved_comment(const ExperimentResult& result) {
+  std::string text;
+  for (const VariantResult& v : result.variants) {
+    for (const learning::ResolvedSetting& r : v.resolved) {
+      text += "#   " + v.scenario.variant + ": " + r.key + " = " + r.value;
+      if (r.given != r.value) text += " (given " + r.given + ")";
+      text += ": " + r.reason + "\n";
+    }
+  }
+  return text.empty()
+             ? text
+             : "\n# Resolved by the learners (auto and unused settings; summary.json's resolved):\n" + text;
+}
+
 nlohmann::json backend_traits_json(const world::BackendTraits& t) {
   return {{"continuous_time", t.continuous_time}, {"robot_extent", t.robot_extent},
           {"has_velocity", t.has_velocity},       {"wall_bodies", t.wall_bodies},
@@ -274,6 +297,7 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
         {"robot_radius", v.scenario.robot.radius},
         {"tables_on_macro_states", v.learner_traits.tables_on_macro_states},
         {"learner_traits", learner_traits_json(v.learner_traits)},
+        {"resolved", resolved_json(v.resolved)},
         {"backend_traits", backend_traits_json(v.backend_traits)},
         {"stuck_time", v.stuck_time},
         {"time_unit", v.backend_traits.continuous_time ? "s" : "steps"},
@@ -317,7 +341,7 @@ void write_outputs(const ExperimentResult& result, const std::filesystem::path& 
   core::write_file_atomically(
       out / "config.yaml",
       "# The effective scenario of this output, every default filled (cfq run can run it).\n" +
-          scenario::to_yaml(scenarios));
+          scenario::to_yaml(scenarios) + resolved_comment(result));
   // The folder is complete: another run may use it (it is refused without --resume or --force).
   if (result.folder_lock) result.folder_lock->release();
 }

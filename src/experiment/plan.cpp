@@ -100,6 +100,11 @@ void plan_runs(Plan& plan, int v, const RunnerOptions& options, PlanRole role, W
   vr.learner_traits = s.learner->traits;
   vr.backend_traits = s.layout->backend().traits;
   vr.stuck_time = s.layout->stuck_time();
+  if (s.learner->settings != nullptr) vr.resolved = s.learner->settings({s.layout, s.macro_states, s.flow});
+  for (const learning::ResolvedSetting& r : vr.resolved) {
+    if (r.unused)
+      warn("variant " + variant.variant + ": " + r.key + " is set to " + r.given + " but " + r.reason);
+  }
   vr.states = s.layout->num_states();
   vr.free_states = s.layout->free_space().free_count();
   vr.macro_states = s.macro_states->count();

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "cfq/learning/cfq_settings.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/make_agent.hpp"
 
@@ -15,12 +16,9 @@ namespace cfq::learning {
 
 std::vector<int> release_moves(const discretisation::Lattice& lattice,
                                const scenario::LearningConfig& learning) {
-  // auto: R_TF's depth beside a straight wall and one cell more, so that a release at a gate takes the robot
-  // out of the band or through the gate.
-  const double distance =
-      learning.cfq.release_distance
-          ? *learning.cfq.release_distance
-          : (straight_wall_depth(lattice.kind(), learning.flow) + 1) * lattice.step_length();
+  // auto (learning/cfq_settings): R_TF's depth beside a straight wall and one cell more, so that a release at
+  // a gate takes the robot out of the band or through the gate.
+  const double distance = release_distance(lattice, learning);
   std::vector<int> moves;
   const int middle = lattice.index(lattice.cols() / 2, lattice.rows() / 2);
   for (int a = 0; a < lattice.num_actions(); ++a) {
@@ -361,10 +359,7 @@ CfqParameters parameters_of(const AgentContext& context) {
   parameters.model = macro_planning(layout) == scenario::MacroPlanning::model;
   // R12 auto: the model's values return to its means after each episode, so a loop that Table 1's updates
   // broke during one episode is there again in the next; with the model the agent avoids repeating a choice.
-  parameters.repeat_entry = learning.cfq.repeat_entry != scenario::RepeatEntry::automatic
-                                ? learning.cfq.repeat_entry
-                            : parameters.model ? scenario::RepeatEntry::avoid
-                                               : scenario::RepeatEntry::allow;
+  parameters.repeat_entry = repeat_entry(layout);
   parameters.release_moves = release_moves(layout);
   if (layout.actions().differential()) steer_macro_actions(layout, parameters);
   return parameters;
@@ -383,7 +378,8 @@ Learner cfq_learner() {
             const auto& scenario = context.layout->scenario();
             return std::make_unique<CfqLearning>(context.macro_states, context.flow, parameters_of(context),
                                                  learning_alpha(scenario), learning_epsilon(scenario));
-          }};
+          },
+          cfq_settings};
 }
 
 Learner cfq_online_learner() {
@@ -396,7 +392,8 @@ Learner cfq_online_learner() {
             return std::make_unique<CfqLearning>(context.macro_states, make_online_flow(*context.layout),
                                                  parameters_of(context), learning_alpha(scenario),
                                                  learning_epsilon(scenario));
-          }};
+          },
+          cfq_settings};
 }
 
 }  // namespace cfq::learning

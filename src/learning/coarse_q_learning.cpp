@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "cfq/learning/cfq_settings.hpp"
 #include "cfq/world/dispatch.hpp"
 
 namespace cfq::learning {
@@ -65,7 +66,8 @@ Learner coarse_q_learner() {
             return std::make_unique<CoarseQLearning>(context.macro_states, context.layout->num_actions(),
                                                      learning_alpha(context.layout->scenario()),
                                                      learning_epsilon(context.layout->scenario()));
-          }};
+          },
+          macro_state_settings};
 }
 
 }  // namespace cfq::learning

@@ -1,16 +1,10 @@
 #include "cfq/learning/make_agent.hpp"
 
+#include "cfq/learning/cfq_settings.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/learners.hpp"
 
 namespace cfq::learning {
-
-scenario::MacroPlanning macro_planning(const world::Layout& layout) {
-  const scenario::MacroPlanning planning = layout.scenario().learning.cfq.planning;
-  if (planning != scenario::MacroPlanning::automatic) return planning;
-  return layout.backend().traits.continuous_pose ? scenario::MacroPlanning::model
-                                                 : scenario::MacroPlanning::replay;
-}
 
 scenario::MacroStatesConfig macro_states_config(const world::Layout& layout) {
   const scenario::Scenario& scenario = layout.scenario();

@@ -146,7 +146,8 @@ TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
                             "reference",
                             "timing",
                             "learner_traits",
-                            "backend_traits"}) {
+                            "backend_traits",
+                            "resolved"}) {
       INFO(key);
       CHECK(v.contains(key));
     }
@@ -182,6 +183,16 @@ TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
     CHECK(v["against"]["ratio"].get<double>() == Approx(v["final"]["mean_steps"].get<double>() /
                                                         v["reference"]["optimal_mean_steps"].get<double>()));
   }
+  // CFQ's settings as resolved on the grid world: R13's replay (learning/cfq_settings).
+  bool planning = false;
+  for (const auto& r : j["variants"][2]["resolved"]) {
+    if (r["key"] != "learning.cfq.planning") continue;
+    planning = true;
+    CHECK(r["given"] == "auto");
+    CHECK(r["value"] == "replay");
+  }
+  CHECK(planning);
+  CHECK(j["variants"][0]["resolved"].empty());  // Q-learning on S resolves nothing
   REQUIRE(j.contains("winner"));
   CHECK(j["winner"]["variant"] != "planner-ground");
   CHECK(j["variants"][0]["algorithm"] == "q");

@@ -11,6 +11,7 @@
 #include "cfq/discretisation/constraints.hpp"
 #include "cfq/discretisation/macro_states.hpp"
 #include "cfq/experiment/load.hpp"
+#include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
 #include "cfq/world/environment.hpp"
@@ -38,6 +39,13 @@ struct VariantCheck {
 
   [[nodiscard]] bool holds() const { return report.all_hold() && (!sample || sample->violations == 0); }
 };
+
+// The learner's settings as it resolves them (learning/cfq_settings): every auto and what is unused.
+std::vector<learning::ResolvedSetting> resolved_settings(const VariantCheck& check) {
+  const learning::Learner& learner = learning::learner(check.layout->scenario().learning.algorithm);
+  if (learner.settings == nullptr) return {};
+  return learner.settings({check.layout, check.macro_states, nullptr});
+}
 
 VariantCheck check_variant(const experiment::Space& space, long long sample) {
   VariantCheck check;
@@ -113,6 +121,11 @@ nlohmann::json to_json(const VariantCheck& check) {
     if (!line.empty()) advice.push_back(line);
   }
   out["advice"] = advice;
+  nlohmann::json resolved = nlohmann::json::array();
+  for (const learning::ResolvedSetting& r : resolved_settings(check))
+    resolved.push_back(
+        {{"key", r.key}, {"given", r.given}, {"value", r.value}, {"reason", r.reason}, {"unused", r.unused}});
+  out["resolved"] = resolved;
   if (check.sample) {
     out["sample"] = {{"decisions", check.sample->decisions},
                      {"episodes", check.sample->episodes},
@@ -173,6 +186,16 @@ std::string m_text(const VariantCheck& check) {
          (advice.empty() ? "" : "  advice: " + advice + "\n");
 }
 
+std::string resolved_text(const VariantCheck& check) {
+  std::string text;
+  for (const learning::ResolvedSetting& r : resolved_settings(check)) {
+    text += std::string("  ") + (r.unused ? "unused: " : "resolved: ") + r.key + " = " + r.value;
+    if (r.given != r.value) text += " (given " + r.given + ")";
+    text += ": " + r.reason + "\n";
+  }
+  return text;
+}
+
 void print_sample(const VariantCheck& check) {
   const world::TransitionSample& sample = *check.sample;
   std::cout << "  C2 sampled (" << check.layout->backend().name << ", " << sample.decisions
@@ -208,6 +231,7 @@ int run(const CheckOptions& options) {
         std::cout << (seen == &s_seen ? "S" : "M") << ": as variant " << it->second << "\n";
       }
     }
+    std::cout << resolved_text(check);
     if (check.sample) print_sample(check);
   }
   if (!options.json)

@@ -69,6 +69,7 @@ struct VariantResult {
   learning::LearnerTraits learner_traits;  // its learner's (learning/learner.hpp), as the plan found them
   world::BackendTraits backend_traits;     // its backend's (world/backend.hpp)
   double stuck_time = 0.0;                 // experiment.stuck_time resolved (world::Layout::stuck_time)
+  std::vector<learning::ResolvedSetting> resolved;  // its learner's settings, every auto resolved
   int states = 0;
   int free_states = 0;
   int macro_states = 0;

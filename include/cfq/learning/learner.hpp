@@ -47,11 +47,24 @@ struct TableShape {
 
 using LearnerFactory = std::function<std::unique_ptr<Agent>(const AgentContext&)>;
 
+// One setting as a learner uses it: the scenario's key, what the file gave ("auto" or a value), the value
+// used, and why (learning/cfq_settings resolves them). `unused`: given a value other than its default, but
+// not used under the resolved settings (said as a warning).
+struct ResolvedSetting {
+  std::string key;
+  std::string given;
+  std::string value;
+  std::string reason;
+  bool unused = false;
+};
+using SettingsReport = std::vector<ResolvedSetting> (*)(const AgentContext&);
+
 struct Learner {
   std::string_view name;     // learning.algorithm's value
   std::string_view summary;  // one line for --help and the docs
   LearnerTraits traits;
   LearnerFactory make;
+  SettingsReport settings = nullptr;  // its resolved settings (summary.json, config.yaml, cfq check), if any
 };
 
 }  // namespace cfq::learning

@@ -4,13 +4,10 @@
 
 #include <memory>
 
+#include "cfq/learning/cfq_settings.hpp"  // macro_planning, which the macro-state target depends on
 #include "cfq/learning/learner.hpp"
 
 namespace cfq::learning {
-
-// learning.cfq.planning resolved for the layout's backend: auto is model where the robot's pose is continuous
-// within a cell (BackendTraits::continuous_pose), replay where it is not (R14, docs/algorithms.md).
-[[nodiscard]] scenario::MacroPlanning macro_planning(const world::Layout& layout);
 
 // The scenario's macro_states, with an automatic target (`target: auto`) set for the run's length and the
 // resolved planning (scenario::automatic_macro_target); what make_macro_states builds and C1-C3's notes cite.

@@ -1,0 +1,33 @@
+// Every `auto` of the macro-state learners resolved in one place, each with the reason for its value
+// (issue 33): the functions the learners are built with, and the account of them that summary.json,
+// config.yaml and `cfq check` give (docs/algorithms.md, the readings' table).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cfq/learning/learner.hpp"
+
+namespace cfq::learning {
+
+// learning.cfq.planning resolved for the layout's backend: auto is model where the robot's pose is continuous
+// within a cell (BackendTraits::continuous_pose), replay where it is not (R14, docs/algorithms.md).
+[[nodiscard]] scenario::MacroPlanning macro_planning(const world::Layout& layout);
+
+// learning.cfq.repeat_entry resolved (R12): auto avoids a repeated entry choice with the model (its values
+// return to the model's means after each episode, so a loop Table 1's updates broke comes back) and allows it
+// with replay.
+[[nodiscard]] scenario::RepeatEntry repeat_entry(const world::Layout& layout);
+
+// learning.cfq.release_distance resolved (R8), in m: auto is R_TF's depth beside a straight wall plus one
+// cell.
+[[nodiscard]] double release_distance(const discretisation::Lattice& lattice,
+                                      const scenario::LearningConfig& learning);
+
+// The macro-state target (every learner with macro-states): macro_states.auto.target.
+[[nodiscard]] std::vector<ResolvedSetting> macro_state_settings(const AgentContext& context);
+// CFQ's (cfq and cfq-online): the macro-state target, planning, repeat_entry, macro_timeout,
+// release_distance, and replay where the model plans instead.
+[[nodiscard]] std::vector<ResolvedSetting> cfq_settings(const AgentContext& context);
+
+}  // namespace cfq::learning

@@ -1,0 +1,120 @@
+#include "cfq/learning/cfq_settings.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "cfq/learning/cfq_learning.hpp"
+#include "cfq/learning/flow_learning.hpp"
+#include "cfq/learning/make_agent.hpp"
+
+namespace cfq::learning {
+
+namespace {
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+std::string planning_name(scenario::MacroPlanning p) {
+  return std::string(scenario::macro_planning_names[static_cast<std::size_t>(p)]);
+}
+
+std::string repeat_entry_name(scenario::RepeatEntry r) {
+  return std::string(scenario::repeat_entry_names[static_cast<std::size_t>(r)]);
+}
+
+}  // namespace
+
+scenario::MacroPlanning macro_planning(const world::Layout& layout) {
+  const scenario::MacroPlanning planning = layout.scenario().learning.cfq.planning;
+  if (planning != scenario::MacroPlanning::automatic) return planning;
+  return layout.backend().traits.continuous_pose ? scenario::MacroPlanning::model
+                                                 : scenario::MacroPlanning::replay;
+}
+
+scenario::RepeatEntry repeat_entry(const world::Layout& layout) {
+  const scenario::RepeatEntry given = layout.scenario().learning.cfq.repeat_entry;
+  if (given != scenario::RepeatEntry::automatic) return given;
+  return macro_planning(layout) == scenario::MacroPlanning::model ? scenario::RepeatEntry::avoid
+                                                                  : scenario::RepeatEntry::allow;
+}
+
+double release_distance(const discretisation::Lattice& lattice, const scenario::LearningConfig& learning) {
+  if (learning.cfq.release_distance) return *learning.cfq.release_distance;
+  return (straight_wall_depth(lattice.kind(), learning.flow) + 1) * lattice.step_length();
+}
+
+std::vector<ResolvedSetting> macro_state_settings(const AgentContext& context) {
+  const world::Layout& layout = *context.layout;
+  const scenario::Scenario& s = layout.scenario();
+  // Only a partition derived from the map has a target to resolve.
+  if (s.macro_states.kind != scenario::MacroKind::automatic || !s.macro_states.auto_target_from_run)
+    return {};
+  const bool model = macro_planning(layout) == scenario::MacroPlanning::model;
+  const scenario::MacroStatesConfig config = macro_states_config(layout);
+  return {{"macro_states.auto.target", "auto", std::to_string(config.auto_target),
+           "one macro-state per " +
+               std::to_string(model ? scenario::episodes_per_modelled_macro_state
+                                    : scenario::episodes_per_macro_state) +
+               " episodes of the run's " + std::to_string(s.experiment.episodes) +
+               (model ? " (learning.cfq.planning: model)" : "") + ", between " +
+               std::to_string(scenario::min_automatic_macro_target) + " and " +
+               std::to_string(scenario::max_automatic_macro_target) + "; the floor gave " +
+               std::to_string(context.macro_states ? context.macro_states->count() : 0)}};
+}
+
+std::vector<ResolvedSetting> cfq_settings(const AgentContext& context) {
+  const world::Layout& layout = *context.layout;
+  const scenario::CfqConfig& cfq = layout.scenario().learning.cfq;
+  std::vector<ResolvedSetting> settings = macro_state_settings(context);
+  const scenario::MacroPlanning planning = macro_planning(layout);
+  const bool automatic = cfq.planning == scenario::MacroPlanning::automatic;
+  settings.push_back({"learning.cfq.planning", planning_name(cfq.planning), planning_name(planning),
+                      automatic ? (layout.backend().traits.continuous_pose
+                                       ? "auto: the backend's pose is continuous within a cell, so R14's "
+                                         "macro model learns from the means of every transition seen"
+                                       : "auto: the grid world's pose is a cell, so R13's backward replay")
+                                : "as given"});
+  const scenario::RepeatEntry entry = repeat_entry(layout);
+  settings.push_back({"learning.cfq.repeat_entry", repeat_entry_name(cfq.repeat_entry),
+                      repeat_entry_name(entry),
+                      cfq.repeat_entry != scenario::RepeatEntry::automatic ? "as given"
+                      : planning == scenario::MacroPlanning::model
+                          ? "auto: with the model a loop Table 1's updates broke returns each episode (R12)"
+                          : "auto: with replay Table 1's updates break a loop for good (R12)"});
+  if (context.macro_states) {
+    const std::vector<long long> timeouts =
+        cfq.macro_timeout ? std::vector<long long>(context.macro_states->count(), *cfq.macro_timeout)
+                          : automatic_macro_timeouts(layout.lattice(), *context.macro_states);
+    const auto [low, high] = std::minmax_element(timeouts.begin(), timeouts.end());
+    const std::string range = timeouts.empty() ? "-"
+                              : *low == *high  ? std::to_string(*low)
+                                               : std::to_string(*low) + "-" + std::to_string(*high);
+    settings.push_back({"learning.cfq.macro_timeout",
+                        cfq.macro_timeout ? std::to_string(*cfq.macro_timeout) : "auto", range + " S steps",
+                        cfq.macro_timeout
+                            ? "as given"
+                            : "auto: twice the width plus height of each macro-state's bounding box, "
+                              "in cells (R4)"});
+  }
+  const bool gate = cfq.release == scenario::ReleaseRule::gate;
+  settings.push_back({"learning.cfq.release_distance",
+                      cfq.release_distance ? number(*cfq.release_distance) : "auto",
+                      number(release_distance(layout.lattice(), layout.scenario().learning)) + " m",
+                      !gate                  ? "learning.cfq.release is not gate"
+                      : cfq.release_distance ? "as given"
+                                             : "auto: R_TF's depth beside a straight wall plus one cell (R8)",
+                      cfq.release_distance.has_value() && !gate});
+  const int default_replay = scenario::CfqConfig{}.replay;
+  const bool replaying = planning == scenario::MacroPlanning::replay;
+  settings.push_back({"learning.cfq.replay", std::to_string(cfq.replay),
+                      replaying ? std::to_string(cfq.replay) : "unused",
+                      replaying ? "R13: the latest episodes' macro transitions learnt again backwards"
+                                : "learning.cfq.planning resolves to model, which plans instead",
+                      !replaying && cfq.replay != default_replay});
+  return settings;
+}
+
+}  // namespace cfq::learning
