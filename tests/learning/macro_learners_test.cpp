@@ -347,3 +347,37 @@ TEST_CASE("CFQ-Learning: a TurtleBot3 burger learns to cross the house without t
   INFO("final 50 episodes: " << successes << " successes, " << contacts << " contacts");
   CHECK(successes >= 47);
 }
+
+TEST_CASE("CFQ-Learning: R12 leaves out a choice the same entry made before in the episode",
+          "[learning][cfq]") {
+  // The corridor's values make a loop: m0 prefers east into m1, m1 prefers west back (its second choice is
+  // east, to the goal; R11, which forbids turning back on a border, is off). Entering m1 at cell 2 moving east a
+  // second time, R12 (avoid) leaves west out and takes
+  // east: 0 -> 1 -> 2 (E, E), 2 -> 1 (W), 1 -> 2 (E), 2 -> 3 (E): the goal in 5 steps. Allowed to repeat, the
+  // greedy agent goes round until the step cap.
+  const auto layout = test::layout_from(corridor, {"experiment.max_steps=40"});
+  auto flow = std::make_shared<CompulsoryFlow>(layout->lattice(), 17.0, scenario::PiTfRule::safe);
+  flow->fill(100.0);  // no state in R_TF: the macro actions alone
+  const auto run_with = [&](scenario::RepeatEntry rule) {
+    CfqParameters parameters;
+    parameters.macro_timeout = {0, 0};
+    parameters.release_moves = release_moves(layout->lattice(), layout->scenario().learning);
+    parameters.replay = 0;
+    parameters.repeat_entry = rule;
+    parameters.entry_choice = scenario::EntryChoice::any;  // R11 off: turning back on a border is a choice
+    CfqLearning agent(make_macro_states(*layout), flow, parameters, alpha_half(), no_exploration());
+    agent.q().setZero();
+    agent.q()(0, 0) = 1.0;  // m0: east
+    agent.q()(1, 2) = 1.0;  // m1: west
+    agent.q()(1, 0) = 0.5;  // m1: then east
+    const auto env = world::make_environment(layout);
+    core::Random random(1);
+    return agent.greedy_episode(*env, random);
+  };
+  const EpisodeStats avoid = run_with(scenario::RepeatEntry::avoid);
+  CHECK(avoid.reached_goal);
+  CHECK(avoid.steps == 5);
+  const EpisodeStats allow = run_with(scenario::RepeatEntry::allow);
+  CHECK_FALSE(allow.reached_goal);
+  CHECK(allow.steps == 40);
+}
