@@ -174,7 +174,7 @@ void add_standing(const ExperimentResult& result, nlohmann::json& summary) {
   }
   const std::optional<std::size_t> best = winner(result);
   if (best)
-    summary["winner"] = {{"variant", result.variants[*best].scenario.variant}, {"rule", winner_rule()}};
+    summary["winner"] = {{"variant", result.variants[*best].scenario.variant}, {"rule", winner_rule(result)}};
 }
 
 }  // namespace
@@ -426,7 +426,7 @@ std::string summary_table(const ExperimentResult& result) {
     }
     out << '\n';
   }
-  if (best) out << "* the winner: " << winner_rule() << '\n';
+  if (best) out << "* the winner: " << winner_rule(result) << '\n';
   return out.str();
 }
 

@@ -1,5 +1,6 @@
 #include "cfq/experiment/standing.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "cfq/experiment/outputs.hpp"
@@ -66,9 +67,13 @@ std::optional<std::size_t> winner(const ExperimentResult& result) {
   return best;
 }
 
-std::string winner_rule() {
-  return "of the learners, the highest share of final episodes reached with no contact (to 0.1 %), then the "
-         "lowest mean time to the goal (steps on the grid world)";
+std::string winner_rule(const ExperimentResult& result) {
+  const bool timed = std::any_of(result.variants.begin(), result.variants.end(),
+                                 [](const VariantResult& v) { return v.backend_traits.continuous_time; });
+  return std::string(
+             "of the learners, the highest share of final episodes reached with no contact (to 0.1 %), "
+             "then the lowest mean ") +
+         (timed ? "time to the goal" : "steps to the goal");
 }
 
 }  // namespace cfq::experiment

@@ -552,12 +552,12 @@ def write_live_report(out, target, live):
     rows = "".join(
         f"<tr><td>{esc(v['name'])}</td><td>{v['runs']}</td><td>{v['curve'][-1]['block_end_episode']:,} "
         f"({v['curve'][-1]['runs']} run{'s' if v['curve'][-1]['runs'] != 1 else ''})</td>"
-        f"<td>{mean_text(v['curve'][-1], 'mean_steps', 1)}</td><td>{mean_text(v['curve'][-1], 'mean_time_s', 2)}</td>"
+        f"<td>{mean_text(v['curve'][-1], 'mean_steps', 1)}</td>"
         f"<td>{reached_text(v['curve'][-1].get('success'))}</td></tr>" for v in live["variants"] if v["curve"])
     section = ("<section id=\"curves\"><h2>Curves so far</h2><p>The run is under way, or was stopped "
                "(<code>--resume</code> continues it): its blocks done so far, from curves.live.csv. The summary, "
                "replays and figures come when it ends.</p><div class=\"wide\"><table><tr><th>variant</th>"
-               "<th>runs begun</th><th>latest block to episode</th><th>steps</th><th>time to goal</th>"
+               "<th>runs begun</th><th>latest block to episode</th><th>steps</th>"
                f"<th>success</th></tr>{rows}</table></div>{figure}</section>")
     write_atomically(target, page(f"cfq: {results.scenario_name(out)} (under way)",
                                   f"The curves so far. From {esc(os.path.abspath(out))}.", [section]))

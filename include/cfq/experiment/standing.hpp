@@ -25,7 +25,8 @@ struct Against {
 // variants.
 [[nodiscard]] std::optional<std::size_t> winner(const ExperimentResult& result);
 
-// The rule above in one sentence, for summary.json and the report.
-[[nodiscard]] std::string winner_rule();
+// The rule above in one sentence for the result's backends (time where it is continuous, else steps), for
+// summary.json, cfq run's table and the report.
+[[nodiscard]] std::string winner_rule(const ExperimentResult& result);
 
 }  // namespace cfq::experiment
