@@ -212,7 +212,7 @@ std::shared_ptr<const discretisation::MacroStates> checked_macro_states(const Sc
              std::to_string(s.macro_states.auto_target));
   }
   try {
-    return learning::make_macro_states(layout);
+    return build_macro_states(layout);
   } catch (const discretisation::PartitionError& e) {
     const bool keyed = macro_node != nullptr && !macro_node->entries.empty();
     fail(keyed ? macro_node->entries.front().value : document,

@@ -3,7 +3,7 @@
 #include <unordered_set>
 
 #include "cfq/core/random.hpp"
-#include "cfq/learning/make_agent.hpp"
+#include "cfq/learning/cfq_settings.hpp"
 #include "cfq/scenario/emit.hpp"
 
 namespace cfq::experiment {
@@ -18,10 +18,15 @@ std::uint64_t key_of(const scenario::Scenario& scenario) {
 
 }  // namespace
 
+std::shared_ptr<const discretisation::MacroStates> build_macro_states(const world::Layout& layout) {
+  return std::make_shared<const discretisation::MacroStates>(discretisation::MacroStates::build(
+      layout.lattice(), layout.free_space(), learning::macro_states_config(layout), layout.goal_cells()));
+}
+
 Space build_space(const scenario::Scenario& scenario, const world::BackendRegistry& backends) {
   Space space;
   space.layout = std::make_shared<const world::Layout>(scenario, backends);
-  space.macro_states = learning::make_macro_states(*space.layout);
+  space.macro_states = build_macro_states(*space.layout);
   return space;
 }
 

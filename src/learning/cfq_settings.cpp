@@ -34,6 +34,16 @@ scenario::MacroPlanning macro_planning(const world::Layout& layout) {
                                                  : scenario::MacroPlanning::replay;
 }
 
+scenario::MacroStatesConfig macro_states_config(const world::Layout& layout) {
+  const scenario::Scenario& scenario = layout.scenario();
+  scenario::MacroStatesConfig config = scenario.macro_states;
+  if (config.auto_target_from_run) {
+    config.auto_target = scenario::automatic_macro_target(
+        scenario.experiment.episodes, macro_planning(layout) == scenario::MacroPlanning::model);
+  }
+  return config;
+}
+
 scenario::RepeatEntry repeat_entry(const world::Layout& layout) {
   const scenario::RepeatEntry given = layout.scenario().learning.cfq.repeat_entry;
   if (given != scenario::RepeatEntry::automatic) return given;

@@ -6,21 +6,6 @@
 
 namespace cfq::learning {
 
-scenario::MacroStatesConfig macro_states_config(const world::Layout& layout) {
-  const scenario::Scenario& scenario = layout.scenario();
-  scenario::MacroStatesConfig config = scenario.macro_states;
-  if (config.auto_target_from_run) {
-    config.auto_target = scenario::automatic_macro_target(
-        scenario.experiment.episodes, macro_planning(layout) == scenario::MacroPlanning::model);
-  }
-  return config;
-}
-
-std::shared_ptr<const discretisation::MacroStates> make_macro_states(const world::Layout& layout) {
-  return std::make_shared<const discretisation::MacroStates>(discretisation::MacroStates::build(
-      layout.lattice(), layout.free_space(), macro_states_config(layout), layout.goal_cells()));
-}
-
 CompulsoryFlow make_online_flow(const world::Layout& layout) {
   const auto& learning = layout.scenario().learning;
   CompulsoryFlow flow = learning.flow.source == scenario::FlowSource::file

@@ -7,6 +7,7 @@
 #include "cfq/discretisation/auto_partition.hpp"
 #include "cfq/discretisation/constraints.hpp"
 #include "cfq/discretisation/macro_states.hpp"
+#include "cfq/experiment/spaces.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "support/layouts.hpp"
 
@@ -36,7 +37,7 @@ TEST_CASE("auto macro-states hold C1-C3 on every shipped map, square8 and hex6",
         const auto layout =
             shipped(file, {"macro_states.uniform=null", std::string("macro_states.auto.target=") + target,
                            std::string("discretisation.lattice=") + lattice});
-        const auto macro = learning::make_macro_states(*layout);
+        const auto macro = experiment::build_macro_states(*layout);
         const ConstraintReport report = check_constraints(layout->lattice(), layout->free_space(), *macro);
         CHECK(report.m.c1.holds);
         CHECK(report.m.c2.holds);
@@ -77,7 +78,7 @@ physics: {backend: grid}
 discretisation: {cells: [60, 20]}
 macro_states: {auto: {target: 1}}
 )");
-  const auto macro = learning::make_macro_states(*layout);
+  const auto macro = experiment::build_macro_states(*layout);
   REQUIRE(macro->count() == 2);
   const auto& lattice = layout->lattice();
   std::set<int> left;

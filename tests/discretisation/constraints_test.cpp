@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "cfq/experiment/spaces.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/world/layout.hpp"
 
@@ -163,8 +164,8 @@ TEST_CASE("every shipped scenario loads and satisfies all constraints on S and M
       INFO(file.string() << " variant " << s.variant);
       // The task's space, as the runner has it: pockets the goal cannot be reached from are closed.
       const cfq::world::Layout layout(std::move(s));
-      const ConstraintReport report =
-          check_constraints(layout.lattice(), layout.free_space(), *cfq::learning::make_macro_states(layout));
+      const ConstraintReport report = check_constraints(layout.lattice(), layout.free_space(),
+                                                        *cfq::experiment::build_macro_states(layout));
       INFO(to_text(report));
       CHECK(report.all_hold());
     }
@@ -190,7 +191,7 @@ TEST_CASE(
                                                            std::string("macro_states.auto.target=") + target})
                 .front());
         const ConstraintReport report = check_constraints(layout.lattice(), layout.free_space(),
-                                                          *cfq::learning::make_macro_states(layout));
+                                                          *cfq::experiment::build_macro_states(layout));
         INFO(entry.path().filename().string() << " " << method << " " << target << "\n" << to_text(report));
         // With few macro-states the rooms method's rectangles staircase along the slanted walls of the
         // rotated lab and of the scanned offices.
@@ -213,7 +214,7 @@ TEST_CASE("a derived partition covers every free cell: the distance method on th
       cfq::experiment::load_scenarios(cfq::test::source_dir() / "scenarios/maps/hall.yaml",
                                       {"macro_states.auto.method=distance", "macro_states.auto.target=125"})
           .front());
-  const auto macro_states = cfq::learning::make_macro_states(layout);
+  const auto macro_states = cfq::experiment::build_macro_states(layout);
   long long uncovered = 0;
   for (int c = 0; c < layout.lattice().num_cells(); ++c) {
     uncovered += layout.free_space().is_free(c) && macro_states->of(c) < 0;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cfq/experiment/spaces.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/world/grid_world.hpp"
 #include "support/layouts.hpp"
@@ -54,7 +55,7 @@ TEST_CASE("a trace ends each episode with where it ended, and says which reached
   for (int i = 0; i < 2; ++i) (void)recording.step(0);
   test::TempDir dir;
   const auto file = dir.path() / "trace.csv";
-  recording.write_csv(file, *learning::make_macro_states(*layout));
+  recording.write_csv(file, *experiment::build_macro_states(*layout));
   const auto rows = csv_rows(file);
   REQUIRE(rows.size() == 1 + 2 + 4);  // the header, a decision and its end, three decisions and their end
   const auto column = [&rows](const std::string& name) {

@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "cfq/experiment/spaces.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "support/layouts.hpp"
 #include "support/temp_dir.hpp"
@@ -12,7 +13,7 @@ using namespace cfq;
 
 TEST_CASE("scenario map: no two neighbouring macro-states share a colour", "[experiment][map]") {
   const auto layout = test::house_layout({"macro_states.uniform=[6, 6]"});
-  const auto macro_states = learning::make_macro_states(*layout);
+  const auto macro_states = experiment::build_macro_states(*layout);
   const std::vector<int> colours = experiment::macro_colours(layout->lattice(), *macro_states);
   const auto& lattice = layout->lattice();
   int borders = 0;
@@ -32,7 +33,7 @@ TEST_CASE("scenario map: no two neighbouring macro-states share a colour", "[exp
 TEST_CASE("scenario map: cells.csv names each cell's kind and patch", "[experiment][map]") {
   const auto layout = test::house_layout(
       {"world.ground.patches=[{name: wet, rect: [6, 6, 8, 8], friction: 0.2}]", "physics.backend=grid"});
-  const auto macro_states = learning::make_macro_states(*layout);
+  const auto macro_states = experiment::build_macro_states(*layout);
   test::TempDir dir;
   experiment::write_scenario_cells(*layout, *macro_states, dir.path() / "cells.csv");
   std::ifstream in(dir.path() / "cells.csv");

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "cfq/experiment/spaces.hpp"
 #include "cfq/learning/cfq_learning.hpp"
 #include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
@@ -20,7 +21,7 @@ const learning::ResolvedSetting& setting(const std::vector<learning::ResolvedSet
 
 std::vector<learning::ResolvedSetting> settings_of(const std::vector<std::string>& overrides) {
   const auto layout = test::house_layout(overrides);
-  return learning::cfq_settings({layout, learning::make_macro_states(*layout), nullptr});
+  return learning::cfq_settings({layout, experiment::build_macro_states(*layout), nullptr});
 }
 
 }  // namespace

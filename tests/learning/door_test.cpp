@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cfq/experiment/spaces.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "support/layouts.hpp"
@@ -68,7 +69,7 @@ struct Outcome {
 // episode that does not reach the goal ends at the cap of 1,000 decisions; the way is some 30).
 Outcome greedy_from_every_start(const std::vector<std::string>& overrides, std::size_t stride = 1) {
   const auto layout = test::layout_from(two_rooms, overrides);
-  const auto macro_states = learning::make_macro_states(*layout);
+  const auto macro_states = experiment::build_macro_states(*layout);
   core::Random flow_random(1);
   const auto flow =
       std::make_shared<const learning::CompulsoryFlow>(learning::make_flow(layout, flow_random));

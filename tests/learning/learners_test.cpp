@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cfq/experiment/load.hpp"
+#include "cfq/experiment/spaces.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
@@ -48,7 +49,7 @@ TEST_CASE("every built-in learner's factory builds an agent that runs an episode
                                          "experiment.max_steps=300"})
                  .front();
     const auto layout = std::make_shared<const world::Layout>(s);
-    learning::AgentContext context{layout, learning::make_macro_states(*layout), nullptr};
+    learning::AgentContext context{layout, experiment::build_macro_states(*layout), nullptr};
     if (l.traits.needs_precomputed_flow) {
       context.flow = std::make_shared<const learning::CompulsoryFlow>(
           learning::exact_flow(*layout, s.learning.flow, s.learning.cfq.pi_tf));

@@ -1,6 +1,7 @@
 // Coarse Q-learning and CFQ-Learning: hand-computed updates on a corridor, and behaviour on the house.
 #include <catch2/catch.hpp>
 
+#include "cfq/experiment/spaces.hpp"
 #include "cfq/learning/cfq_learning.hpp"
 #include "cfq/learning/coarse_q_learning.hpp"
 #include "cfq/learning/flow_learning.hpp"
@@ -60,8 +61,8 @@ CorridorCfq corridor_cfq(int replay, std::vector<long long> timeouts,
   parameters.release_moves = release_moves(c.layout->lattice(), c.layout->scenario().learning);
   parameters.replay = replay;
   parameters.model = model;
-  c.agent = std::make_unique<CfqLearning>(make_macro_states(*c.layout), flow, parameters, alpha_half(),
-                                          no_exploration());
+  c.agent = std::make_unique<CfqLearning>(experiment::build_macro_states(*c.layout), flow, parameters,
+                                          alpha_half(), no_exploration());
   return c;
 }
 
@@ -86,7 +87,7 @@ Schedule no_exploration() {
 
 TEST_CASE("Coarse Q-learning: exact arithmetic of the macro update", "[learning][coarse_q]") {
   const auto layout = test::layout_from(corridor);
-  CoarseQLearning agent(make_macro_states(*layout), 4, alpha_half(), no_exploration());
+  CoarseQLearning agent(experiment::build_macro_states(*layout), 4, alpha_half(), no_exploration());
   expect_corridor_updates(agent, agent.q(), *layout);
 }
 
@@ -160,7 +161,7 @@ TEST_CASE("learning.cfq.planning: auto is the model where the pose is continuous
     const auto layout = test::layout_from(corridor, overrides);
     core::Random random(1);
     const auto flow = std::make_shared<const CompulsoryFlow>(make_flow(layout, random));
-    const auto agent = make_agent({layout, make_macro_states(*layout), flow});
+    const auto agent = make_agent({layout, experiment::build_macro_states(*layout), flow});
     return dynamic_cast<const CfqLearning&>(*agent).parameters();
   };
   CHECK_FALSE(resolved({}).model);
@@ -193,7 +194,7 @@ TEST_CASE("CFQ-Learning: a macro action that outlasts its timeout is updated in 
 TEST_CASE("after learning on the house, CFQ collides far less than Coarse Q, and its flow acts only in R_TF",
           "[learning][cfq][slow]") {
   const auto layout = test::house_layout({"physics.backend=grid"});
-  const auto macro = make_macro_states(*layout);
+  const auto macro = experiment::build_macro_states(*layout);
   core::Random flow_random(3);
   const auto flow = std::make_shared<const CompulsoryFlow>(make_flow(layout, flow_random));
   const auto collisions_after_learning = [&](Agent& agent) {
@@ -233,7 +234,7 @@ TEST_CASE("after learning on the house, CFQ collides far less than Coarse Q, and
 
 TEST_CASE("on-line CFQ starts with no flow and learns R_TF from its own collisions", "[learning][cfq]") {
   const auto layout = test::house_layout({"physics.backend=grid", "learning.algorithm=cfq-online"});
-  const auto macro = make_macro_states(*layout);
+  const auto macro = experiment::build_macro_states(*layout);
   const auto agent = make_agent({layout, macro, nullptr});
   auto& online = dynamic_cast<CfqLearning&>(*agent);
   const auto rtf_cells = [&] {
@@ -253,7 +254,7 @@ TEST_CASE("on-line CFQ given an earlier task's flow file starts from it and goes
           "[learning][cfq][transfer]") {
   // Task 1 learns a flow on-line and saves it, as a run's tables/VARIANT/flow.txt.
   const auto first = test::house_layout({"physics.backend=grid", "learning.algorithm=cfq-online"});
-  const auto first_agent = make_agent({first, make_macro_states(*first), nullptr});
+  const auto first_agent = make_agent({first, experiment::build_macro_states(*first), nullptr});
   const auto env = world::make_environment(first);
   core::Random random(2);
   for (int e = 0; e < 200; ++e) (void)first_agent->learn_episode(*env, random, e);
@@ -264,7 +265,7 @@ TEST_CASE("on-line CFQ given an earlier task's flow file starts from it and goes
   const auto second = test::house_layout({"physics.backend=grid", "learning.algorithm=cfq-online",
                                           "goal.rect=[9.0, 0.1, 9.9, 1.0]", "learning.flow.source=file",
                                           "learning.flow.file=" + (dir.path() / "flow.txt").string()});
-  const auto agent = make_agent({second, make_macro_states(*second), nullptr});
+  const auto agent = make_agent({second, experiment::build_macro_states(*second), nullptr});
   const auto& online = dynamic_cast<CfqLearning&>(*agent);
   CHECK(online.flow().table() == learnt);  // bit for bit: the file holds shortest round-trip numbers
   const auto second_env = world::make_environment(second);
@@ -294,7 +295,7 @@ physics: {backend: grid}
 discretisation: {cells: [40, 40]}
 macro_states: {uniform: [2, 2]}
 )");
-  const auto macro = make_macro_states(*layout);
+  const auto macro = experiment::build_macro_states(*layout);
   core::Random flow_random(3);
   const auto flow = std::make_shared<const CompulsoryFlow>(make_flow(layout, flow_random));
   int pillar_neighbours_outside_rtf = 0;
@@ -334,7 +335,7 @@ TEST_CASE("CFQ-Learning: a TurtleBot3 burger learns to cross the house without t
       {"robot.preset=turtlebot3_burger", "experiment.max_steps=20000", "learning.algorithm=cfq"});
   core::Random random(3);
   const auto flow = std::make_shared<const CompulsoryFlow>(make_flow(layout, random));
-  const auto agent = make_agent({layout, make_macro_states(*layout), flow});
+  const auto agent = make_agent({layout, experiment::build_macro_states(*layout), flow});
   const auto env = world::make_environment(layout);
   int successes = 0;
   long long contacts = 0;
@@ -351,10 +352,9 @@ TEST_CASE("CFQ-Learning: a TurtleBot3 burger learns to cross the house without t
 TEST_CASE("CFQ-Learning: R12 leaves out a choice the same entry made before in the episode",
           "[learning][cfq]") {
   // The corridor's values make a loop: m0 prefers east into m1, m1 prefers west back (its second choice is
-  // east, to the goal; R11, which forbids turning back on a border, is off). Entering m1 at cell 2 moving east a
-  // second time, R12 (avoid) leaves west out and takes
-  // east: 0 -> 1 -> 2 (E, E), 2 -> 1 (W), 1 -> 2 (E), 2 -> 3 (E): the goal in 5 steps. Allowed to repeat, the
-  // greedy agent goes round until the step cap.
+  // east, to the goal; R11, which forbids turning back on a border, is off). Entering m1 at cell 2 moving
+  // east a second time, R12 (avoid) leaves west out and takes east: 0 -> 1 -> 2 (E, E), 2 -> 1 (W), 1 -> 2
+  // (E), 2 -> 3 (E): the goal in 5 steps. Allowed to repeat, the greedy agent goes round until the step cap.
   const auto layout = test::layout_from(corridor, {"experiment.max_steps=40"});
   auto flow = std::make_shared<CompulsoryFlow>(layout->lattice(), 17.0, scenario::PiTfRule::safe);
   flow->fill(100.0);  // no state in R_TF: the macro actions alone
@@ -365,7 +365,8 @@ TEST_CASE("CFQ-Learning: R12 leaves out a choice the same entry made before in t
     parameters.replay = 0;
     parameters.repeat_entry = rule;
     parameters.entry_choice = scenario::EntryChoice::any;  // R11 off: turning back on a border is a choice
-    CfqLearning agent(make_macro_states(*layout), flow, parameters, alpha_half(), no_exploration());
+    CfqLearning agent(experiment::build_macro_states(*layout), flow, parameters, alpha_half(),
+                      no_exploration());
     agent.q().setZero();
     agent.q()(0, 0) = 1.0;  // m0: east
     agent.q()(1, 2) = 1.0;  // m1: west

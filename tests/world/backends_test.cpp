@@ -8,6 +8,7 @@
 #include "cfq/experiment/load.hpp"
 #include "cfq/experiment/request.hpp"
 #include "cfq/experiment/runner.hpp"
+#include "cfq/experiment/spaces.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/world/grid_world.hpp"
 #include "support/temp_dir.hpp"
@@ -91,7 +92,7 @@ TEST_CASE(
   CHECK(moved.observation.position.x() == Approx(start.position.x() - 1.0));
 
   // A learner of the registry learns on it as on any backend: Q-learning finds the goal in a few episodes.
-  const auto macro_states = learning::make_macro_states(*layout);
+  const auto macro_states = experiment::build_macro_states(*layout);
   const auto agent = learning::make_agent({layout, macro_states, nullptr});
   core::Random random(5);
   long long last = 0;

@@ -13,6 +13,7 @@
 #include "cfq/discretisation/occupancy.hpp"
 #include "cfq/experiment/load.hpp"
 #include "cfq/experiment/runner.hpp"
+#include "cfq/experiment/spaces.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
@@ -44,7 +45,7 @@ std::shared_ptr<const world::Layout> grid_house(const std::string& algorithm,
 void grid_learner(benchmark::State& state, const std::string& algorithm,
                   const std::vector<std::string>& extra = {}) {
   const auto layout = grid_house(algorithm, extra);
-  const auto macro = learning::make_macro_states(*layout);
+  const auto macro = experiment::build_macro_states(*layout);
   core::Random flow_random(1);
   std::shared_ptr<const learning::CompulsoryFlow> flow;
   if (algorithm == "cfq")

@@ -21,6 +21,11 @@ struct Space {
   std::shared_ptr<const discretisation::MacroStates> macro_states;
 };
 
+// The macro-states of a layout's scenario, as its learner resolves their configuration
+// (learning::macro_states_config: an automatic target follows the run's length and the planning).
+[[nodiscard]] std::shared_ptr<const discretisation::MacroStates> build_macro_states(
+    const world::Layout& layout);
+
 // The space of a scenario built as it is, without the front door's located checks: for a scenario the runner
 // was given without one, or a scenario object from Python.
 [[nodiscard]] Space build_space(const scenario::Scenario& scenario,

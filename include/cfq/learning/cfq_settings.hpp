@@ -14,6 +14,11 @@ namespace cfq::learning {
 // within a cell (BackendTraits::continuous_pose), replay where it is not (R14, docs/algorithms.md).
 [[nodiscard]] scenario::MacroPlanning macro_planning(const world::Layout& layout);
 
+// The scenario's macro_states, with an automatic target (`target: auto`) set for the run's length and the
+// resolved planning (scenario::automatic_macro_target): what experiment::build_macro_states builds and
+// C1-C3's notes cite.
+[[nodiscard]] scenario::MacroStatesConfig macro_states_config(const world::Layout& layout);
+
 // learning.cfq.repeat_entry resolved (R12): auto avoids a repeated entry choice with the model (its values
 // return to the model's means after each episode, so a loop Table 1's updates broke comes back) and allows it
 // with replay.

@@ -4,18 +4,10 @@
 
 #include <memory>
 
-#include "cfq/learning/cfq_settings.hpp"  // macro_planning, which the macro-state target depends on
+#include "cfq/learning/cfq_settings.hpp"  // macro_planning and macro_states_config
 #include "cfq/learning/learner.hpp"
 
 namespace cfq::learning {
-
-// The scenario's macro_states, with an automatic target (`target: auto`) set for the run's length and the
-// resolved planning (scenario::automatic_macro_target); what make_macro_states builds and C1-C3's notes cite.
-[[nodiscard]] scenario::MacroStatesConfig macro_states_config(const world::Layout& layout);
-
-// The macro-states of the scenario (macro_states_config).
-[[nodiscard]] std::shared_ptr<const discretisation::MacroStates> make_macro_states(
-    const world::Layout& layout);
 
 // On-line CFQ's starting flow: N_TF = N_TF^min + online_epsilon everywhere, so that the flow takes no control
 // until the agent's own collisions teach it (Section 5); with learning.flow.source: file, the flow of that
