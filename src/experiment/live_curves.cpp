@@ -1,22 +1,11 @@
 #include "cfq/experiment/live_curves.hpp"
 
-#include <cstdio>
 #include <sstream>
 
 #include "cfq/core/atomic_file.hpp"
 #include "cfq/experiment/outputs.hpp"
 
 namespace cfq::experiment {
-
-namespace {
-
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", v);
-  return text;
-}
-
-}  // namespace
 
 std::string curves_header() {
   std::string header = "variant,run,block_end_episode";
@@ -31,7 +20,7 @@ std::string curves_line(const std::string& variant, int run, const BlockMeans& b
   std::string line = csv_field(variant) + ',' + std::to_string(run) + ',' + std::to_string(block.end_episode);
   for (const MeanField& f : mean_fields) {
     line += ',';
-    line += number(block.means.*f.member);
+    line += number_field(block.means.*f.member);
   }
   return line + "\n";
 }

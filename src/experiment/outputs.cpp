@@ -19,17 +19,12 @@
 #include "cfq/experiment/recording_environment.hpp"
 #include "cfq/experiment/scenario_map.hpp"
 #include "cfq/experiment/standing.hpp"
+#include "cfq/learning/cfq_settings.hpp"
 #include "cfq/scenario/emit.hpp"
 
 namespace cfq::experiment {
 
 namespace {
-
-std::string format(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", v);
-  return text;
-}
 
 // Mean and standard error over runs of one value of each run.
 template <class Value>
@@ -147,11 +142,8 @@ nlohmann::json resolved_json(const std::vector<learning::ResolvedSetting>& setti
 std::string resolved_comment(const ExperimentResult& result) {
   std::string text;
   for (const VariantResult& v : result.variants) {
-    for (const learning::ResolvedSetting& r : v.resolved) {
-      text += "#   " + v.scenario.variant + ": " + r.key + " = " + r.value;
-      if (r.given != r.value) text += " (given " + r.given + ")";
-      text += ": " + r.reason + "\n";
-    }
+    for (const learning::ResolvedSetting& r : v.resolved)
+      text += "#   " + v.scenario.variant + ": " + learning::setting_text(r) + "\n";
   }
   return text.empty()
              ? text
@@ -226,6 +218,12 @@ void write_cell_map(const world::Layout& layout, const discretisation::MacroStat
         << '\n';
   }
   core::write_file_atomically(file, csv.str());
+}
+
+std::string number_field(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", v);
+  return text;
 }
 
 std::string csv_field(const std::string& text) {
@@ -379,7 +377,8 @@ std::string summary_table(const ExperimentResult& result) {
     const VariantResult& v = result.variants[k];
     const auto final = [&v](double EpisodeMeans::*member) { return final_mean(v, member); };
     std::string reference = "-";
-    if (v.optimal_mean_steps) reference = "opt " + format(std::round(*v.optimal_mean_steps * 10.0) / 10.0);
+    if (v.optimal_mean_steps)
+      reference = "opt " + number_field(std::round(*v.optimal_mean_steps * 10.0) / 10.0);
     // Learners on S (Q-learning, the planners) do not use the macro-states.
     const bool on_cells = !v.learner_traits.tables_on_macro_states;
     std::vector<std::string> row{v.scenario.variant, algorithm_of(v.scenario), std::to_string(v.states),
@@ -398,7 +397,13 @@ std::string summary_table(const ExperimentResult& result) {
     row.push_back(share_text(final(&EpisodeMeans::stuck).mean));
     row.push_back(reference);
     const std::optional<Against> a = against(result, k);
-    row.push_back(a ? plus_minus({a->ratio, 0.0}, "%.2f x ") + a->reference : "-");
+    if (a) {
+      char ratio[32];
+      std::snprintf(ratio, sizeof ratio, "%.2f x ", a->ratio);
+      row.push_back(ratio + a->reference);
+    } else {
+      row.push_back("-");
+    }
     if (evaluated) {
       std::string greedy = "-";
       if (v.scenario.experiment.evaluation > 0) {

@@ -345,10 +345,7 @@ CfqParameters parameters_of(const AgentContext& context) {
   parameters.check_entry = learning.cfq.check_entry;
   parameters.flow_only_in_rtf = learning.cfq.flow_only_in_rtf;
   parameters.guard = learning.cfq.guard;
-  parameters.macro_timeout =
-      learning.cfq.macro_timeout
-          ? std::vector<long long>(context.macro_states->count(), *learning.cfq.macro_timeout)
-          : automatic_macro_timeouts(layout.lattice(), *context.macro_states);
+  parameters.macro_timeout = macro_timeouts(layout, *context.macro_states);
   parameters.flow_gamma = learning.flow.gamma;
   parameters.flow_alpha = learning.flow.alpha;
   parameters.release = learning.cfq.release;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 #include "cfq/learning/cfq_learning.hpp"
 #include "cfq/learning/flow_learning.hpp"
@@ -56,6 +57,19 @@ double release_distance(const discretisation::Lattice& lattice, const scenario::
   return (straight_wall_depth(lattice.kind(), learning.flow) + 1) * lattice.step_length();
 }
 
+std::vector<long long> macro_timeouts(const world::Layout& layout,
+                                      const discretisation::MacroStates& macro_states) {
+  const std::optional<long long>& given = layout.scenario().learning.cfq.macro_timeout;
+  if (given) return std::vector<long long>(macro_states.count(), *given);
+  return automatic_macro_timeouts(layout.lattice(), macro_states);
+}
+
+std::string setting_text(const ResolvedSetting& setting) {
+  std::string text = setting.key + " = " + setting.value;
+  if (setting.given != setting.value) text += " (given " + setting.given + ")";
+  return text + ": " + setting.reason;
+}
+
 std::vector<ResolvedSetting> macro_state_settings(const AgentContext& context) {
   const world::Layout& layout = *context.layout;
   const scenario::Scenario& s = layout.scenario();
@@ -95,9 +109,7 @@ std::vector<ResolvedSetting> cfq_settings(const AgentContext& context) {
                           ? "auto: with the model a loop Table 1's updates broke returns each episode (R12)"
                           : "auto: with replay Table 1's updates break a loop for good (R12)"});
   if (context.macro_states) {
-    const std::vector<long long> timeouts =
-        cfq.macro_timeout ? std::vector<long long>(context.macro_states->count(), *cfq.macro_timeout)
-                          : automatic_macro_timeouts(layout.lattice(), *context.macro_states);
+    const std::vector<long long> timeouts = macro_timeouts(layout, *context.macro_states);
     const auto [low, high] = std::minmax_element(timeouts.begin(), timeouts.end());
     const std::string range = timeouts.empty() ? "-"
                               : *low == *high  ? std::to_string(*low)

@@ -188,11 +188,8 @@ std::string m_text(const VariantCheck& check) {
 
 std::string resolved_text(const VariantCheck& check) {
   std::string text;
-  for (const learning::ResolvedSetting& r : resolved_settings(check)) {
-    text += std::string("  ") + (r.unused ? "unused: " : "resolved: ") + r.key + " = " + r.value;
-    if (r.given != r.value) text += " (given " + r.given + ")";
-    text += ": " + r.reason + "\n";
-  }
+  for (const learning::ResolvedSetting& r : resolved_settings(check))
+    text += std::string("  ") + (r.unused ? "unused: " : "resolved: ") + learning::setting_text(r) + "\n";
   return text;
 }
 

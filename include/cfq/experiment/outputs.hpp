@@ -15,6 +15,8 @@ namespace cfq::experiment {
 
 // A CSV field: quoted when it holds a comma, a quote or a line break (a sweep point's name holds commas).
 [[nodiscard]] std::string csv_field(const std::string& text);
+// A number as the output files write it: 10 significant digits (curves.csv, the table's optimum).
+[[nodiscard]] std::string number_field(double v);
 
 // episodes.csv (output.episodes): variant, run, episode, steps, time_s, return, collisions, reached_goal,
 // from the runs' episode files, written atomically.

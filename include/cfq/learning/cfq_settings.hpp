@@ -24,10 +24,19 @@ namespace cfq::learning {
 // with replay.
 [[nodiscard]] scenario::RepeatEntry repeat_entry(const world::Layout& layout);
 
+// learning.cfq.macro_timeout resolved per macro-state (R4): the given value for all, or auto, twice the width
+// plus height of each one's bounding box (automatic_macro_timeouts).
+[[nodiscard]] std::vector<long long> macro_timeouts(const world::Layout& layout,
+                                                    const discretisation::MacroStates& macro_states);
+
 // learning.cfq.release_distance resolved (R8), in m: auto is R_TF's depth beside a straight wall plus one
 // cell.
 [[nodiscard]] double release_distance(const discretisation::Lattice& lattice,
                                       const scenario::LearningConfig& learning);
+
+// A setting as one line: "KEY = VALUE (given GIVEN): REASON", the given part only where it differs
+// (config.yaml's closing comment and cfq check).
+[[nodiscard]] std::string setting_text(const ResolvedSetting& setting);
 
 // The macro-state target (every learner with macro-states): macro_states.auto.target.
 [[nodiscard]] std::vector<ResolvedSetting> macro_state_settings(const AgentContext& context);
