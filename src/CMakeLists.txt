@@ -59,6 +59,7 @@ add_library(cfq
   experiment/standing.cpp
   experiment/sweep_table.cpp
   learning/best_q.cpp
+  learning/after_episode.cpp
   learning/cfq_learning.cpp
   learning/cfq_settings.cpp
   learning/macro_model.cpp

@@ -1,3 +1,21 @@
+// CFQ-Learning, Table 1 of the paper, with cfq's readings of it. The index (docs/algorithms.md has each with
+// its key, the literal rule, its default and a measured effect):
+//   R1  Q(m, a) = 0 once, when the agent is built, not at each episode          the constructor
+//   R2  pi_TF leaves out actions that collide at once (pi_tf: safe)             compulsory_flow.cpp
+//   R3  the entry's choice passes the flow's test; pi_TF keeps the motion       enter
+//   R4  a macro action that lasts too long in one macro-state ends there        run: the timeout
+//   R5  pi_TF takes control only inside R_TF (Section 4's mode 2)               control
+//   R6  at the step cap the macro action bootstraps from where it is            run: truncated
+//   R7  outside R_TF, a step that collides at once is pi_TF's                   control
+//   R8  a clear straight run releases the macro action (release: gate)          released
+//   R9  mode 2 lasts until the release test passes (flow_exit: release)         control
+//   R10 pi_TF within 90 degrees of a^macro, on through gates (aimed)            compulsory_flow.cpp
+//   R11 a transition chooses among the actions that do not turn back            run: step 5
+//   R12 a choice made at an entry is not repeated there in the episode          enter
+//   R13 the latest episodes' transitions replayed backwards after each          after_episode.cpp
+//   R14 Q value-iterated on the model of every macro transition seen            after_episode.cpp
+//   D1  a differential drive's macro actions steer to the lattice's directions  steer_macro_actions
+// Every auto among them is resolved in learning/cfq_settings.
 #include "cfq/learning/cfq_learning.hpp"
 
 #include <algorithm>
@@ -62,7 +80,8 @@ CfqLearning::CfqLearning(std::shared_ptr<const discretisation::MacroStates> macr
       own_flow_(std::move(own_flow)),
       parameters_(std::move(parameters)),
       num_macro_actions_(static_cast<int>(q_.cols())),
-      model_(parameters_.model ? macro_states_->count() : 0, num_macro_actions_) {
+      after_episode_(make_after_episode(parameters_.planning, parameters_.replay, macro_states_->count(),
+                                        num_macro_actions_)) {
   if (parameters_.sectors < 1 ||
       static_cast<long long>(macro_states_->table().size()) * parameters_.sectors != flow_->num_states()) {
     throw std::invalid_argument("the flow and the macro-states are over different lattices");
@@ -151,116 +170,105 @@ int CfqLearning::control(int s, int a_macro, int a_compare, int a_inertia, core:
   return flow_step(s, a_inertia, a_command, Mode::flow, random);
 }
 
+int CfqLearning::enter(Episode& episode, int s, ActionSet choices, core::Random& random) {
+  // R12: where the same entry chose before in this episode, the choices made there are left out while any
+  // other remains; with deterministic moves a repeated choice repeats the whole loop that led back here.
+  ActionSet* chosen_before = nullptr;
+  if (parameters_.repeat_entry == scenario::RepeatEntry::avoid) {
+    const auto key = (static_cast<std::uint64_t>(s) << 8) | static_cast<std::uint64_t>(episode.action + 1);
+    chosen_before = &chosen_at_entry_[key];
+    if ((choices & ~*chosen_before) != 0) choices &= ~*chosen_before;
+  }
+  // t^macro = t_n, R^macro = 0, a^macro = the action chosen.
+  episode.macro.start(episode.m, epsilon_greedy_among(q_, episode.m, episode.epsilon, choices, random));
+  if (chosen_before != nullptr) *chosen_before |= ActionSet{1} << episode.macro.action;
+  in_flow_ = false;
+  mode_ = Mode::choose;
+  if (!parameters_.check_entry) return episode.macro.action;
+  // R3: Section 4's flow takes over "every time the agent invades the R_TF region", on entry too; pi_TF then
+  // keeps the direction of the motion that made the transition (Definition 1's a_{t-1}) or, as first read,
+  // a^macro itself (learning.cfq.entry_direction).
+  const bool keep_motion =
+      parameters_.entry_direction == scenario::EntryDirection::motion && episode.action >= 0;
+  const int chosen = control(s, episode.macro.action, -1, keep_motion ? episode.action : -1, random);
+  if (mode_ == Mode::macro) mode_ = Mode::choose;
+  return chosen;
+}
+
+void CfqLearning::end_macro_action(const Episode& episode, int next_macro_state, ActionSet next_choices) {
+  update_macro(q_, episode.macro, next_macro_state, episode.alpha, next_choices);
+  after_episode_->record({episode.macro, next_macro_state, next_choices});
+}
+
+void CfqLearning::learn_flow(const Episode& episode, int s, const world::StepResult& step, int s_next) {
+  std::uint32_t& n = flow_visits_[static_cast<std::size_t>(s) * flow_->num_actions() + episode.action];
+  ++n;
+  const double flow_alpha =
+      parameters_.flow_alpha ? parameters_.flow_alpha->initial *
+                                   std::pow(parameters_.flow_alpha->decay, static_cast<double>(episode.index))
+                             : 1.0 / n;
+  own_flow_->update(s, episode.action, step.collided || step.restarted, s_next, flow_alpha,
+                    parameters_.flow_gamma);
+}
+
 template <class Env>
-EpisodeStats CfqLearning::run(Env& environment, core::Random& random, double alpha, double epsilon,
-                              bool learn, long long episode) {
+EpisodeStats CfqLearning::run(Env& environment, core::Random& random, Episode episode) {
   const world::Layout& layout = environment.layout();
+  // In the beginning of each episode. Step 1, Q(m, a) = 0, is done once, when the agent is built (R1).
+  // Steps 2-3: t^macro = t_0, R^macro = 0; s_t0 = s(x(t_0)) (on a differential drive with its heading
+  // sector: the flow's state), m_t0 = m(s_t0).
   const world::Observation start = environment.reset(random());
   int s = layout.flow_state(start.cell, start.state);
-  int m = macro_states_->of(start.cell);
-  MacroAction macro;
+  episode.m = macro_states_->of(start.cell);
   in_flow_ = false;
-  int action = -1;  // the action last executed
-  // Entering a macro-state, Section 4's mode 1: choose a^macro by the current policy; R3 checks it against
-  // the flow at once. If the flow takes over, pi_TF keeps the direction of the motion that made the
-  // transition (Definition 1's a_{t-1}) or, as before, a^macro itself (learning.cfq.entry_direction).
   chosen_at_entry_.clear();
-  const auto enter = [&](int state, int macro_state, ActionSet choices) {
-    // R12: where the same entry chose before in this episode, the choices made there are left out while any
-    // other remains; with deterministic moves a repeated choice repeats the whole loop that led back here.
-    ActionSet* chosen_before = nullptr;
-    if (parameters_.repeat_entry == scenario::RepeatEntry::avoid) {
-      const auto key = (static_cast<std::uint64_t>(state) << 8) | static_cast<std::uint64_t>(action + 1);
-      chosen_before = &chosen_at_entry_[key];
-      if ((choices & ~*chosen_before) != 0) choices &= ~*chosen_before;
-    }
-    macro.start(macro_state, epsilon_greedy_among(q_, macro_state, epsilon, choices, random));
-    if (chosen_before != nullptr) *chosen_before |= ActionSet{1} << macro.action;
-    in_flow_ = false;
-    mode_ = Mode::choose;
-    if (!parameters_.check_entry) return macro.action;
-    const bool keep_motion = parameters_.entry_direction == scenario::EntryDirection::motion && action >= 0;
-    const int chosen = control(state, macro.action, -1, keep_motion ? action : -1, random);
-    if (mode_ == Mode::macro) mode_ = Mode::choose;
-    return chosen;
-  };
+  // Step 4: a_t0 according to the current policy, a^macro = a_t0.
   const ActionSet every_action = all_actions(num_macro_actions_);
-  action = enter(s, m, every_action);
+  episode.action = enter(episode, s, every_action, random);
+  // At any discrete time t_n:
   while (true) {
-    const world::StepResult step = environment.step(action);
-    macro.add(step);
+    // Steps 1-2: a_tn executed during [t_n, t_n+1], its reinforcement integrated from t^macro (Eq. 4), and
+    // R^macro += r(s_tn, a_tn).
+    const world::StepResult step = environment.step(episode.action);
+    episode.macro.add(step);
+    // Steps 3-4: x(t_n+1) observed, s_tn+1 = s(x(t_n+1)) and m_tn+1 = m(s_tn+1).
     const int s_next = layout.flow_state(step.observation.cell, step.observation.state);
-    if (own_flow_ && learn) {
-      std::uint32_t& n = flow_visits_[static_cast<std::size_t>(s) * flow_->num_actions() + action];
-      ++n;
-      const double flow_alpha =
-          parameters_.flow_alpha ? parameters_.flow_alpha->initial *
-                                       std::pow(parameters_.flow_alpha->decay, static_cast<double>(episode))
-                                 : 1.0 / n;
-      own_flow_->update(s, action, step.collided || step.restarted, s_next, flow_alpha,
-                        parameters_.flow_gamma);
-    }
+    const int m_next = macro_states_->of(step.observation.cell);
+    if (own_flow_ && episode.learn) learn_flow(episode, s, step, s_next);
     if (step.terminated) {
-      if (learn) learn_macro(macro, -1, alpha);
-      if (learn) learn_from_episode(alpha);
+      // The goal: step 5's update with nothing to bootstrap from, then what comes after the episode.
+      if (episode.learn) end_macro_action(episode, -1);
+      if (episode.learn) after_episode_->learn(q_, episode.alpha);
       return environment.outcome();
     }
-    const int m_next = macro_states_->of(step.observation.cell);
-    const long long timeout = parameters_.macro_timeout[m];
-    if (m_next >= 0 && m_next != m) {
-      // Table 1, step 5: a macro-state transition ends the macro action. R11: the new one is chosen among the
+    const long long timeout = parameters_.macro_timeout[episode.m];
+    if (m_next >= 0 && m_next != episode.m) {
+      // Step 5, "if m_tn+1 != m_tn": Q(m_tn, a^macro) is updated and a new action chosen. R11: among the
       // actions that do not turn back on the border, and the update bootstraps from those.
       const ActionSet choices = parameters_.entry_choice == scenario::EntryChoice::forward
-                                    ? forward_of(s_next, action)
+                                    ? forward_of(s_next, episode.action)
                                     : every_action;
-      if (learn) learn_macro(macro, m_next, alpha, choices);
-      m = m_next;
-      action = enter(s_next, m, choices);
-    } else if (timeout > 0 && macro.steps >= timeout) {
+      if (episode.learn) end_macro_action(episode, m_next, choices);
+      episode.m = m_next;
+      episode.action = enter(episode, s_next, choices, random);
+    } else if (timeout > 0 && episode.macro.steps >= timeout) {
       // R4: a macro action that stays too long in one macro-state ends in place, and any other action may
       // follow (the one that timed out would repeat its loop: the greedy policy learns nothing to leave it).
-      if (learn) learn_macro(macro, m, alpha);
-      action = enter(s_next, m, every_action & ~(ActionSet{1} << macro.action));
+      if (episode.learn) end_macro_action(episode, episode.m);
+      episode.action = enter(episode, s_next, every_action & ~(ActionSet{1} << episode.macro.action), random);
     } else {
-      action = control(s_next, macro.action, action, action, random);
+      // Step 5, "else if <a^macro, a_tn> >= 0 and N_TF(s_tn+1, a^macro) > min(N_TF^min, mean N_TF)": a^macro
+      // goes on, "else" pi_TF (Section 4's two modes, with R5, R7, R8 and R9).
+      episode.action = control(s_next, episode.macro.action, episode.action, episode.action, random);
     }
     if (step.truncated) {
-      if (learn && macro.steps > 0) learn_macro(macro, m, alpha);
-      if (learn) learn_from_episode(alpha);
+      // R6: at the step cap the running macro action bootstraps from the macro-state it is in.
+      if (episode.learn && episode.macro.steps > 0) end_macro_action(episode, episode.m);
+      if (episode.learn) after_episode_->learn(q_, episode.alpha);
       return environment.outcome();
     }
     s = s_next;
   }
-}
-
-void CfqLearning::learn_macro(const MacroAction& macro, int next_macro_state, double alpha,
-                              ActionSet next_choices) {
-  update_macro(q_, macro, next_macro_state, alpha, next_choices);
-  if (!parameters_.model && parameters_.replay == 0) return;
-  if (lessons_.empty()) lessons_.emplace_back();
-  lessons_.back().push_back({macro, next_macro_state, next_choices});
-}
-
-void CfqLearning::learn_from_episode(double alpha) {
-  if (lessons_.empty()) return;
-  if (parameters_.model) {
-    // R14: the model's means replace Table 1's step-size estimates of every pair seen.
-    for (const MacroTransition& t : lessons_.back()) model_.add(t);
-    lessons_.back().clear();
-    model_.plan(q_);
-    return;
-  }
-  if (parameters_.replay == 0) return;
-  // R13 (Lin 1992's experience replay): backwards, so that one pass carries the goal's reward along the
-  // whole path; the newest episode first. A macro transition depends on where it began, not on the policy
-  // that chose it, so Table 1's off-policy update holds for old ones as for new.
-  for (auto lesson = lessons_.rbegin(); lesson != lessons_.rend(); ++lesson) {
-    for (auto t = lesson->rbegin(); t != lesson->rend(); ++t) {
-      update_macro(q_, t->macro, t->next_macro_state, alpha, t->next_choices);
-    }
-  }
-  while (static_cast<int>(lessons_.size()) >= parameters_.replay) lessons_.pop_front();
-  lessons_.emplace_back();
 }
 
 std::string_view CfqLearning::decision_mode() const {
@@ -298,12 +306,17 @@ void CfqLearning::load_tables(const std::filesystem::path& dir) {
 EpisodeStats CfqLearning::learn_episode(world::Environment& environment, core::Random& random,
                                         long long episode) {
   return world::dispatch(environment, [&](auto& env) {
-    return run(env, random, alpha_.at(episode), epsilon_.at(episode), true, episode);
+    Episode learning;
+    learning.alpha = alpha_.at(episode);
+    learning.epsilon = epsilon_.at(episode);
+    learning.learn = true;
+    learning.index = episode;
+    return run(env, random, learning);
   });
 }
 
 EpisodeStats CfqLearning::greedy_episode(world::Environment& environment, core::Random& random) {
-  return world::dispatch(environment, [&](auto& env) { return run(env, random, 0.0, 0.0, false, 0); });
+  return world::dispatch(environment, [&](auto& env) { return run(env, random, Episode{}); });
 }
 
 namespace {
@@ -338,7 +351,9 @@ void steer_macro_actions(const world::Layout& layout, CfqParameters& parameters)
   }
 }
 
-CfqParameters parameters_of(const AgentContext& context) {
+}  // namespace
+
+CfqParameters cfq_parameters(const AgentContext& context) {
   const world::Layout& layout = *context.layout;
   const auto& learning = layout.scenario().learning;
   CfqParameters parameters;
@@ -353,7 +368,7 @@ CfqParameters parameters_of(const AgentContext& context) {
   parameters.entry_direction = learning.cfq.entry_direction;
   parameters.entry_choice = learning.cfq.entry_choice;
   parameters.replay = learning.cfq.replay;
-  parameters.model = macro_planning(layout) == scenario::MacroPlanning::model;
+  parameters.planning = macro_planning(layout);
   // R12 auto: the model's values return to its means after each episode, so a loop that Table 1's updates
   // broke during one episode is there again in the next; with the model the agent avoids repeating a choice.
   parameters.repeat_entry = repeat_entry(layout);
@@ -361,8 +376,6 @@ CfqParameters parameters_of(const AgentContext& context) {
   if (layout.actions().differential()) steer_macro_actions(layout, parameters);
   return parameters;
 }
-
-}  // namespace
 
 Learner cfq_learner() {
   LearnerTraits traits;
@@ -373,7 +386,7 @@ Learner cfq_learner() {
           [](const AgentContext& context) -> std::unique_ptr<Agent> {
             if (!context.flow) throw std::invalid_argument("off-line CFQ needs a flow");
             const auto& scenario = context.layout->scenario();
-            return std::make_unique<CfqLearning>(context.macro_states, context.flow, parameters_of(context),
+            return std::make_unique<CfqLearning>(context.macro_states, context.flow, cfq_parameters(context),
                                                  learning_alpha(scenario), learning_epsilon(scenario));
           },
           cfq_settings};
@@ -387,7 +400,7 @@ Learner cfq_online_learner() {
           [](const AgentContext& context) -> std::unique_ptr<Agent> {
             const auto& scenario = context.layout->scenario();
             return std::make_unique<CfqLearning>(context.macro_states, make_online_flow(*context.layout),
-                                                 parameters_of(context), learning_alpha(scenario),
+                                                 cfq_parameters(context), learning_alpha(scenario),
                                                  learning_epsilon(scenario));
           },
           cfq_settings};

@@ -60,7 +60,7 @@ CorridorCfq corridor_cfq(int replay, std::vector<long long> timeouts,
   parameters.macro_timeout = std::move(timeouts);
   parameters.release_moves = release_moves(c.layout->lattice(), c.layout->scenario().learning);
   parameters.replay = replay;
-  parameters.model = model;
+  parameters.planning = model ? scenario::MacroPlanning::model : scenario::MacroPlanning::replay;
   c.agent = std::make_unique<CfqLearning>(experiment::build_macro_states(*c.layout), flow, parameters,
                                           alpha_half(), no_exploration());
   return c;
@@ -161,18 +161,54 @@ TEST_CASE("learning.cfq.planning: auto is the model where the pose is continuous
     const auto layout = test::layout_from(corridor, overrides);
     core::Random random(1);
     const auto flow = std::make_shared<const CompulsoryFlow>(make_flow(layout, random));
-    const auto agent = make_agent({layout, experiment::build_macro_states(*layout), flow});
-    return dynamic_cast<const CfqLearning&>(*agent).parameters();
+    return cfq_parameters({layout, experiment::build_macro_states(*layout), flow});
   };
-  CHECK_FALSE(resolved({}).model);
+  CHECK(resolved({}).planning == scenario::MacroPlanning::replay);
   CHECK(resolved({}).repeat_entry == scenario::RepeatEntry::allow);
-  CHECK(resolved({"physics.backend=box2d"}).model);
+  CHECK(resolved({"physics.backend=box2d"}).planning == scenario::MacroPlanning::model);
   CHECK(resolved({"physics.backend=box2d"}).repeat_entry == scenario::RepeatEntry::avoid);
   CHECK(resolved({"physics.backend=box2d", "learning.cfq.repeat_entry=allow"}).repeat_entry ==
         scenario::RepeatEntry::allow);
   CHECK(resolved({"learning.cfq.planning=model"}).repeat_entry == scenario::RepeatEntry::avoid);
   CHECK(target_of({}) == 12);
   CHECK(target_of({"physics.backend=box2d"}) == 100);
+}
+
+TEST_CASE("CfqParameters start at the scenario's defaults, resolved as on the grid world",
+          "[learning][cfq]") {
+  // One set of defaults (issue 33): a CfqParameters built by hand is the default scenario's agent on the grid
+  // world in every setting that is not the map's (timeouts and release moves follow the lattice).
+  const auto layout = test::layout_from(R"(name: defaults
+world: {bounds: [0, 0, 4, 1]}
+goal: {rect: [3, 0, 4, 1]}
+physics: {backend: grid}
+discretisation: {lattice: square8, cells: [4, 1]}
+macro_states: {uniform: [2, 1]}
+)");
+  core::Random random(1);
+  const auto flow = std::make_shared<const CompulsoryFlow>(make_flow(layout, random));
+  const CfqParameters resolved = cfq_parameters({layout, experiment::build_macro_states(*layout), flow});
+  const CfqParameters by_hand;
+  CHECK(by_hand.check_entry == resolved.check_entry);
+  CHECK(by_hand.flow_only_in_rtf == resolved.flow_only_in_rtf);
+  CHECK(by_hand.guard == resolved.guard);
+  CHECK(by_hand.release == resolved.release);
+  CHECK(by_hand.flow_exit == resolved.flow_exit);
+  CHECK(by_hand.entry_direction == resolved.entry_direction);
+  CHECK(by_hand.entry_choice == resolved.entry_choice);
+  CHECK(by_hand.repeat_entry == resolved.repeat_entry);
+  CHECK(by_hand.planning == resolved.planning);
+  CHECK(by_hand.replay == resolved.replay);
+  CHECK(by_hand.sectors == resolved.sectors);
+  CHECK(by_hand.macro_actions == resolved.macro_actions);
+  CHECK(by_hand.online == resolved.online);
+  CHECK(by_hand.flow_gamma == resolved.flow_gamma);
+  REQUIRE(by_hand.flow_alpha.has_value());
+  REQUIRE(resolved.flow_alpha.has_value());
+  CHECK(by_hand.flow_alpha->initial == resolved.flow_alpha->initial);
+  CHECK(by_hand.flow_alpha->decay == resolved.flow_alpha->decay);
+  CHECK(resolved.macro_timeout.size() == 2);
+  CHECK(resolved.release_moves.size() == 8);
 }
 
 TEST_CASE("CFQ-Learning: a macro action that outlasts its timeout is updated in place", "[learning][cfq]") {

@@ -1,43 +1,52 @@
 // CFQ-Learning (Section 4, Table 1): Q-learning over macro-states while the compulsory flow takes control
-// near obstacles. The readings chosen where Table 1 is ambiguous or does not work as the text says are in
-// docs/algorithms.md (R1-R5); learning.cfq selects the literal rule where both are kept.
+// near obstacles. Where Table 1 is ambiguous or does not work as the text says, cfq reads it as listed in the
+// index at the top of src/learning/cfq_learning.cpp (R1-R14, D1) and in docs/algorithms.md's table of
+// readings; learning.cfq selects the literal rule where both are kept.
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <memory>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
 #include "cfq/discretisation/macro_states.hpp"
+#include "cfq/learning/after_episode.hpp"
 #include "cfq/learning/compulsory_flow.hpp"
 #include "cfq/learning/learner.hpp"
 #include "cfq/learning/macro_action.hpp"
-#include "cfq/learning/macro_model.hpp"
 #include "cfq/learning/schedule.hpp"
 #include "cfq/learning/tabular_agent.hpp"
 
 namespace cfq::learning {
 
+// learning.cfq and learning.flow as a CfqLearning agent uses them, every `auto` resolved for its world
+// (cfq_parameters, with learning/cfq_settings). There is one set of defaults, the scenario's: each member
+// below starts at scenario::CfqConfig's or FlowConfig's value; where that is `auto`, at its resolution on the
+// grid world (planning: replay, so repeat_entry: allow), which a test checks against cfq_parameters.
 struct CfqParameters {
-  bool check_entry = true;       // R3: the action chosen on entry passes the flow's test as well
-  bool flow_only_in_rtf = true;  // R5: pi_TF takes control only inside R_TF (Section 4's mode 2)
-  bool guard = true;             // R7: ... except for a macro action that collides at once (N_TF < 1)
-  scenario::ReleaseRule release = scenario::ReleaseRule::gate;  // R8: a clear straight run releases too
-  std::vector<int> release_moves;  // R8: per action, the moves of a straight run that release it
-  scenario::FlowExit flow_exit = scenario::FlowExit::release;  // R9: mode 2 lasts until the release
-  scenario::EntryDirection entry_direction = scenario::EntryDirection::motion;  // R3: what pi_TF keeps
-  scenario::EntryChoice entry_choice = scenario::EntryChoice::forward;  // R11: no turning back on a border
-  scenario::RepeatEntry repeat_entry =
-      scenario::RepeatEntry::allow;  // R12: avoid, no choice repeated at an entry (resolved: never auto)
-  std::vector<long long>
-      macro_timeout;  // R4: per macro-state, S steps before a macro action ends in place; 0 = never
-  // R13: the episodes whose macro transitions are learnt again, backwards, after each (0: Table 1 as
-  // written).
+  // R3: the action chosen on entry passes the flow's test as well.
+  bool check_entry = scenario::CfqConfig{}.check_entry;
+  // R5: pi_TF takes control only inside R_TF (Section 4's mode 2).
+  bool flow_only_in_rtf = scenario::CfqConfig{}.flow_only_in_rtf;
+  // R7: ... except for a macro action that collides at once (N_TF < 1).
+  bool guard = scenario::CfqConfig{}.guard;
+  // R8: a clear straight run releases too (gate), its length in moves per action (release_moves).
+  scenario::ReleaseRule release = scenario::CfqConfig{}.release;
+  std::vector<int> release_moves;
+  scenario::FlowExit flow_exit = scenario::CfqConfig{}.flow_exit;  // R9: mode 2 lasts until the release
+  scenario::EntryDirection entry_direction = scenario::CfqConfig{}.entry_direction;  // R3: what pi_TF keeps
+  scenario::EntryChoice entry_choice =
+      scenario::CfqConfig{}.entry_choice;  // R11: no turning back on a border
+  // R12: avoid, no choice repeated at an entry (resolved: never auto).
+  scenario::RepeatEntry repeat_entry = scenario::RepeatEntry::allow;
+  // R4: per macro-state, S steps before a macro action ends in place; 0 = never (resolved: automatic_macro_
+  // timeouts, or the scenario's number for all).
+  std::vector<long long> macro_timeout;
+  // After each learning episode (make_after_episode): R13's backward replay of the latest `replay` episodes
+  // (0: Table 1 as written), or R14's model (resolved: never auto).
+  scenario::MacroPlanning planning = scenario::MacroPlanning::replay;
   int replay = scenario::CfqConfig{}.replay;
-  // R14: after each episode Q is value-iterated on the model of every macro transition so far (replaces
-  // R13's replay).
-  bool model = false;
   // A differential drive (docs/algorithms.md, D1): the flow is over (cell, orientation sector), `sectors` per
   // cell, its actions the drive's commands; the macro actions are the lattice's directions, each taken in a
   // state by the command steering[sector * directions + direction] (DriveActions::steer), and R11's choices
@@ -50,9 +59,13 @@ struct CfqParameters {
   std::vector<ActionSet> forward_choices;
   // On-line CFQ (Section 5): the flow is learnt by Eq. 5 from the agent's own transitions.
   bool online = false;
-  double flow_gamma = 1.0;
-  std::optional<scenario::ScheduleConfig> flow_alpha;  // empty: 1 / n(s, a)
+  double flow_gamma = scenario::FlowConfig{}.gamma;
+  std::optional<scenario::ScheduleConfig> flow_alpha = scenario::FlowConfig{}.alpha;  // empty: 1 / n(s, a)
 };
+
+// The parameters of a CFQ agent for its context: the scenario's learning.cfq and learning.flow with every
+// auto resolved (learning/cfq_settings), and a differential drive's steering (D1).
+[[nodiscard]] CfqParameters cfq_parameters(const AgentContext& context);
 
 // R8's threshold per action: the moves of a straight run of learning.cfq.release_distance (auto: R_TF's
 // depth beside a straight wall plus one cell), at least one. A differential drive's command moves about a
@@ -104,9 +117,26 @@ class CfqLearning final : public TabularAgent {
   CfqLearning(std::shared_ptr<const discretisation::MacroStates> macro_states,
               std::shared_ptr<const CompulsoryFlow> flow, std::shared_ptr<CompulsoryFlow> own_flow,
               CfqParameters parameters, Schedule alpha, Schedule epsilon);
+  // Table 1's variables of one episode, beside the agent's own.
+  struct Episode {
+    double alpha = 0.0;
+    double epsilon = 0.0;
+    bool learn = false;
+    long long index = 0;  // 0-based, for the on-line flow's schedule
+    MacroAction macro;    // t^macro (as its steps), R^macro, a^macro
+    int m = -1;           // m_tn
+    int action = -1;      // a_tn, the action last sent to the environment (-1: none yet)
+  };
   template <class Env>
-  EpisodeStats run(Env& environment, core::Random& random, double alpha, double epsilon, bool learn,
-                   long long episode);
+  EpisodeStats run(Env& environment, core::Random& random, Episode episode);
+  // Table 1's "choose an action according to the current policy and do a^macro = a" on entering macro-state
+  // m in flow state s, among `choices` (R11), R12's repeats left out; R3 checks it against the flow at once.
+  int enter(Episode& episode, int s, ActionSet choices, core::Random& random);
+  // Table 1, step 5's update of Q(m, a^macro) when the macro action ends in next_macro_state (< 0: the goal),
+  // bootstrapping from the `next_choices` there; the transition is recorded for after the episode.
+  void end_macro_action(const Episode& episode, int next_macro_state, ActionSet next_choices = ~ActionSet{0});
+  // On-line CFQ: Eq. 5's update of the flow from the step just taken.
+  void learn_flow(const Episode& episode, int s, const world::StepResult& step, int s_next);
   enum class Mode { choose, macro, flow, guard };
   // The S-level action in state s under macro action a_macro (Section 4's modes, Table 1's "else if"):
   // a_compare is the action the release test compares a_macro's command with (the action just executed, or
@@ -140,14 +170,7 @@ class CfqLearning final : public TabularAgent {
   std::vector<ActionSet> forward_;  // per direction of motion, the actions within 90 degrees of it (R11)
   // R12, this episode's choices per entry (cell and direction of motion): the macro actions chosen there.
   std::unordered_map<std::uint64_t, ActionSet> chosen_at_entry_;
-  // R13: the macro transitions of the latest episodes (the newest last), each as Table 1's step 5 saw it;
-  // R14: this episode's, until the model takes them.
-  std::deque<std::vector<MacroTransition>> lessons_;
-  MacroModel model_;  // R14
-  void learn_macro(const MacroAction& macro, int next_macro_state, double alpha,
-                   ActionSet next_choices = ~ActionSet{0});
-  // After a learning episode: R14's model takes its transitions and plans, or R13 replays.
-  void learn_from_episode(double alpha);
+  std::unique_ptr<AfterEpisode> after_episode_;  // R13's replay or R14's model, built from planning
 };
 
 // learning.algorithm: cfq — off-line CFQ-Learning, the flow given before it starts (learning.flow.source);
