@@ -22,6 +22,10 @@ add_library(cfq
   discretisation/lattice.cpp
   discretisation/macro_states.cpp
   discretisation/occupancy.cpp
+  discretisation/partition_repair.cpp
+  discretisation/piece_cuts.cpp
+  discretisation/pieces.cpp
+  discretisation/room_cores.cpp
   discretisation/room_segmentation.cpp
   discretisation/segmentation_score.cpp
   world/backends.cpp

@@ -11,6 +11,10 @@ add_executable(cfq_tests
   scenario/occupancy_grid_test.cpp
   scenario/variant_selection_test.cpp
   discretisation/auto_partition_test.cpp
+  discretisation/partition_repair_test.cpp
+  discretisation/piece_cuts_test.cpp
+  discretisation/pieces_test.cpp
+  discretisation/room_cores_test.cpp
   discretisation/room_segmentation_test.cpp
   discretisation/constraints_test.cpp
   experiment/recording_environment_test.cpp

@@ -10,6 +10,7 @@
 
 #include "cfq/discretisation/constraints.hpp"
 #include "cfq/discretisation/macro_states.hpp"
+#include "cfq/discretisation/partition_repair.hpp"
 
 namespace cfq::discretisation {
 
@@ -281,18 +282,9 @@ std::optional<Block> union_rectangle(const Block& a, const Block& b) {
   return std::nullopt;
 }
 
-bool holds_c1_c3(const Lattice& lattice, const FreeSpace& free_space, const std::vector<Block>& blocks,
-                 std::vector<int>* offending) {
-  const LevelReport report = check_macro_level(lattice, free_space, MacroStates(table_of(lattice, blocks)));
-  if (offending != nullptr) {
-    offending->clear();
-    for (const ConstraintCheck* check : {&report.c1, &report.c3}) {
-      offending->insert(offending->end(), check->offending_states.begin(), check->offending_states.end());
-    }
-    std::sort(offending->begin(), offending->end());
-    offending->erase(std::unique(offending->begin(), offending->end()), offending->end());
-  }
-  return report.all_hold();
+// C1-C3 on the blocks' table (C2 too: a merge must not break it).
+bool holds_c1_c3(const Lattice& lattice, const FreeSpace& free_space, const std::vector<Block>& blocks) {
+  return check_macro_level(lattice, free_space, MacroStates(table_of(lattice, blocks))).all_hold();
 }
 
 // Merges each sliver into a neighbour it forms a rectangle with, when the union keeps C1-C3.
@@ -311,46 +303,12 @@ void merge_slivers(const Lattice& lattice, const FreeSpace& free_space, const Pa
         std::vector<Block> trial = blocks;
         trial[j] = *joined;
         trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(i));
-        if (!holds_c1_c3(lattice, free_space, trial, nullptr)) continue;
+        if (!holds_c1_c3(lattice, free_space, trial)) continue;
         blocks = std::move(trial);
         merged = true;
       }
     }
   }
-}
-
-// Cuts every block that violates C1 or C3 until the partition holds them. Cutting can also add violations
-// (a lattice of 4 actions admits few neighbours): it stops when a round no longer lowers the number of
-// violating blocks, or the partition has grown past max_blocks, and keeps the best partition seen.
-void repair(const Lattice& lattice, const FreeSpace& free_space, const Partitioner& partitioner,
-            std::size_t max_blocks, std::vector<Block>& blocks) {
-  std::vector<int> offending;
-  std::vector<Block> best = blocks;
-  std::size_t best_offending = std::numeric_limits<std::size_t>::max();
-  int rounds_without_progress = 0;
-  for (int round = 0; round < max_repair_rounds; ++round) {
-    if (holds_c1_c3(lattice, free_space, blocks, &offending)) return;
-    if (offending.size() < best_offending) {
-      best_offending = offending.size();
-      best = blocks;
-      rounds_without_progress = 0;
-    } else if (++rounds_without_progress > repair_patience) {
-      break;
-    }
-    if (blocks.size() > max_blocks) break;
-    std::vector<Block> next;
-    for (int m = 0; m < static_cast<int>(blocks.size()); ++m) {
-      if (!std::binary_search(offending.begin(), offending.end(), m)) {
-        next.push_back(blocks[m]);
-        continue;
-      }
-      for (const Block& part : partitioner.split(blocks[m])) next.push_back(part);
-    }
-    if (next.size() == blocks.size()) break;  // nothing could be cut further
-    blocks = std::move(next);
-  }
-  if (!holds_c1_c3(lattice, free_space, blocks, &offending) && offending.size() >= best_offending)
-    blocks = std::move(best);
 }
 
 // Macro-states numbered row-major by their lower-left corner, so the numbering does not depend on the order
@@ -363,19 +321,13 @@ void number_in_reading_order(std::vector<Block>& blocks) {
 // Cuts each block that holds goal cells along the lines of the goal's bounding box (up to nine pieces, each
 // then cut until its free cells are connected): from each piece one direction leads to the goal, where a
 // single macro action over the whole block would pass it by.
-enum class GoalCut { both, columns, rows };
 
 std::vector<Block> split_at_goal(const Lattice& lattice, const Partitioner& partitioner,
                                  const std::vector<Block>& blocks, const std::vector<int>& goal_cells,
                                  GoalCut cut) {
   if (goal_cells.empty()) return blocks;
-  Block goal{lattice.cols(), -1, lattice.rows(), -1};
-  for (const int cell : goal_cells) {
-    goal.c0 = std::min(goal.c0, lattice.col_of(cell));
-    goal.c1 = std::max(goal.c1, lattice.col_of(cell));
-    goal.r0 = std::min(goal.r0, lattice.row_of(cell));
-    goal.r1 = std::max(goal.r1, lattice.row_of(cell));
-  }
+  const CellBox box = bounding_box(lattice, goal_cells);
+  const Block goal{box.col_min, box.col_max, box.row_min, box.row_max};
   const auto holds_goal = [&](const Block& b) {
     return std::any_of(goal_cells.begin(), goal_cells.end(),
                        [&](int cell) { return b.holds(lattice.col_of(cell), lattice.row_of(cell)); });
@@ -387,8 +339,8 @@ std::vector<Block> split_at_goal(const Lattice& lattice, const Partitioner& part
       continue;
     }
     const int big = std::max(lattice.cols(), lattice.rows());
-    const bool by_cols = cut != GoalCut::rows;
-    const bool by_rows = cut != GoalCut::columns;
+    const bool by_cols = cuts_columns(cut);
+    const bool by_rows = cuts_rows(cut);
     const std::array<std::pair<int, int>, 3> cols =
         by_cols ? std::array<std::pair<int, int>, 3>{{{b.c0, goal.c0 - 1},
                                                       {goal.c0, goal.c1},
@@ -414,29 +366,26 @@ std::vector<Block> split_at_goal(const Lattice& lattice, const Partitioner& part
 
 std::vector<int> rooms_partition(const Lattice& lattice, const FreeSpace& free_space, int target,
                                  const std::vector<int>& goal_cells) {
-  if (target < 1) throw PartitionError("auto.target must be at least 1");
-  if (target > free_space.free_count()) {
-    throw PartitionError("auto.target " + std::to_string(target) + " exceeds the " +
-                         std::to_string(free_space.free_count()) + " free cells");
-  }
+  check_partition_target(free_space, target);
   const Partitioner partitioner(lattice, free_space, target);
   const std::vector<Block> rooms = partitioner.partition();
+  const RepairLimits limits{max_repair_rounds, repair_patience,
+                            static_cast<std::size_t>(max_growth * target) + 8};
+  const auto table = [&](const std::vector<Block>& blocks) { return table_of(lattice, blocks); };
+  const auto split = [&](const Block& block, bool /*not_convex: a rectangle is convex*/) {
+    return partitioner.split(block);
+  };
   const auto finish = [&](std::vector<Block> blocks) {
-    repair(lattice, free_space, partitioner, static_cast<std::size_t>(max_growth * target) + 8, blocks);
+    repair_partition(lattice, free_space, limits, table, split, blocks);
     merge_slivers(lattice, free_space, partitioner, blocks);
     return blocks;
   };
   std::vector<Block> blocks = finish(rooms);
   if (!goal_cells.empty()) {
-    // The goal's cuts as far as C1-C3 allow: both ways, else along columns or rows only, else none.
-    for (const GoalCut cut : {GoalCut::both, GoalCut::columns, GoalCut::rows}) {
-      std::vector<Block> split = finish(split_at_goal(lattice, partitioner, rooms, goal_cells, cut));
-      if (holds_c1_c3(lattice, free_space, split, nullptr) ||
-          !holds_c1_c3(lattice, free_space, blocks, nullptr)) {
-        blocks = std::move(split);
-        break;
-      }
-    }
+    blocks = with_goal_cuts(
+        std::move(blocks),
+        [&](GoalCut cut) { return finish(split_at_goal(lattice, partitioner, rooms, goal_cells, cut)); },
+        [&](const std::vector<Block>& candidate) { return holds_c1_c3(lattice, free_space, candidate); });
   }
   number_in_reading_order(blocks);
   return table_of(lattice, blocks);

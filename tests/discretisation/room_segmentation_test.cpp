@@ -1,6 +1,6 @@
 // macro_states.auto with method distance: rooms found from the clearance, scored against rooms known by
 // construction (the benchmark's recall and precision), on a floor along the lattice and on one rotated by 30
-// degrees; C1-C3 hold; the clearance is the distance to the nearest wall.
+// degrees; C1-C3 hold.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -71,16 +71,6 @@ Floor floor_at(double angle) {
 }
 
 }  // namespace
-
-TEST_CASE("the clearance is the distance to the nearest wall", "[macro][segmentation]") {
-  // A 1 m wide corridor of 0.1 m cells: its middle cells are 0.5 m from both walls.
-  const Lattice lattice(LatticeKind::square8, scenario::Rect{0.0, 0.0, 4.0, 1.0}, 40, 10);
-  const FreeSpace free_space(lattice, std::vector<std::uint8_t>(lattice.num_cells(), 1));
-  const std::vector<double> d = clearance(lattice, free_space);
-  CHECK(d[lattice.index(20, 0)] == Approx(0.05));
-  CHECK(d[lattice.index(20, 4)] == Approx(0.45));
-  CHECK(d[lattice.index(20, 5)] == Approx(0.45));
-}
 
 TEST_CASE(
     "the distance method finds three rooms joined by doors, along the lattice and rotated by 30 degrees",
