@@ -38,7 +38,7 @@ TEST_CASE("a corridor is cut into segments no longer than three times their widt
   CHECK(cells == 160);
 }
 
-TEST_CASE("a square room is halved at a balanced line; cut_to halves the largest until the target",
+TEST_CASE("a square room is halved at a balanced line, and cut_to halves the largest until the target",
           "[macro][segmentation]") {
   const Lattice lattice(LatticeKind::square8, scenario::Rect{0.0, 0.0, 2.0, 2.0}, 10, 10);
   const FreeSpace free_space(lattice, std::vector<std::uint8_t>(lattice.num_cells(), 1));

@@ -76,7 +76,7 @@ TEST_CASE("R14: after an episode Q is the macro model's value of every pair seen
   CHECK(q(1, 1) == 0.0);
 }
 
-TEST_CASE("Table 1 as written learns nothing after an episode; planning must be resolved",
+TEST_CASE("Table 1 as written learns nothing after an episode, and planning must be resolved",
           "[learning][replay]") {
   const auto nothing = make_after_episode(scenario::MacroPlanning::replay, 0, 2, 2);
   QTable q = QTable::Zero(2, 2);
