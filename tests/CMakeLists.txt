@@ -44,6 +44,7 @@ add_executable(cfq_tests
   learning/cfq_settings_test.cpp
   learning/after_episode_test.cpp
   learning/macro_model_test.cpp
+  learning/schedule_test.cpp
   learning/escape_routes_test.cpp
   learning/flow_model_test.cpp
   learning/planner_test.cpp

@@ -97,6 +97,69 @@ TEST_CASE("CFQ-Learning: exact arithmetic of Table 1 where the flow stays out", 
   CHECK(c.agent->flow_decisions() == 0);
 }
 
+TEST_CASE("CFQ-Learning: R1 zeroes Q once and not at every episode", "[learning][cfq]") {
+  // Two corridor episodes east with replay 0, the untried actions at -10 (so that the agent goes east again
+  // and R11's max bootstraps from Q(., E)). The first leaves Q(m0, E) = 0 and Q(m1, E) = 0.5 (Table 1's test
+  // above); the second goes on from them, where a reset would start again from 0:
+  //   Q(m0, E) = 0 + 0.5 (-1.5 + 0.25 * 0.5 - 0) = -0.6875, Q(m1, E) = 0.5 + 0.5 (-1 - 0.5) = -0.25.
+  const CorridorCfq c = corridor_cfq(0, {0, 0});
+  const auto env = world::make_environment(c.layout);
+  core::Random random(1);
+  CHECK(east_episode(c, *env, random, -10.0).steps == 3);
+  CHECK(c.agent->q()(0, 0) == Approx(0.0).margin(1e-15));
+  CHECK(c.agent->q()(1, 0) == Approx(0.5).epsilon(1e-15));
+  CHECK(c.agent->learn_episode(*env, random, 1).steps == 3);
+  CHECK(c.agent->q()(0, 0) == Approx(-0.6875).epsilon(1e-15));
+  CHECK(c.agent->q()(1, 0) == Approx(-0.25).epsilon(1e-15));
+  CHECK(c.agent->q()(0, 1) == -10.0);
+}
+
+TEST_CASE("CFQ-Learning: R6 bootstraps the running macro action from where it is at the step cap",
+          "[learning][cfq]") {
+  // A cap of one step: the agent is in cell 1, still in m0, when the episode is truncated. Q(m0, E) is
+  // updated bootstrapping from m0 itself (a time limit, not a task end): 1 + 0.5 (-1 + 0.5 * 1 - 1) = 0.25,
+  // with R -1, the discount 0.5 and max Q(m0) = Q(m0, E) = 1. A goal would not bootstrap (Table 1's test).
+  const CorridorCfq c = corridor_cfq(0, {0, 0}, {"experiment.max_steps=1"});
+  const auto env = world::make_environment(c.layout);
+  core::Random random(1);
+  const EpisodeStats stats = east_episode(c, *env, random, -10.0);
+  CHECK(stats.steps == 1);
+  CHECK(stats.truncated);
+  CHECK(c.agent->q()(0, 0) == Approx(0.25).epsilon(1e-15));
+  CHECK(c.agent->q()(1, 0) == 2.0);  // m1 never reached: untouched
+}
+
+TEST_CASE("CFQ-Learning: R3 checks the action chosen on entry against the flow", "[learning][cfq]") {
+  // The corridor with its exact flow: N and S collide everywhere. The agent goes east and, entering m1, its
+  // greedy choice is N (Q(m1, N) = 5). Table 1 as written executes it at once and collides; with R3 the
+  // choice passes the flow's test first (N_TF(s, N) = 0), which hands the step to pi_TF.
+  for (const bool check_entry : {true, false}) {
+    INFO("check_entry " << check_entry);
+    const auto layout = test::layout_from(corridor);
+    core::Random flow_random(1);
+    const auto flow = std::make_shared<const CompulsoryFlow>(make_flow(layout, flow_random));
+    CfqParameters parameters;
+    parameters.macro_timeout = {0, 0};
+    parameters.release_moves = release_moves(layout->lattice(), layout->scenario().learning);
+    parameters.check_entry = check_entry;
+    CfqLearning agent(experiment::build_macro_states(*layout), flow, parameters, alpha_half(),
+                      no_exploration());
+    agent.q().setConstant(-10.0);
+    agent.q()(0, 0) = 5.0;  // m0: E
+    agent.q()(1, 1) = 5.0;  // m1: N (square4: E N W S)
+    const auto env = world::make_environment(layout);
+    core::Random random(1);
+    const EpisodeStats stats = agent.greedy_episode(*env, random);
+    if (check_entry) {
+      CHECK(stats.reached_goal);
+      CHECK(stats.collisions == 0);
+    } else {
+      // Measured: it pushes north until the cap (the greedy policy learns nothing to leave it).
+      CHECK(stats.collisions >= 1);
+    }
+  }
+}
+
 TEST_CASE("CFQ-Learning: R13 learns the episode's macro transitions again, backwards, after it ends",
           "[learning][cfq]") {
   // The corridor episode of Table 1's test above leaves Q(m0, E) = 0 and Q(m1, E) = 0.5. The replay then
