@@ -10,6 +10,7 @@
 #include "cfq/experiment/flow_maps.hpp"
 #include "cfq/experiment/incidents.hpp"
 #include "cfq/experiment/persist.hpp"
+#include "cfq/learning/cfq_settings.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
@@ -100,7 +101,7 @@ void plan_runs(Plan& plan, int v, const RunnerOptions& options, PlanRole role, W
   vr.learner_traits = s.learner->traits;
   vr.backend_traits = s.layout->backend().traits;
   vr.stuck_time = s.layout->stuck_time();
-  if (s.learner->settings != nullptr) vr.resolved = s.learner->settings({s.layout, s.macro_states, s.flow});
+  vr.resolved = learning::resolved_settings(*s.learner, {s.layout, s.macro_states, s.flow});
   for (const learning::ResolvedSetting& r : vr.resolved) {
     if (r.unused)
       warn("variant " + variant.variant + ": " + r.key + " is set to " + r.given + " but " + r.reason);

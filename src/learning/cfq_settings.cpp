@@ -6,7 +6,9 @@
 
 #include "cfq/learning/cfq_learning.hpp"
 #include "cfq/learning/flow_learning.hpp"
+#include "cfq/learning/flow_model.hpp"
 #include "cfq/learning/make_agent.hpp"
+#include "cfq/learning/schedule.hpp"
 
 namespace cfq::learning {
 
@@ -136,6 +138,79 @@ std::vector<ResolvedSetting> cfq_settings(const AgentContext& context) {
                       replaying ? "R13: the latest episodes' macro transitions learnt again backwards"
                                 : "learning.cfq.planning resolves to model, which plans instead",
                       !replaying && cfq.replay != default_replay});
+  return settings;
+}
+
+namespace {
+
+// learning.alpha.decay or learning.epsilon.decay as S1 resolves it for the run.
+ResolvedSetting decay_setting(const std::string& key, const scenario::ScheduleConfig& config,
+                              const Schedule& schedule, long long episodes) {
+  if (!config.over_run) return {key, number(config.decay), number(config.decay), "as given"};
+  return {key, "auto", number(schedule.decay()),
+          "auto: the paper's " + number(config.decay) + " per episode stretched over the run's " +
+              std::to_string(episodes) + " episodes, " + number(config.decay) + "^(" +
+              std::to_string(scenario::paper_episodes) + " / " + std::to_string(episodes) + ") (S1)"};
+}
+
+}  // namespace
+
+std::vector<ResolvedSetting> run_settings(const Learner& learner, const AgentContext& context) {
+  const world::Layout& layout = *context.layout;
+  const scenario::Scenario& s = layout.scenario();
+  const world::BackendTraits& traits = layout.backend().traits;
+  std::vector<ResolvedSetting> settings;
+  const std::optional<double>& time_unit = s.learning.time_unit;
+  const std::string given_unit = time_unit ? number(*time_unit) : "auto";
+  if (traits.continuous_time) {
+    settings.push_back(
+        {"learning.time_unit", given_unit, number(layout.time_unit()) + " s",
+         time_unit ? "as given" : "auto: a cell's step over the robot's speed, the time to cross a cell"});
+  } else {
+    settings.push_back({"learning.time_unit", given_unit, "1 step",
+                        "the backend's time is its steps: gamma is per step", time_unit.has_value()});
+  }
+  const std::string unit = traits.continuous_time ? " s" : " steps";
+  settings.push_back(
+      {"experiment.stuck_time", s.experiment.stuck_time ? number(*s.experiment.stuck_time) : "auto",
+       number(layout.stuck_time()) + unit,
+       s.experiment.stuck_time
+           ? "as given"
+           : "auto: the longest reference time to the goal over the start cells: a robot that got "
+             "no nearer in that long is stuck"});
+  if (!learner.traits.plans) {
+    const long long episodes = s.experiment.episodes;
+    settings.push_back(decay_setting("learning.alpha.decay", s.learning.alpha, learning_alpha(s), episodes));
+    settings.push_back(
+        decay_setting("learning.epsilon.decay", s.learning.epsilon, learning_epsilon(s), episodes));
+  }
+  if (learner.traits.needs_precomputed_flow && traits.robot_extent) {
+    const discretisation::FreeSpace& free_space = layout.free_space();
+    double low = 0.0;
+    double high = 0.0;
+    bool any = false;
+    for (int cell = 0; cell < free_space.num_cells(); ++cell) {
+      if (!free_space.is_free(cell)) continue;
+      const double margin = flow_margin(layout, cell);
+      low = any ? std::min(low, margin) : margin;
+      high = any ? std::max(high, margin) : margin;
+      any = true;
+    }
+    const std::string range = low == high ? number(low) : number(low) + "-" + number(high);
+    settings.push_back({"learning.flow.margin",
+                        s.learning.flow.margin ? number(*s.learning.flow.margin) : "auto", range + " m",
+                        s.learning.flow.margin
+                            ? "as given"
+                            : "auto: a quarter of the lattice step, more on ground of less grip than the "
+                              "floor's (F4)"});
+  }
+  return settings;
+}
+
+std::vector<ResolvedSetting> resolved_settings(const Learner& learner, const AgentContext& context) {
+  std::vector<ResolvedSetting> settings = run_settings(learner, context);
+  if (learner.settings == nullptr) return settings;
+  for (ResolvedSetting& setting : learner.settings(context)) settings.push_back(std::move(setting));
   return settings;
 }
 

@@ -192,7 +192,12 @@ TEST_CASE("summary.json has the documented fields", "[experiment][runner]") {
     CHECK(r["value"] == "replay");
   }
   CHECK(planning);
-  CHECK(j["variants"][0]["resolved"].empty());  // Q-learning on S resolves nothing
+  // Q-learning on S resolves only what every run does: the time unit, the stuck time, the schedules (S1).
+  std::vector<std::string> q_keys;
+  for (const auto& r : j["variants"][0]["resolved"]) q_keys.push_back(r["key"]);
+  CHECK(q_keys == std::vector<std::string>{"learning.time_unit", "experiment.stuck_time",
+                                           "learning.alpha.decay", "learning.epsilon.decay"});
+  CHECK(j["variants"][0]["resolved"][0]["value"] == "1 step");
   REQUIRE(j.contains("winner"));
   CHECK(j["winner"]["variant"] != "planner-ground");
   CHECK(j["variants"][0]["algorithm"] == "q");

@@ -74,4 +74,36 @@ TEST_CASE("cfq settings: a map-derived partition's target follows the run's leng
   CHECK(learning::learner("q").settings == nullptr);
 }
 
+TEST_CASE("run settings: the time unit, the stuck time, the schedules and the flow's margin, resolved",
+          "[learning][settings]") {
+  const auto run_settings_of = [](const std::string& algorithm, const std::vector<std::string>& overrides) {
+    std::vector<std::string> all = overrides;
+    all.push_back("learning.algorithm=" + algorithm);
+    const auto layout = test::house_layout(all);
+    return learning::run_settings(learning::learner(algorithm),
+                                  {layout, experiment::build_macro_states(*layout), nullptr});
+  };
+  // Box2D: a cell's step (0.1 m) over the robot's speed (1 m/s) is the time unit; the schedules are the
+  // paper's stretched over the run (S1): 0.9999^(10,000 / 300) = 0.99667 for 300 episodes.
+  const auto box2d = run_settings_of("cfq", {"physics.backend=box2d", "experiment.episodes=300"});
+  CHECK(setting(box2d, "learning.time_unit").value == "0.1 s");
+  CHECK(setting(box2d, "learning.alpha.decay").given == "auto");
+  CHECK(setting(box2d, "learning.alpha.decay").value == "0.996672");
+  CHECK(setting(box2d, "learning.flow.margin").value == "0.025 m");  // a quarter of the 0.1 m step (F4)
+  const auto layout = test::house_layout({"physics.backend=box2d", "experiment.episodes=300"});
+  CHECK(setting(box2d, "experiment.stuck_time")
+            .value.rfind(std::to_string(layout->stuck_time()).substr(0, 4), 0) == 0);
+  // The grid world: the time unit is a step, and one given there is unused (a warning); no flow margin.
+  const auto grid = run_settings_of("cfq", {"physics.backend=grid", "learning.time_unit=0.5"});
+  CHECK(setting(grid, "learning.time_unit").value == "1 step");
+  CHECK(setting(grid, "learning.time_unit").unused);
+  for (const auto& s : grid) CHECK(s.key != "learning.flow.margin");
+  // A planner learns nothing: no schedules; a decay given as a number stands as given.
+  for (const auto& s : run_settings_of("planner", {"physics.backend=box2d"}))
+    CHECK(s.key.find("decay") == std::string::npos);
+  const auto given = run_settings_of("q", {"physics.backend=grid", "learning.alpha.decay=0.999"});
+  CHECK(setting(given, "learning.alpha.decay").value == "0.999");
+  CHECK(setting(given, "learning.alpha.decay").reason == "as given");
+}
+
 }  // namespace cfq

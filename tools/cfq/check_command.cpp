@@ -40,11 +40,10 @@ struct VariantCheck {
   [[nodiscard]] bool holds() const { return report.all_hold() && (!sample || sample->violations == 0); }
 };
 
-// The learner's settings as it resolves them (learning/cfq_settings): every auto and what is unused.
+// The variant's settings as they resolve (learning/cfq_settings): every auto and what is unused.
 std::vector<learning::ResolvedSetting> resolved_settings(const VariantCheck& check) {
   const learning::Learner& learner = learning::learner(check.layout->scenario().learning.algorithm);
-  if (learner.settings == nullptr) return {};
-  return learner.settings({check.layout, check.macro_states, nullptr});
+  return learning::resolved_settings(learner, {check.layout, check.macro_states, nullptr});
 }
 
 VariantCheck check_variant(const experiment::Space& space, long long sample) {

@@ -1,6 +1,7 @@
-// Every `auto` of the macro-state learners resolved in one place, each with the reason for its value
-// (issue 33): the functions the learners are built with, and the account of them that summary.json,
-// config.yaml and `cfq check` give (docs/algorithms.md, the readings' table).
+// Every `auto` of a variant accounted for in one place, each with the reason for its value (issue 33): the
+// functions the macro-state learners are built with, the run's own (the time unit, the stuck time, the
+// schedules' decays, the flow's margin, as the layout and the schedules resolve them), and the account of
+// them all that summary.json, config.yaml and `cfq check` give (docs/algorithms.md, the readings' table).
 #pragma once
 
 #include <string>
@@ -43,5 +44,14 @@ namespace cfq::learning {
 // CFQ's (cfq and cfq-online): the macro-state target, planning, repeat_entry, macro_timeout,
 // release_distance, and replay where the model plans instead.
 [[nodiscard]] std::vector<ResolvedSetting> cfq_settings(const AgentContext& context);
+
+// Every variant's, whatever its learner: learning.time_unit (the backend's), experiment.stuck_time, and for
+// a learner that learns, learning.alpha.decay and learning.epsilon.decay (S1); for one built on the exact
+// flow on a backend with the robot's extent, learning.flow.margin (F4).
+[[nodiscard]] std::vector<ResolvedSetting> run_settings(const Learner& learner, const AgentContext& context);
+
+// A variant's whole account: run_settings, then the learner's own (Learner::settings).
+[[nodiscard]] std::vector<ResolvedSetting> resolved_settings(const Learner& learner,
+                                                             const AgentContext& context);
 
 }  // namespace cfq::learning
