@@ -6,11 +6,15 @@ include: ../house/base.yaml
 robot: {preset: turtlebot3_waffle_pi}
 experiment: {runs: 4, episodes: 300, block: 20, final_window: 50, max_steps: 20000}
 output: {dir: results/turtlebot3/house-waffle-pi}
-# CFQ's macro-states derived from the map (macro_states.auto, as on a user's floor; docs/algorithms.md, D6) and the
-# preset's three turn rates (five, as the burger's files give it, were no faster on these grounds and slower on the
-# floors). The planners have no macro-states.
+# Sixteen orientation sectors and, for CFQ, seven turn rates (full, half and a quarter each way), with which it
+# steers in proportion to the heading error (docs/algorithms.md, D7): at the waffle pi's 1.82 rad/s and Nav2's
+# 3.2 rad/s^2 a full turn takes 0.57 s to start or stop, longer than a 45-degree sector lasts. The planners keep
+# the preset's three turn rates, with which they are fastest; sixteen sectors make them faster too.
+discretisation: {headings: 16}
+# CFQ's macro-states derived from the map (macro_states.auto, as on a user's floor; docs/algorithms.md, D6). The
+# planners have no macro-states.
 macro_states: {uniform: null, auto: {}}
 variants:
-  - {name: cfq, learning: {algorithm: cfq}}
+  - {name: cfq, learning: {algorithm: cfq}, robot: {commands: {turn_rates: [-1, -0.5, -0.25, 0, 0.25, 0.5, 1]}}}
   - {name: planner, learning: {algorithm: planner}}
   - {name: planner-ground, learning: {algorithm: planner-ground}}
