@@ -11,6 +11,7 @@
 #include "cfq/discretisation/constraints.hpp"
 #include "cfq/discretisation/macro_states.hpp"
 #include "cfq/experiment/load.hpp"
+#include "cfq/experiment/outputs.hpp"
 #include "cfq/learning/learners.hpp"
 #include "cfq/learning/make_agent.hpp"
 #include "cfq/scenario/loader.hpp"
@@ -142,7 +143,7 @@ std::string states_text(const world::Layout& layout) {
   if (headings.orientation())
     return std::to_string(layout.num_states()) + " = " + std::to_string(cells) + " cells x " +
            std::to_string(headings.sectors()) + " orientation sectors of " +
-           std::to_string(360 / headings.sectors()) + " degrees";
+           experiment::number_field(360.0 / headings.sectors()) + " degrees";
   return std::to_string(layout.num_states()) + " = " + std::to_string(cells) + " cells x " +
          std::to_string(headings.bins()) + " heading bins (" + std::to_string(headings.sectors()) +
          " sectors and at rest; C1-C3 below are for the cells)";
