@@ -67,7 +67,31 @@ std::string point_text(const Vec2& p) {
   return text;
 }
 
+// A CFQ variant's robot commands for the preset's steering, as a flow-style YAML fragment ("" for none).
+std::string cfq_commands(const PresetSteering& steering) {
+  if (steering.cfq_turn_rates.empty()) return {};
+  std::string text = ", robot: {commands: {turn_rates: [";
+  for (std::size_t i = 0; i < steering.cfq_turn_rates.size(); ++i) {
+    if (i > 0) text += ", ";
+    text += metres(steering.cfq_turn_rates[i]);
+  }
+  text += "]}}";
+  return text;
+}
+
 }  // namespace
+
+PresetSteering preset_steering(RobotPreset preset) {
+  switch (preset) {
+    case RobotPreset::turtlebot3_burger:
+      return {0, {-1.0, -0.5, 0.0, 0.5, 1.0}, "D6"};
+    case RobotPreset::turtlebot3_waffle_pi:
+      return {16, {-1.0, -0.5, -0.25, 0.0, 0.25, 0.5, 1.0}, "D7"};
+    case RobotPreset::none:
+      break;
+  }
+  return {};
+}
 
 double starter_cell_size(double radius, double resolution, double width, double height) {
   // Whole pixels k, so that a cell's border lies on the image's; 1e-9 keeps 1000 / 0.5 at 2,000 cells.
@@ -145,17 +169,29 @@ Starter plan_starter(const StarterRequest& request) {
     y << "robot: {radius: " << metres(robot.radius) << ", speed: " << metres(robot.speed)
       << "}   # a disc; robot.preset: turtlebot3_burger for a TurtleBot3 (docs/physics.md)\n";
   }
+  const PresetSteering steering = preset_steering(request.preset);
   y << "# Cells of " << metres(starter.cell) << " m: about the robot's radius, in whole pixels of the map's "
-    << metres(grid.resolution) << " m.\n"
-    << "discretisation: {lattice: square8, cells: [" << starter.cols << ", " << starter.rows << "]}\n"
+    << metres(grid.resolution) << " m.\n";
+  if (steering.headings > 0) {
+    y << "# " << steering.headings
+      << " orientation sectors: the robot's slow turns want its heading known finely "
+      << "(docs/algorithms.md, " << steering.reading << ").\n";
+  }
+  y << "discretisation: {lattice: square8, cells: [" << starter.cols << ", " << starter.rows << "]"
+    << (steering.headings > 0 ? ", headings: " + std::to_string(steering.headings) : std::string()) << "}\n"
     << "macro_states: {auto: {}}   # derived from the map so that C1-C3 hold (docs/maps.md)\n"
     << "experiment: {runs: 4, episodes: 300, block: 20, final_window: 50, max_steps: 5000, evaluation: 100}\n"
     << "output: {dir: " << quoted("results/" + name) << "}\n"
-    << "# CFQ against the planner that knows the ground, on the Box2D world and on the paper's grid world.\n"
-    << "variants:\n"
-    << "  - {name: cfq, learning: {algorithm: cfq}}\n"
+    << "# CFQ against the planner that knows the ground, on the Box2D world and on the paper's grid world.\n";
+  if (!steering.cfq_turn_rates.empty()) {
+    y << "# CFQ with the turn rates it steers this robot fastest with, the planner with the preset's "
+      << "(docs/algorithms.md, " << steering.reading << ").\n";
+  }
+  y << "variants:\n"
+    << "  - {name: cfq, learning: {algorithm: cfq}" << cfq_commands(steering) << "}\n"
     << "  - {name: planner-ground, learning: {algorithm: planner-ground}}\n"
-    << "  - {name: cfq-grid, physics: {backend: grid}, learning: {algorithm: cfq}}\n"
+    << "  - {name: cfq-grid, physics: {backend: grid}, learning: {algorithm: cfq}" << cfq_commands(steering)
+    << "}\n"
     << "  - {name: planner-ground-grid, physics: {backend: grid}, learning: {algorithm: planner-ground}}\n";
   starter.yaml = y.str();
   return starter;

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <vector>
 
 #include "cfq/experiment/load.hpp"
 #include "support/temp_dir.hpp"
@@ -39,6 +40,37 @@ TEST_CASE("starter: the depot from a pixel of its image, a scenario that loads w
   CHECK(spaces.front().layout->goal_cells().size() > 0);
   CHECK(spaces.front().layout->start_cells().size() > 10000);
   CHECK(spaces[2].layout->scenario().physics.backend == "grid");
+}
+
+TEST_CASE("starter: a TurtleBot3 preset's CFQ steers with the turn rates and sectors measured fastest for it",
+          "[scenario][starter]") {
+  const test::TempDir dir;
+  scenario::StarterRequest request;
+  request.map = test::source_dir() / "scenarios/maps/depot/depot.yaml";
+  request.goal_pixel = std::array<int, 2>{40, 40};
+  request.out = dir.path() / "depot-start.yaml";
+  const auto variants_of = [&](scenario::RobotPreset preset) {
+    request.preset = preset;
+    const auto file = dir.write("depot-start.yaml", scenario::plan_starter(request).yaml);
+    return experiment::load_spaces(file);
+  };
+  // The waffle pi (D7): sixteen sectors for every variant, seven turn rates for CFQ, three for the planner.
+  const auto waffle = variants_of(scenario::RobotPreset::turtlebot3_waffle_pi);
+  REQUIRE(waffle.size() == 4);
+  for (const auto& space : waffle) CHECK(space.layout->scenario().discretisation.headings == 16);
+  CHECK(waffle[0].layout->scenario().robot.commands.turn_rates ==
+        std::vector<double>{-1.0, -0.5, -0.25, 0.0, 0.25, 0.5, 1.0});
+  CHECK(waffle[2].layout->scenario().robot.commands.turn_rates.size() == 7);  // CFQ on the grid world too
+  CHECK(waffle[1].layout->scenario().robot.commands.turn_rates == std::vector<double>{-1.0, 0.0, 1.0});
+  // The burger (D6): the default eight sectors, five turn rates for CFQ.
+  const auto burger = variants_of(scenario::RobotPreset::turtlebot3_burger);
+  CHECK(burger[0].layout->scenario().discretisation.headings == 8);
+  CHECK(burger[0].layout->scenario().robot.commands.turn_rates ==
+        std::vector<double>{-1.0, -0.5, 0.0, 0.5, 1.0});
+  CHECK(burger[1].layout->scenario().robot.commands.turn_rates.size() == 3);
+  // A disc has no commands to choose.
+  request.preset = scenario::RobotPreset::none;
+  CHECK(scenario::plan_starter(request).yaml.find("turn_rates") == std::string::npos);
 }
 
 TEST_CASE("starter: no goal, a goal off the image or on an occupied pixel, refused with what to give",

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "cfq/scenario/config.hpp"
 
@@ -21,6 +23,17 @@ struct StarterRequest {
   RobotPreset preset = RobotPreset::none;
   std::filesystem::path out;  // where the scenario will be written (the map is named from it)
 };
+
+// How CFQ steers a preset's robot fastest, as the shipped files in scenarios/turtlebot3/ have it: the
+// orientation sectors for every variant (0: the default) and CFQ's turn rates (empty: the preset's three),
+// measured in docs/algorithms.md (D6 for the burger, D7 for the waffle pi). The planners keep the preset's
+// commands, with which they are fastest.
+struct PresetSteering {
+  int headings = 0;
+  std::vector<double> cfq_turn_rates;
+  std::string_view reading;  // where the choice is measured
+};
+[[nodiscard]] PresetSteering preset_steering(RobotPreset preset);
 
 struct Starter {
   std::string yaml;  // the scenario, commented
