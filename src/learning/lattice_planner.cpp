@@ -1,5 +1,6 @@
 #include "cfq/learning/lattice_planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -13,13 +14,30 @@ namespace {
 
 constexpr double infinite = std::numeric_limits<double>::infinity();
 
+// D8: the commands a lattice plan may use (LatticePlanner::planned_command_).
+std::vector<char> planned_commands(const world::Layout& layout) {
+  const world::DriveActions& actions = layout.actions();
+  const bool motors_lag =
+      layout.backend().traits.continuous_time && layout.scenario().robot.angular_acceleration > 0.0;
+  double top = 0.0;
+  for (int a = 0; a < actions.size(); ++a) top = std::max(top, std::abs(actions.turn_rate(a)));
+  std::vector<char> planned(static_cast<std::size_t>(actions.size()), 1);
+  if (!motors_lag) return planned;
+  for (int a = 0; a < actions.size(); ++a) {
+    const double rate = std::abs(actions.turn_rate(a));
+    planned[a] = rate == 0.0 || rate == top ? 1 : 0;
+  }
+  return planned;
+}
+
 }  // namespace
 
 LatticePlanner::LatticePlanner(std::shared_ptr<const world::Layout> layout, bool ground)
     : layout_(std::move(layout)),
       ground_(ground),
       sectors_(layout_->headings().sectors()),
-      num_actions_(layout_->num_actions()) {
+      num_actions_(layout_->num_actions()),
+      planned_command_(planned_commands(*layout_)) {
   const std::vector<char> routable = routable_cells(*layout_);
   const std::vector<char> every = layout_->free_space().usable_cells();
   value_ = plan(routable);
@@ -41,6 +59,7 @@ LatticePlanner::LatticePlanner(std::shared_ptr<const world::Layout> layout, bool
 double LatticePlanner::edge_cost(int state, int action) const {
   const auto& s = layout_->scenario();
   const int cell = state / sectors_;
+  if (!planned_command_[action]) return infinite;
   const int target = layout_->primitives().target(state, action);
   if (target < 0) return infinite;
   const int next_cell = target / sectors_;
@@ -104,7 +123,17 @@ int LatticePlanner::steer_towards(const world::Observation& observation, const w
   const world::Vec2 way = point - observation.position;
   const double error =
       std::remainder(std::atan2(way.y(), way.x()) - observation.heading, 2.0 * std::numbers::pi);
-  return layout_->actions().steer(error, std::numbers::pi / sectors_);
+  const world::DriveActions& actions = layout_->actions();
+  const int steered = actions.steer(error, std::numbers::pi / sectors_);
+  if (planned_command_[steered]) return steered;
+  // D8: a partial-rate arc left out of the plan is left out here too; the full turn the same way instead.
+  const double side = actions.turn_rate(steered) < 0.0 ? -1.0 : 1.0;
+  for (int a = 0; a < actions.size(); ++a) {
+    if (planned_command_[a] && actions.speed(a) == actions.speed(steered) &&
+        actions.turn_rate(a) * side > 0.0)
+      return a;
+  }
+  return steered;
 }
 
 int LatticePlanner::action_at(const world::Observation& observation) const {

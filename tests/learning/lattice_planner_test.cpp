@@ -105,3 +105,40 @@ macro_states: {uniform: [2, 2]}
     CHECK(reached);
   }
 }
+
+TEST_CASE("lattice planners: D8, with lagging motors a plan uses straight commands and full turns only",
+          "[learning][planner][differential]") {
+  // Five turn rates: the half-rate arcs' primitives are timed from a rate Nav2's 3.2 rad/s^2 reaches only
+  // after 0.44 s. On Box2D with the motors' limit the plan leaves them out (measured on the burger's house:
+  // 47.2 s, the same as with three rates, against 62.3 s when it used them); without the limit (the grip
+  // alone) it plans with them.
+  const auto half_rates_chosen = [](const std::shared_ptr<const world::Layout>& layout) {
+    const learning::LatticePlanner planner(layout, true);
+    const auto env = world::make_environment(layout);
+    const double top = layout->scenario().robot.turn_rate;
+    int half = 0;
+    int decided = 0;
+    for (int cell = 0; cell < layout->lattice().num_cells(); cell += 7) {
+      if (!layout->free_space().is_free(cell) || layout->is_goal_cell(cell)) continue;
+      for (const double heading : {0.0, 1.0, 2.5, -2.0}) {
+        const world::Observation o = env->reset_at(layout->lattice().centre(cell), heading);
+        const double rate = std::abs(layout->actions().turn_rate(planner.action_at(o)));
+        half += rate > 0.0 && rate < top ? 1 : 0;
+        ++decided;
+      }
+    }
+    REQUIRE(decided > 1000);
+    return half;
+  };
+  const auto limited = burger_house({"robot.commands.turn_rates=[-1, -0.5, 0, 0.5, 1]"});
+  REQUIRE(limited->actions().size() == 9);
+  REQUIRE(limited->scenario().robot.angular_acceleration > 0.0);
+  CHECK(half_rates_chosen(limited) == 0);
+  // It still reaches the goal without touching.
+  learning::LatticePlanner planner(limited, true);
+  const auto env = world::make_environment(limited);
+  core::Random random(11);
+  for (int e = 0; e < 5; ++e) CHECK(planner.greedy_episode(*env, random).success());
+  CHECK(half_rates_chosen(burger_house(
+            {"robot.commands.turn_rates=[-1, -0.5, 0, 0.5, 1]", "robot.angular_acceleration=0"})) > 0);
+}

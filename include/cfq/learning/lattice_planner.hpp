@@ -52,6 +52,11 @@ class LatticePlanner final : public FixedPolicyAgent<LatticePlanner> {
   bool ground_;
   int sectors_;
   int num_actions_;
+  // Per command, whether the plan may use it (D8): with limited angular acceleration on a continuous backend,
+  // only straight commands and full-rate turns; a partial-rate arc's primitive is timed from a turn rate the
+  // motors reach only late, so it promises more turn per cell than it gives, and a closed-loop plan over
+  // such commands dithers into walls. Every command elsewhere.
+  std::vector<char> planned_command_;
   std::vector<double> value_;       // cost to go per state, over routable cells where they give a way
   std::vector<int> best_;           // per state, the action to take, -1: none clear
   std::vector<double> cell_value_;  // per cell, the least cost to go over its sectors (steer_out)
