@@ -43,6 +43,7 @@ add_library(cfq
   core/atomic_file.cpp
   core/folder_lock.cpp
   core/io_error.cpp
+  core/number_text.cpp
   core/read_file.cpp
   experiment/best_q_record.cpp
   experiment/comparison.cpp

@@ -3,6 +3,7 @@ include(Catch)
 add_executable(cfq_tests
   main.cpp
   core/atomic_file_test.cpp
+  core/number_text_test.cpp
   scenario/bad_corpus_test.cpp
   scenario/emit_test.cpp
   scenario/keys_test.cpp

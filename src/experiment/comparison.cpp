@@ -5,17 +5,12 @@
 #include <sstream>
 
 #include "cfq/core/atomic_file.hpp"
+#include "cfq/core/number_text.hpp"
 #include "cfq/experiment/outputs.hpp"
 
 namespace cfq::experiment {
 
 namespace {
-
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
 
 // A variant's greedy evaluation as the last CSV fields and table cells; empty for a variant without one.
 void append_greedy(const VariantResult& v, std::ostringstream& csv, std::ostringstream& md) {
@@ -27,8 +22,8 @@ void append_greedy(const VariantResult& v, std::ostringstream& csv, std::ostring
   const MeanError time = evaluation_mean(v, &EpisodeMeans::time);
   const MeanError reached = evaluation_mean(v, &EpisodeMeans::reached_goal);
   const MeanError success = evaluation_mean(v, &EpisodeMeans::success);
-  csv << ',' << number(time.mean) << ',' << number(time.error) << ',' << number(reached.mean) << ','
-      << number(success.mean);
+  csv << ',' << core::number_text(time.mean) << ',' << core::number_text(time.error) << ','
+      << core::number_text(reached.mean) << ',' << core::number_text(success.mean);
   char cells[128];
   std::snprintf(cells, sizeof cells, " %.1f +- %.1f | %s | %s |", time.mean, time.error,
                 share_text(reached.mean).c_str(), share_text(success.mean).c_str());
@@ -70,10 +65,11 @@ void write_comparison(const std::vector<GroundResult>& grounds, const std::files
       // Quoted where a name holds a comma (a sweep point's, "cfq-16,n_min=5"), as every CSV of cfq is.
       csv << csv_field(g.ground) << ',' << csv_field(v.scenario.variant) << ',' << algorithm;
       for (const MeanError& m : {time, collisions, restarts, steps, reward, reached, success, contacts})
-        csv << ',' << number(m.mean) << ',' << number(m.error);
-      csv << ',' << number(final(&EpisodeMeans::contact_time).mean) << ','
-          << number(final(&EpisodeMeans::spl).mean) << ',' << number(final(&EpisodeMeans::sct).mean) << ','
-          << number(final(&EpisodeMeans::stuck).mean);
+        csv << ',' << core::number_text(m.mean) << ',' << core::number_text(m.error);
+      csv << ',' << core::number_text(final(&EpisodeMeans::contact_time).mean) << ','
+          << core::number_text(final(&EpisodeMeans::spl).mean) << ','
+          << core::number_text(final(&EpisodeMeans::sct).mean) << ','
+          << core::number_text(final(&EpisodeMeans::stuck).mean);
       char row[512];
       std::snprintf(row, sizeof row,
                     "| %s | %s | %s | %.1f +- %.1f | %.2f +- %.2f | %.2f +- %.2f | %.0f +- %.0f | %.1f +- "

@@ -1,5 +1,6 @@
 #include "cfq/experiment/outputs.hpp"
 
+#include "cfq/core/number_text.hpp"
 #include "cfq/experiment/sweep_table.hpp"
 #include "cfq/learning/learners.hpp"
 
@@ -221,9 +222,7 @@ void write_cell_map(const world::Layout& layout, const discretisation::MacroStat
 }
 
 std::string number_field(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", v);
-  return text;
+  return core::number_text(v, 10);
 }
 
 std::string csv_field(const std::string& text) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cfq/core/atomic_file.hpp"
+#include "cfq/core/number_text.hpp"
 #include "cfq/experiment/outputs.hpp"
 
 namespace cfq::experiment {
@@ -28,12 +29,6 @@ std::string value_of(const VariantResult& v, const std::string& key) {
     if (c.key == key) return c.value;
   }
   return "";
-}
-
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
 }
 
 }  // namespace
@@ -71,12 +66,13 @@ void write_sweep_table(const ExperimentResult& result, const std::filesystem::pa
     const std::optional<long long> reach = episodes_to_reach(v, 1.5);
     csv << csv_field(v.scenario.variant);
     for (const std::string& k : keys) csv << ',' << csv_field(value_of(v, k));
-    csv << ',' << v.runs.size() << ',' << v.macro_states << ',' << number(steps.mean) << ','
-        << number(steps.error) << ',' << number(reached.mean) << ',' << number(collisions.mean) << ','
-        << number(collisions.error) << ',' << (v.optimal_mean_steps ? number(*v.optimal_mean_steps) : "")
-        << ',' << (reach ? std::to_string(*reach) : "") << ','
-        << number(final_mean(v, &EpisodeMeans::success).mean) << ','
-        << number(final_mean(v, &EpisodeMeans::contacts).mean) << '\n';
+    csv << ',' << v.runs.size() << ',' << v.macro_states << ',' << core::number_text(steps.mean) << ','
+        << core::number_text(steps.error) << ',' << core::number_text(reached.mean) << ','
+        << core::number_text(collisions.mean) << ',' << core::number_text(collisions.error) << ','
+        << (v.optimal_mean_steps ? core::number_text(*v.optimal_mean_steps) : "") << ','
+        << (reach ? std::to_string(*reach) : "") << ','
+        << core::number_text(final_mean(v, &EpisodeMeans::success).mean) << ','
+        << core::number_text(final_mean(v, &EpisodeMeans::contacts).mean) << '\n';
   }
   core::write_file_atomically(out / "sweep.csv", csv.str());
 }

@@ -1,9 +1,9 @@
 #include "cfq/learning/cfq_settings.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <optional>
 
+#include "cfq/core/number_text.hpp"
 #include "cfq/learning/cfq_learning.hpp"
 #include "cfq/learning/flow_learning.hpp"
 #include "cfq/learning/flow_model.hpp"
@@ -13,12 +13,6 @@
 namespace cfq::learning {
 
 namespace {
-
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
 
 std::string planning_name(scenario::MacroPlanning p) {
   return std::string(scenario::macro_planning_names[static_cast<std::size_t>(p)]);
@@ -124,13 +118,14 @@ std::vector<ResolvedSetting> cfq_settings(const AgentContext& context) {
                               "in cells (R4)"});
   }
   const bool gate = cfq.release == scenario::ReleaseRule::gate;
-  settings.push_back({"learning.cfq.release_distance",
-                      cfq.release_distance ? number(*cfq.release_distance) : "auto",
-                      number(release_distance(layout.lattice(), layout.scenario().learning)) + " m",
-                      !gate                  ? "learning.cfq.release is not gate"
-                      : cfq.release_distance ? "as given"
-                                             : "auto: R_TF's depth beside a straight wall plus one cell (R8)",
-                      cfq.release_distance.has_value() && !gate});
+  settings.push_back(
+      {"learning.cfq.release_distance",
+       cfq.release_distance ? core::number_text(*cfq.release_distance) : "auto",
+       core::number_text(release_distance(layout.lattice(), layout.scenario().learning)) + " m",
+       !gate                  ? "learning.cfq.release is not gate"
+       : cfq.release_distance ? "as given"
+                              : "auto: R_TF's depth beside a straight wall plus one cell (R8)",
+       cfq.release_distance.has_value() && !gate});
   const int default_replay = scenario::CfqConfig{}.replay;
   const bool replaying = planning == scenario::MacroPlanning::replay;
   settings.push_back({"learning.cfq.replay", std::to_string(cfq.replay),
@@ -146,10 +141,11 @@ namespace {
 // learning.alpha.decay or learning.epsilon.decay as S1 resolves it for the run.
 ResolvedSetting decay_setting(const std::string& key, const scenario::ScheduleConfig& config,
                               const Schedule& schedule, long long episodes) {
-  if (!config.over_run) return {key, number(config.decay), number(config.decay), "as given"};
-  return {key, "auto", number(schedule.decay()),
-          "auto: the paper's " + number(config.decay) + " per episode stretched over the run's " +
-              std::to_string(episodes) + " episodes, " + number(config.decay) + "^(" +
+  if (!config.over_run)
+    return {key, core::number_text(config.decay), core::number_text(config.decay), "as given"};
+  return {key, "auto", core::number_text(schedule.decay()),
+          "auto: the paper's " + core::number_text(config.decay) + " per episode stretched over the run's " +
+              std::to_string(episodes) + " episodes, " + core::number_text(config.decay) + "^(" +
               std::to_string(scenario::paper_episodes) + " / " + std::to_string(episodes) + ") (S1)"};
 }
 
@@ -161,10 +157,10 @@ std::vector<ResolvedSetting> run_settings(const Learner& learner, const AgentCon
   const world::BackendTraits& traits = layout.backend().traits;
   std::vector<ResolvedSetting> settings;
   const std::optional<double>& time_unit = s.learning.time_unit;
-  const std::string given_unit = time_unit ? number(*time_unit) : "auto";
+  const std::string given_unit = time_unit ? core::number_text(*time_unit) : "auto";
   if (traits.continuous_time) {
     settings.push_back(
-        {"learning.time_unit", given_unit, number(layout.time_unit()) + " s",
+        {"learning.time_unit", given_unit, core::number_text(layout.time_unit()) + " s",
          time_unit ? "as given" : "auto: a cell's step over the robot's speed, the time to cross a cell"});
   } else {
     settings.push_back({"learning.time_unit", given_unit, "1 step",
@@ -172,8 +168,9 @@ std::vector<ResolvedSetting> run_settings(const Learner& learner, const AgentCon
   }
   const std::string unit = traits.continuous_time ? " s" : " steps";
   settings.push_back(
-      {"experiment.stuck_time", s.experiment.stuck_time ? number(*s.experiment.stuck_time) : "auto",
-       number(layout.stuck_time()) + unit,
+      {"experiment.stuck_time",
+       s.experiment.stuck_time ? core::number_text(*s.experiment.stuck_time) : "auto",
+       core::number_text(layout.stuck_time()) + unit,
        s.experiment.stuck_time
            ? "as given"
            : "auto: the longest reference time to the goal over the start cells: a robot that got "
@@ -196,13 +193,14 @@ std::vector<ResolvedSetting> run_settings(const Learner& learner, const AgentCon
       high = any ? std::max(high, margin) : margin;
       any = true;
     }
-    const std::string range = low == high ? number(low) : number(low) + "-" + number(high);
-    settings.push_back({"learning.flow.margin",
-                        s.learning.flow.margin ? number(*s.learning.flow.margin) : "auto", range + " m",
-                        s.learning.flow.margin
-                            ? "as given"
-                            : "auto: a quarter of the lattice step, more on ground of less grip than the "
-                              "floor's (F4)"});
+    const std::string range =
+        low == high ? core::number_text(low) : core::number_text(low) + "-" + core::number_text(high);
+    settings.push_back(
+        {"learning.flow.margin", s.learning.flow.margin ? core::number_text(*s.learning.flow.margin) : "auto",
+         range + " m",
+         s.learning.flow.margin ? "as given"
+                                : "auto: a quarter of the lattice step, more on ground of less grip than the "
+                                  "floor's (F4)"});
   }
   return settings;
 }
