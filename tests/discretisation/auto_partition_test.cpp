@@ -2,8 +2,6 @@
 // doorways, and it is deterministic.
 #include <catch2/catch.hpp>
 
-#include <algorithm>
-
 #include <set>
 
 #include "cfq/discretisation/auto_partition.hpp"
@@ -100,34 +98,4 @@ TEST_CASE("auto macro-states refuse a target below 1 or above the free cells", "
   CHECK_THROWS_AS(rooms_partition(lattice, free_space, 0), PartitionError);
   CHECK_THROWS_AS(rooms_partition(lattice, free_space, 17), PartitionError);
   CHECK_NOTHROW(rooms_partition(lattice, free_space, 16));
-}
-
-TEST_CASE("G1: the rooms method cuts the goal's block along the goal's bounding box", "[macro][auto]") {
-  // An open 10 m x 10 m room at 0.5 m cells, target 9, a 3 m goal square in its middle (columns and rows
-  // 7-12). Without G1 the macro-states that hold goal cells hold others too; with it, each holds goal cells
-  // only, so that from each of their neighbours one direction leads to the goal.
-  const Lattice lattice(LatticeKind::square8, scenario::Rect{0.0, 0.0, 10.0, 10.0}, 20, 20);
-  const FreeSpace free_space(lattice, std::vector<std::uint8_t>(lattice.num_cells(), 1));
-  std::vector<int> goal;
-  std::vector<char> is_goal(lattice.num_cells(), 0);
-  for (int row = 7; row <= 12; ++row) {
-    for (int col = 7; col <= 12; ++col) {
-      goal.push_back(lattice.index(col, row));
-      is_goal[goal.back()] = 1;
-    }
-  }
-  // The cells outside the goal in macro-states that hold goal cells.
-  const auto strays = [&](const MacroStates& macro) {
-    int count = 0;
-    for (int cell = 0; cell < lattice.num_cells(); ++cell) {
-      if (is_goal[cell]) continue;
-      const int m = macro.of(cell);
-      count += std::any_of(goal.begin(), goal.end(), [&](int g) { return macro.of(g) == m; }) ? 1 : 0;
-    }
-    return count;
-  };
-  CHECK(strays(MacroStates(rooms_partition(lattice, free_space, 9))) > 0);
-  const MacroStates macro(rooms_partition(lattice, free_space, 9, goal));
-  CHECK(strays(macro) == 0);
-  CHECK(check_macro_level(lattice, free_space, macro).all_hold());
 }

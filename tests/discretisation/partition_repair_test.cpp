@@ -2,11 +2,16 @@
 // C1 and C3, the repair that cuts violating pieces, and G1's choice of the goal's cuts.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <string>
 
+#include "cfq/discretisation/auto_partition.hpp"
+#include "cfq/discretisation/constraints.hpp"
 #include "cfq/discretisation/macro_states.hpp"
 #include "cfq/discretisation/partition_repair.hpp"
+#include "cfq/discretisation/room_segmentation.hpp"
 
 using namespace cfq;
 using namespace cfq::discretisation;
@@ -97,4 +102,42 @@ TEST_CASE("G1 takes the first way of cutting at the goal that holds C1-C3", "[ma
   CHECK(cuts_rows(GoalCut::both));
   CHECK_FALSE(cuts_rows(GoalCut::columns));
   CHECK_FALSE(cuts_columns(GoalCut::rows));
+}
+
+TEST_CASE("G1: both partitioners cut the goal's macro-state along the goal's bounding box",
+          "[macro][repair]") {
+  // An open 10 m x 10 m room at 0.5 m cells, target 9, a 3 m goal square in its middle (columns and rows
+  // 7-12). Without G1 the macro-states that hold goal cells hold others too; with it, each holds goal cells
+  // only, so that from each of their neighbours one direction leads to the goal.
+  const Lattice lattice(LatticeKind::square8, scenario::Rect{0.0, 0.0, 10.0, 10.0}, 20, 20);
+  const FreeSpace free_space(lattice, std::vector<std::uint8_t>(lattice.num_cells(), 1));
+  std::vector<int> goal;
+  std::vector<char> is_goal(lattice.num_cells(), 0);
+  for (int row = 7; row <= 12; ++row) {
+    for (int col = 7; col <= 12; ++col) {
+      goal.push_back(lattice.index(col, row));
+      is_goal[goal.back()] = 1;
+    }
+  }
+  // The cells outside the goal in macro-states that hold goal cells.
+  const auto strays = [&](const MacroStates& macro) {
+    int count = 0;
+    for (int cell = 0; cell < lattice.num_cells(); ++cell) {
+      if (is_goal[cell]) continue;
+      const int m = macro.of(cell);
+      count += std::any_of(goal.begin(), goal.end(), [&](int g) { return macro.of(g) == m; }) ? 1 : 0;
+    }
+    return count;
+  };
+  using Partition =
+      std::function<std::vector<int>(const Lattice&, const FreeSpace&, int, const std::vector<int>&)>;
+  for (const auto& [method, partition] :
+       {std::pair<std::string, Partition>{"rooms", rooms_partition},
+        std::pair<std::string, Partition>{"distance", distance_partition}}) {
+    INFO("method " << method);
+    CHECK(strays(MacroStates(partition(lattice, free_space, 9, {}))) > 0);
+    const MacroStates macro(partition(lattice, free_space, 9, goal));
+    CHECK(strays(macro) == 0);
+    CHECK(check_macro_level(lattice, free_space, macro).all_hold());
+  }
 }

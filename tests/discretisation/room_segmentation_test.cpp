@@ -3,8 +3,6 @@
 // degrees; C1-C3 hold.
 #include <catch2/catch.hpp>
 
-#include <algorithm>
-
 #include <cmath>
 #include <numbers>
 
@@ -115,35 +113,4 @@ TEST_CASE("the score: one macro-state over two rooms has the recall of both and 
   const SegmentationScore two = score_segmentation(lattice, MacroStates(std::vector<int>{0, 1}), truth);
   CHECK(two.mean_recall == Approx(1.0));
   CHECK(two.mean_precision == Approx(1.0));
-}
-
-TEST_CASE("G1: the distance method cuts the goal's piece along the goal's bounding box",
-          "[macro][segmentation]") {
-  // An open 10 m x 10 m room at 0.5 m cells, target 9, a 3 m goal square in its middle (columns and rows
-  // 7-12). Without G1 the macro-states that hold goal cells hold others too; with it, each holds goal cells
-  // only, so that from each of their neighbours one direction leads to the goal.
-  const Lattice lattice(LatticeKind::square8, scenario::Rect{0.0, 0.0, 10.0, 10.0}, 20, 20);
-  const FreeSpace free_space(lattice, std::vector<std::uint8_t>(lattice.num_cells(), 1));
-  std::vector<int> goal;
-  std::vector<char> is_goal(lattice.num_cells(), 0);
-  for (int row = 7; row <= 12; ++row) {
-    for (int col = 7; col <= 12; ++col) {
-      goal.push_back(lattice.index(col, row));
-      is_goal[goal.back()] = 1;
-    }
-  }
-  // The cells outside the goal in macro-states that hold goal cells.
-  const auto strays = [&](const MacroStates& macro) {
-    int count = 0;
-    for (int cell = 0; cell < lattice.num_cells(); ++cell) {
-      if (is_goal[cell]) continue;
-      const int m = macro.of(cell);
-      count += std::any_of(goal.begin(), goal.end(), [&](int g) { return macro.of(g) == m; }) ? 1 : 0;
-    }
-    return count;
-  };
-  CHECK(strays(MacroStates(distance_partition(lattice, free_space, 9))) > 0);
-  const MacroStates macro(distance_partition(lattice, free_space, 9, goal));
-  CHECK(strays(macro) == 0);
-  CHECK(check_macro_level(lattice, free_space, macro).all_hold());
 }

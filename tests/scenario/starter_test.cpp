@@ -10,6 +10,19 @@
 
 using namespace cfq;
 
+namespace {
+
+// The Nav2 depot's map, the goal at the pixel (40, 40), the scenario to be written into `dir`.
+scenario::StarterRequest depot_request(const test::TempDir& dir) {
+  scenario::StarterRequest request;
+  request.map = test::source_dir() / "scenarios/maps/depot/depot.yaml";
+  request.goal_pixel = std::array<int, 2>{40, 40};
+  request.out = dir.path() / "depot-start.yaml";
+  return request;
+}
+
+}  // namespace
+
 TEST_CASE("starter cells: the robot's radius in whole pixels, at least one, grown to fit the lattice limit",
           "[scenario][starter]") {
   CHECK(scenario::starter_cell_size(0.15, 0.05, 10.0, 10.0) == Approx(0.15));
@@ -22,10 +35,7 @@ TEST_CASE("starter cells: the robot's radius in whole pixels, at least one, grow
 TEST_CASE("starter: the depot from a pixel of its image, a scenario that loads with every constraint holding",
           "[scenario][starter]") {
   const test::TempDir dir;
-  scenario::StarterRequest request;
-  request.map = test::source_dir() / "scenarios/maps/depot/depot.yaml";
-  request.goal_pixel = std::array<int, 2>{40, 40};
-  request.out = dir.path() / "depot-start.yaml";
+  const scenario::StarterRequest request = depot_request(dir);
   const scenario::Starter starter = scenario::plan_starter(request);
   CHECK(starter.cols == 202);  // 30.2 m at 0.15 m
   CHECK(starter.rows == 103);  // 15.35 m
@@ -45,10 +55,7 @@ TEST_CASE("starter: the depot from a pixel of its image, a scenario that loads w
 TEST_CASE("starter: a TurtleBot3 preset's CFQ steers with the turn rates and sectors measured fastest for it",
           "[scenario][starter]") {
   const test::TempDir dir;
-  scenario::StarterRequest request;
-  request.map = test::source_dir() / "scenarios/maps/depot/depot.yaml";
-  request.goal_pixel = std::array<int, 2>{40, 40};
-  request.out = dir.path() / "depot-start.yaml";
+  scenario::StarterRequest request = depot_request(dir);
   const auto variants_of = [&](scenario::RobotPreset preset) {
     request.preset = preset;
     const auto file = dir.write("depot-start.yaml", scenario::plan_starter(request).yaml);
